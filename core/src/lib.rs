@@ -1,0 +1,47 @@
+//! fixel: a `no_std` 3D rasterizer for microcontrollers that draws with
+//! integer and fixed-point arithmetic only.
+//!
+//! This release holds the foundation: the screen-space triangle
+//! [`Rasterizer`] (subpixel snapping, the top-left fill rule, incremental
+//! integer edge functions, 16-bit depth with a strict-less test, flat and
+//! Gouraud color, exact or fast interpolation) and the 48-bit-a-pixel
+//! [`Frame`] it draws into, which [`flush`] sends to any embedded-graphics
+//! display.
+//!
+//! The conventions (screen space, coverage, depth, color) are those of the
+//! project's design contract; `ARCHITECTURE.md` records the formats, the
+//! error bounds and the guard band.
+//!
+//! ```
+//! use fixel::{fixed::types::I16F16, Fast, Frame, Rasterizer, Rgba, ScreenVertex, Shading, Target};
+//!
+//! let v = |x: f32, y: f32, z: u16, c: Rgba| {
+//!     ScreenVertex::new(I16F16::from_num(x), I16F16::from_num(y), z, c)
+//! };
+//! let mut frame = Frame::<32, 24>::new(Rgba::BLACK);
+//! let raster = Rasterizer::<Fast, 4>::new();
+//! raster.draw(
+//!     &mut frame,
+//!     &[
+//!         v(2.5, 1.25, 1000, Rgba::new(255, 0, 0, 255)),
+//!         v(30.0, 10.0, 30000, Rgba::new(0, 255, 0, 255)),
+//!         v(4.75, 22.0, 65000, Rgba::new(0, 0, 255, 128)),
+//!     ],
+//!     Shading::Gouraud,
+//! )?;
+//! assert!(frame.pixel(6, 8).unwrap().z < fixel::Z_FAR);
+//! # Ok::<(), fixel::RasterError>(())
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs, missing_debug_implementations)]
+
+pub mod color;
+pub mod raster;
+pub mod target;
+
+pub use fixed;
+
+pub use color::Rgba;
+pub use raster::{Exact, Fast, Interpolation, RasterError, Rasterizer, ScreenVertex, Shading};
+pub use target::{flush, Frame, FrameBuf, RgbaZ, SizeError, Target, Z_FAR};

@@ -1,0 +1,285 @@
+//! Attribute interpolation: the plane equation of each attribute and the two
+//! ways of stepping it, exact and fast.
+//!
+//! An attribute with values `a0, a1, a2` at the vertices has, at sample `p`,
+//! the value `v(p) = N(p) / D` with `N(p) = E12(p) a0 + E20(p) a1 + E01(p) a2`
+//! (the edge functions opposite each vertex) and `D` twice the triangle's
+//! area. `N` is affine in `p`, so it changes by a constant per pixel step.
+//!
+//! Bounds used below (see [`super::snap::GUARD`]): `0 < D <= 2^30`, `|E| < 2^31`
+//! at every sample the traversal visits, attribute values below `2^16`. So
+//! `|N| < 3 * 2^47 < 2^49`, and its steps `|dN| < 3 * 2^(15 + 8) * 2^16 < 2^41`.
+
+mod private {
+    pub trait Sealed {}
+}
+
+/// `floor(n / d + 1/2)` for `d > 0`: division rounded to nearest, ties towards
+/// positive infinity. `n + d / 2` cannot overflow for the `|n| < 2^62` used here.
+pub(crate) fn div_round(n: i64, d: i64) -> i64 {
+    (n + d / 2).div_euclid(d)
+}
+
+/// The plane equation of one attribute over the traversal rectangle.
+#[derive(Clone, Copy, Debug)]
+pub struct Plane {
+    /// `N` at the first sample of the traversal.
+    pub n0: i64,
+    /// Change of `N` one pixel right.
+    pub nx: i64,
+    /// Change of `N` one pixel down.
+    pub ny: i64,
+    /// The denominator, twice the area: `0 < d <= 2^30`.
+    pub d: i64,
+    /// Bits of the attribute's range: values lie in `0..2^bits`.
+    pub bits: u32,
+}
+
+impl Plane {
+    /// `N` at `(i, j)` pixels from the first sample.
+    ///
+    /// `i, j <= 2^11`, so each product is below `2^52`.
+    pub fn at(&self, i: i64, j: i64) -> i64 {
+        self.n0 + i * self.nx + j * self.ny
+    }
+}
+
+/// The integer word an attribute is stepped in: `i32` when the attribute's
+/// extrapolated values over the whole traversal rectangle fit, `i64` otherwise
+/// (steep gradients across slivers).
+pub trait Word: Copy + core::ops::AddAssign + core::fmt::Debug {
+    /// Largest magnitude an accumulator may reach anywhere in the rectangle.
+    const LIMIT: i64;
+    /// `c` in the fast mode's fraction `F = c - bits`.
+    const FRAC_BASE: u32;
+    fn from_i64(v: i64) -> Self;
+    fn one() -> Self;
+    /// `self >> s`, narrowed to i32; only called where the result is an
+    /// attribute value in `0..2^16`.
+    fn shr_to_i32(self, s: u32) -> i32;
+}
+
+impl Word for i32 {
+    /// Half of i32's range: every value plus a step stays representable.
+    const LIMIT: i64 = 1 << 30;
+    /// Fast mode in i32: 12 fraction bits for 16-bit Z, 20 for 8-bit colors,
+    /// leaving 2 bits above the attribute's range for extrapolation.
+    const FRAC_BASE: u32 = 28;
+    fn from_i64(v: i64) -> Self {
+        // Callers check |v| <= LIMIT first.
+        v as i32
+    }
+    fn one() -> Self {
+        1
+    }
+    fn shr_to_i32(self, s: u32) -> i32 {
+        self >> s
+    }
+}
+
+impl Word for i64 {
+    /// No limit: every plane value fits, as the module bounds show.
+    const LIMIT: i64 = i64::MAX;
+    /// Fast mode in i64: 13 fraction bits for Z, 21 for colors; then
+    /// `|N| * 2^F < 2^49 * 2^13 = 2^62` in setup.
+    const FRAC_BASE: u32 = 29;
+    fn from_i64(v: i64) -> Self {
+        v
+    }
+    fn one() -> Self {
+        1
+    }
+    fn shr_to_i32(self, s: u32) -> i32 {
+        (self >> s) as i32
+    }
+}
+
+/// One attribute being stepped across the traversal rectangle.
+pub trait Stepper: Copy {
+    /// The attribute at the current sample, meaningful at covered samples
+    /// (where it lies between the vertex values).
+    fn value(&self) -> i32;
+    fn step_x(&mut self);
+    fn step_y(&mut self);
+}
+
+/// How attributes are interpolated: [`Exact`] or [`Fast`], chosen at compile
+/// time as a type parameter of [`Rasterizer`](super::Rasterizer).
+pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
+    /// Stepper state for one attribute, in word `Q`.
+    #[doc(hidden)]
+    type Step<Q: Word>: Stepper;
+    /// Whether `plane` can be stepped in `Q` over the `cols x rows`
+    /// rectangle of samples without leaving `Q`'s range.
+    #[doc(hidden)]
+    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool;
+    /// The stepper for `plane`; `fits::<Q>` must have said yes (always so
+    /// for `i64`).
+    #[doc(hidden)]
+    fn stepper<Q: Word>(plane: &Plane) -> Self::Step<Q>;
+}
+
+/// The largest `|f(N)|` over the corners of the `cols x rows` rectangle,
+/// widened by the one step taken past its last column and row. An affine
+/// function takes its extremes over a rectangle at the corners.
+fn corner_max(plane: &Plane, cols: i64, rows: i64, f: impl Fn(i64) -> i64) -> i64 {
+    [(0, 0), (cols, 0), (0, rows), (cols, rows)]
+        .iter()
+        .map(|&(i, j)| f(plane.at(i, j)).abs())
+        .max()
+        .unwrap_or(0)
+}
+
+/// Exact interpolation: every covered sample gets `floor(v + 1/2)`, the
+/// correctly rounded value of the rational interpolant, with no error beyond
+/// that rounding.
+///
+/// Bresenham's remainder stepping: the state is `q = floor((N + D/2) / D)`
+/// and `r = (N + D/2) mod D`; a step adds the quotient and remainder of
+/// `dN / D` and carries one when the remainder reaches `D`. Additions and a
+/// compare per step, no division per pixel.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Exact;
+
+/// Fast interpolation: `v * 2^F` in fixed point, stepped by rounded fixed-point
+/// increments, rounded to the nearest integer at each sample.
+///
+/// One addition per step. Error bound: the start value and each increment are
+/// rounded to `2^-(F+1)`, and a sample is at most `W - 1 + H - 1` steps from
+/// the start, so the value before the final rounding is within
+/// `(W + H - 1) * 2^-(F+1)` of the exact interpolant: below `1/2` for Z with
+/// `F = 12` on a 2048 x 2048 target (the largest the guard band admits at 4
+/// subpixel bits), below `1/500` for colors. The result therefore differs from
+/// the correctly rounded value by at most 1.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Fast;
+
+impl private::Sealed for Exact {}
+impl private::Sealed for Fast {}
+
+/// Stepper of [`Exact`].
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct ExactStep<Q> {
+    q: Q,
+    r: i32,
+    qx: Q,
+    rx: i32,
+    qy: Q,
+    ry: i32,
+    d: i32,
+}
+
+impl<Q: Word> ExactStep<Q> {
+    #[inline(always)]
+    fn carry(&mut self) {
+        // r < d and the added remainder < d, with d <= 2^30: no overflow.
+        if self.r >= self.d {
+            self.r -= self.d;
+            self.q += Q::one();
+        }
+    }
+}
+
+impl<Q: Word> Stepper for ExactStep<Q> {
+    #[inline(always)]
+    fn value(&self) -> i32 {
+        self.q.shr_to_i32(0)
+    }
+    #[inline(always)]
+    fn step_x(&mut self) {
+        self.q += self.qx;
+        self.r += self.rx;
+        self.carry();
+    }
+    #[inline(always)]
+    fn step_y(&mut self) {
+        self.q += self.qy;
+        self.r += self.ry;
+        self.carry();
+    }
+}
+
+impl Interpolation for Exact {
+    type Step<Q: Word> = ExactStep<Q>;
+
+    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool {
+        let d = plane.d;
+        let step = plane.nx.div_euclid(d).abs().max(plane.ny.div_euclid(d).abs());
+        step <= Q::LIMIT && corner_max(plane, cols, rows, |n| div_round(n, d)) <= Q::LIMIT
+    }
+
+    fn stepper<Q: Word>(plane: &Plane) -> ExactStep<Q> {
+        let d = plane.d;
+        let start = plane.n0 + d / 2;
+        // Remainders lie in 0..d <= 2^30; quotients are bounded by `fits`.
+        ExactStep {
+            q: Q::from_i64(start.div_euclid(d)),
+            r: start.rem_euclid(d) as i32,
+            qx: Q::from_i64(plane.nx.div_euclid(d)),
+            rx: plane.nx.rem_euclid(d) as i32,
+            qy: Q::from_i64(plane.ny.div_euclid(d)),
+            ry: plane.ny.rem_euclid(d) as i32,
+            d: d as i32,
+        }
+    }
+}
+
+/// Stepper of [`Fast`].
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct FastStep<Q> {
+    acc: Q,
+    dx: Q,
+    dy: Q,
+    frac: u32,
+}
+
+impl<Q: Word> Stepper for FastStep<Q> {
+    #[inline(always)]
+    fn value(&self) -> i32 {
+        self.acc.shr_to_i32(self.frac)
+    }
+    #[inline(always)]
+    fn step_x(&mut self) {
+        self.acc += self.dx;
+    }
+    #[inline(always)]
+    fn step_y(&mut self) {
+        self.acc += self.dy;
+    }
+}
+
+/// The fixed-point value `v * 2^F`, rounded, for `F = Q::FRAC_BASE - bits`.
+fn fast_fixed<Q: Word>(plane: &Plane, n: i64) -> i64 {
+    // |N| < 2^49 with F <= 13 for 16-bit attributes, |N| < 2^41 with
+    // F <= 21 for 8-bit ones: the shifted numerator stays below 2^62.
+    div_round(n << (Q::FRAC_BASE - plane.bits), plane.d)
+}
+
+impl Interpolation for Fast {
+    type Step<Q: Word> = FastStep<Q>;
+
+    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool {
+        let step = fast_fixed::<Q>(plane, plane.nx)
+            .abs()
+            .max(fast_fixed::<Q>(plane, plane.ny).abs());
+        // Within LIMIT at the corners, every accumulator the traversal forms
+        // is within the steps' accumulated rounding (under 2^12 units) of a
+        // corner value, so it stays inside the word.
+        step <= Q::LIMIT
+            && corner_max(plane, cols, rows, |n| fast_fixed::<Q>(plane, n)) < Q::LIMIT - (1 << 21)
+    }
+
+    fn stepper<Q: Word>(plane: &Plane) -> FastStep<Q> {
+        let frac = Q::FRAC_BASE - plane.bits;
+        // The half added once here turns the final shift into rounding.
+        let half = 1i64 << (frac - 1);
+        FastStep {
+            acc: Q::from_i64(fast_fixed::<Q>(plane, plane.n0) + half),
+            dx: Q::from_i64(fast_fixed::<Q>(plane, plane.nx)),
+            dy: Q::from_i64(fast_fixed::<Q>(plane, plane.ny)),
+            frac,
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Fill-rule tests against ASCII pictures.
