@@ -42,7 +42,6 @@ impl Edge {
             step_y: dx << s,
         }
     }
-
 }
 
 /// The unbiased edge function `E(p)` of `a -> b`.
@@ -51,7 +50,8 @@ pub(crate) fn eval(a: SubPoint, b: SubPoint, p: SubPoint) -> i32 {
     // twice the area of a triangle in a square of side below 2^15 + 2^8 and
     // stays below 2^31. Each product alone can reach 2^30 and their difference 2^31, so they are
     // formed in i64 and the exact difference narrowed.
-    let e = i64::from(b.x - a.x) * i64::from(p.y - a.y) - i64::from(b.y - a.y) * i64::from(p.x - a.x);
+    let e =
+        i64::from(b.x - a.x) * i64::from(p.y - a.y) - i64::from(b.y - a.y) * i64::from(p.x - a.x);
     e as i32
 }
 

@@ -47,7 +47,7 @@ impl Plane {
 /// The integer word an attribute is stepped in: `i32` when the attribute's
 /// extrapolated values over the whole traversal rectangle fit, `i64` otherwise
 /// (steep gradients across slivers).
-pub trait Word: Copy + core::ops::AddAssign + core::fmt::Debug {
+pub trait Word: Copy + core::ops::AddAssign + core::ops::SubAssign + core::fmt::Debug {
     /// Largest magnitude an accumulator may reach anywhere in the rectangle.
     const LIMIT: i64;
     /// `c` in the fast mode's fraction `F = c - bits`.
@@ -57,6 +57,9 @@ pub trait Word: Copy + core::ops::AddAssign + core::fmt::Debug {
     /// `self >> s`, narrowed to i32; only called where the result is an
     /// attribute value in `0..2^16`.
     fn shr_to_i32(self, s: u32) -> i32;
+    /// `self * k`; only called where the product is the difference of two
+    /// accumulators inside the word's limit.
+    fn times(self, k: i32) -> Self;
 }
 
 impl Word for i32 {
@@ -75,6 +78,10 @@ impl Word for i32 {
     fn shr_to_i32(self, s: u32) -> i32 {
         self >> s
     }
+    fn times(self, k: i32) -> Self {
+        // Both accumulators lie within 2^30 - 2^21: the product is below 2^31.
+        self * k
+    }
 }
 
 impl Word for i64 {
@@ -92,6 +99,10 @@ impl Word for i64 {
     fn shr_to_i32(self, s: u32) -> i32 {
         (self >> s) as i32
     }
+    fn times(self, k: i32) -> Self {
+        // The product is the difference of two accumulators below 2^62.
+        self * i64::from(k)
+    }
 }
 
 /// One attribute being stepped across the traversal rectangle.
@@ -99,8 +110,12 @@ pub trait Stepper: Copy {
     /// The attribute at the current sample, meaningful at covered samples
     /// (where it lies between the vertex values).
     fn value(&self) -> i32;
+    /// One sample right.
     fn step_x(&mut self);
+    /// One sample down.
     fn step_y(&mut self);
+    /// `k` samples right (left if negative).
+    fn advance(&mut self, k: i32);
 }
 
 /// How attributes are interpolated: [`Exact`] or [`Fast`], chosen at compile
@@ -198,6 +213,22 @@ impl<Q: Word> Stepper for ExactStep<Q> {
         self.r += self.ry;
         self.carry();
     }
+    /// Exact steps one at a time: a remainder of `k` steps would need a
+    /// division. Cursors move by an edge's slope per row, a few samples.
+    fn advance(&mut self, k: i32) {
+        for _ in 0..k {
+            self.step_x();
+        }
+        for _ in k..0 {
+            self.q -= self.qx;
+            self.r -= self.rx;
+            // 0 <= r < d before, 0 <= rx < d: r > -d, no overflow.
+            if self.r < 0 {
+                self.r += self.d;
+                self.q -= Q::one();
+            }
+        }
+    }
 }
 
 impl Interpolation for Exact {
@@ -205,7 +236,11 @@ impl Interpolation for Exact {
 
     fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool {
         let d = plane.d;
-        let step = plane.nx.div_euclid(d).abs().max(plane.ny.div_euclid(d).abs());
+        let step = plane
+            .nx
+            .div_euclid(d)
+            .abs()
+            .max(plane.ny.div_euclid(d).abs());
         step <= Q::LIMIT && corner_max(plane, cols, rows, |n| div_round(n, d)) <= Q::LIMIT
     }
 
@@ -247,6 +282,14 @@ impl<Q: Word> Stepper for FastStep<Q> {
     #[inline(always)]
     fn step_y(&mut self) {
         self.acc += self.dy;
+    }
+    /// Integer additions are exact, so `acc` after any path is
+    /// `acc0 + i dx + j dy` for the net displacement `(i, j)`: the error
+    /// bound depends on the displacement only, and a multiply is as good as
+    /// `k` additions.
+    #[inline(always)]
+    fn advance(&mut self, k: i32) {
+        self.acc += self.dx.times(k);
     }
 }
 

@@ -7,9 +7,9 @@
 mod edge;
 mod interp;
 mod snap;
-mod traverse;
 #[cfg(test)]
 mod tests;
+mod traverse;
 
 use core::marker::PhantomData;
 
@@ -170,8 +170,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         match shading {
             Shading::Flat => Self::run(target, &setup, [z], FlatShader(vertices[0].color)),
             Shading::Gouraud => {
-                let channel = |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))), 8);
-                let planes = [z, channel(|c| c.r), channel(|c| c.g), channel(|c| c.b), channel(|c| c.a)];
+                let channel =
+                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))), 8);
+                let planes = [
+                    z,
+                    channel(|c| c.r),
+                    channel(|c| c.g),
+                    channel(|c| c.b),
+                    channel(|c| c.a),
+                ];
                 Self::run(target, &setup, planes, GouraudShader);
             }
         }
@@ -187,16 +194,23 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let (cols, rows) = setup.cols_rows();
         if planes.iter().all(|p| M::fits::<i32>(p, cols, rows)) {
             let attrs = planes.map(|p| M::stepper::<i32>(&p));
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| shader.shade(px, a));
+            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+                shader.shade(px, a)
+            });
         } else {
             let attrs = planes.map(|p| M::stepper::<i64>(&p));
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| shader.shade(px, a));
+            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+                shader.shade(px, a)
+            });
         }
     }
 
     /// Snaps the vertices, orders them clockwise and finds the samples to
     /// visit; `None` when there are none.
-    fn setup<T: Target + ?Sized>(target: &T, vertices: &[ScreenVertex; 3]) -> Result<Option<Setup>, RasterError> {
+    fn setup<T: Target + ?Sized>(
+        target: &T,
+        vertices: &[ScreenVertex; 3],
+    ) -> Result<Option<Setup>, RasterError> {
         let (w, h) = (i32::from(target.width()), i32::from(target.height()));
         // Every sample center must lie in the guard band around the center.
         if (w + 1) / 2 > Self::GUARD_BAND || (h + 1) / 2 > Self::GUARD_BAND {
@@ -231,7 +245,12 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         };
         let xs = v.map(|p| p.x);
         let ys = v.map(|p| p.y);
-        let min_max = |a: [i32; 3]| (a.iter().copied().min().unwrap_or(0), a.iter().copied().max().unwrap_or(0));
+        let min_max = |a: [i32; 3]| {
+            (
+                a.iter().copied().min().unwrap_or(0),
+                a.iter().copied().max().unwrap_or(0),
+            )
+        };
         let ((x_lo, x_hi), (y_lo, y_hi)) = (min_max(xs), min_max(ys));
         let (x0, x1) = span(x_lo, x_hi, cx, w);
         let (y0, y1) = span(y_lo, y_hi, cy, h);
@@ -285,7 +304,12 @@ impl PixelShader<5> for GouraudShader {
     fn shade<St: Stepper>(&self, px: &mut RgbaZ, [z, r, g, b, a]: &[St; 5]) {
         // At covered samples each channel is a convex combination of 8-bit
         // vertex values, rounded: it lies in 0..=255.
-        let color = Rgba::new(r.value() as u8, g.value() as u8, b.value() as u8, a.value() as u8);
+        let color = Rgba::new(
+            r.value() as u8,
+            g.value() as u8,
+            b.value() as u8,
+            a.value() as u8,
+        );
         write(px, z.value(), color);
     }
 }

@@ -1,5 +1,13 @@
-//! The pixel loop: incremental edge functions over the triangle's clipped
-//! bounding box, one row at a time.
+//! The pixel loop: spans found by walking the edges, attributes stepped
+//! across each span.
+//!
+//! Per row, each edge keeps the column where its half-plane begins (an edge
+//! whose function grows to the right) or ends (one whose function falls); the
+//! row's span runs from the largest beginning to the smallest end. Moving to
+//! the next row adds the edge's vertical step and walks the column by the
+//! edge's slope, a few additions. The pixels of a span are then known to be
+//! covered, so the per-pixel work is the attribute steps and the pixel stage
+//! alone: no edge function is evaluated per pixel.
 
 use super::edge::Edge;
 use super::interp::Stepper;
@@ -14,47 +22,127 @@ pub(crate) struct Rect {
     pub y1: u16,
 }
 
-/// Visits every sample of `rect`, calling `shade` on those inside all three
-/// edges with the attribute steppers positioned there.
+/// One edge's boundary on the current row.
 ///
-/// Per sample: three additions for the edges, one OR and a sign test for
-/// coverage, one step per attribute. A row ends at the first sample outside
-/// after one inside: a row meets a triangle in one interval.
+/// `col` is the first covered column for a rising edge (in `x0..=x1 + 1`,
+/// `x1 + 1` meaning none), the last for a falling one (in `x0 - 1..=x1`,
+/// `x0 - 1` meaning none); for a horizontal edge it stays put and only the
+/// sign of `e` matters. `e` is the biased edge function at `(col, row)`;
+/// those columns lie at most one pixel outside the rectangle, where `|e|`
+/// stays below 2^31 (see [`Edge`]).
+#[derive(Clone, Copy, Debug)]
+struct Walker {
+    col: i32,
+    e: i32,
+    step_x: i32,
+    step_y: i32,
+}
+
+impl Walker {
+    fn new(edge: &Edge, rect: &Rect) -> Self {
+        let mut w = Self {
+            col: i32::from(rect.x0),
+            e: edge.value,
+            step_x: edge.step_x,
+            step_y: edge.step_y,
+        };
+        if w.step_x < 0 {
+            w.col = i32::from(rect.x1);
+            // |step_x| (x1 - x0) = |dy| * (x1 - x0) * 2^S < 2^15 * 2^15.
+            w.e += (i32::from(rect.x1) - i32::from(rect.x0)) * w.step_x;
+        }
+        w.settle(rect);
+        w
+    }
+
+    /// Moves `col` to this row's boundary. The half-plane meets the row in a
+    /// half-line, so walking towards it while the test says so is exact.
+    #[inline(always)]
+    fn settle(&mut self, rect: &Rect) {
+        let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
+        if self.step_x > 0 {
+            while self.col > lo && self.e - self.step_x >= 0 {
+                self.col -= 1;
+                self.e -= self.step_x;
+            }
+            while self.col <= hi && self.e < 0 {
+                self.col += 1;
+                self.e += self.step_x;
+            }
+        } else if self.step_x < 0 {
+            while self.col < hi && self.e + self.step_x >= 0 {
+                self.col += 1;
+                self.e += self.step_x;
+            }
+            while self.col >= lo && self.e < 0 {
+                self.col -= 1;
+                self.e -= self.step_x;
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn next_row(&mut self, rect: &Rect) {
+        self.e += self.step_y;
+        self.settle(rect);
+    }
+}
+
+/// Calls `shade` on every sample of `rect` inside all three edges, with the
+/// attribute steppers positioned there.
+///
+/// The steppers travel with a cursor: down one row, then along the row to
+/// the span's first sample (by the left boundary's slope), then across the
+/// span. Only samples in the rectangle, and the one step past a span's end,
+/// are ever visited, which is what the steppers' range checks cover.
 #[inline(always)]
 pub(crate) fn traverse<T, S, const N: usize>(
     target: &mut T,
     rect: Rect,
-    mut edges: [Edge; 3],
-    mut attrs: [S; N],
+    edges: [Edge; 3],
+    mut cursor: [S; N],
     mut shade: impl FnMut(&mut RgbaZ, &[S; N]),
 ) where
     T: Target + ?Sized,
     S: Stepper,
 {
-    let (x0, x1) = (usize::from(rect.x0), usize::from(rect.x1));
+    let mut walkers = edges.map(|e| Walker::new(&e, &rect));
+    let (mut cursor_x, mut cursor_y) = (i32::from(rect.x0), rect.y0);
     for y in rect.y0..=rect.y1 {
-        let mut e = [edges[0].value, edges[1].value, edges[2].value];
-        let mut a = attrs;
-        let mut entered = false;
-        for px in &mut target.row_mut(y)[x0..=x1] {
-            if (e[0] | e[1] | e[2]) >= 0 {
-                entered = true;
-                shade(px, &a);
-            } else if entered {
-                break;
+        if y > rect.y0 {
+            for w in &mut walkers {
+                w.next_row(&rect);
             }
-            for k in 0..3 {
-                e[k] += edges[k].step_x;
+        }
+        let (mut first, mut last) = (i32::from(rect.x0), i32::from(rect.x1));
+        let mut open = true;
+        for w in &walkers {
+            match w.step_x {
+                0 => open &= w.e >= 0,
+                s if s > 0 => first = first.max(w.col),
+                _ => last = last.min(w.col),
             }
+        }
+        if !open || first > last {
+            continue;
+        }
+        while cursor_y < y {
+            for s in &mut cursor {
+                s.step_y();
+            }
+            cursor_y += 1;
+        }
+        for s in &mut cursor {
+            s.advance(first - cursor_x);
+        }
+        cursor_x = first;
+        let mut a = cursor;
+        // first..=last lies in x0..=x1, inside the row.
+        for px in &mut target.row_mut(y)[first as usize..=last as usize] {
+            shade(px, &a);
             for s in &mut a {
                 s.step_x();
             }
-        }
-        for edge in &mut edges {
-            edge.value += edge.step_y;
-        }
-        for s in &mut attrs {
-            s.step_y();
         }
     }
 }

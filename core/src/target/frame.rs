@@ -27,9 +27,18 @@ pub struct Frame<const W: usize, const H: usize> {
 impl<const W: usize, const H: usize> Frame<W, H> {
     /// Compile-time checks of the dimensions and of the 48-bit budget.
     const VALID: () = {
-        assert!(W >= 1 && W <= u16::MAX as usize, "frame width out of 1..=65535");
-        assert!(H >= 1 && H <= u16::MAX as usize, "frame height out of 1..=65535");
-        assert!(core::mem::size_of::<Self>() == 6 * W * H, "frame exceeds 48 bits a pixel");
+        assert!(
+            W >= 1 && W <= u16::MAX as usize,
+            "frame width out of 1..=65535"
+        );
+        assert!(
+            H >= 1 && H <= u16::MAX as usize,
+            "frame height out of 1..=65535"
+        );
+        assert!(
+            core::mem::size_of::<Self>() == 6 * W * H,
+            "frame exceeds 48 bits a pixel"
+        );
     };
 
     /// A frame cleared to `background` at the far plane.
