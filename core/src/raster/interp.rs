@@ -31,8 +31,6 @@ pub struct Plane {
     pub ny: i64,
     /// The denominator, twice the area: `0 < d <= 2^30`.
     pub d: i64,
-    /// Bits of the attribute's range: values lie in `0..2^bits`.
-    pub bits: u32,
 }
 
 impl Plane {
@@ -118,20 +116,48 @@ pub trait Stepper: Copy {
     fn advance(&mut self, k: i32);
 }
 
+/// The attributes of one triangle stepped together: depth and `N` colors.
+pub trait Attributes: Copy {
+    /// One sample right.
+    fn step_x(&mut self);
+    /// One sample down.
+    fn step_y(&mut self);
+    /// `k` samples right (left if negative).
+    fn advance(&mut self, k: i32);
+}
+
+impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
+    #[inline(always)]
+    fn step_x(&mut self) {
+        self.0.step_x();
+        self.1.iter_mut().for_each(Stepper::step_x);
+    }
+    #[inline(always)]
+    fn step_y(&mut self) {
+        self.0.step_y();
+        self.1.iter_mut().for_each(Stepper::step_y);
+    }
+    #[inline(always)]
+    fn advance(&mut self, k: i32) {
+        self.0.advance(k);
+        self.1.iter_mut().for_each(|c| c.advance(k));
+    }
+}
+
 /// How attributes are interpolated: [`Exact`] or [`Fast`], chosen at compile
 /// time as a type parameter of [`Rasterizer`](super::Rasterizer).
 pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
-    /// Stepper state for one attribute, in word `Q`.
+    /// Stepper state for one attribute of `BITS`-bit values, in word `Q`.
     #[doc(hidden)]
-    type Step<Q: Word>: Stepper;
-    /// Whether `plane` can be stepped in `Q` over the `cols x rows`
-    /// rectangle of samples without leaving `Q`'s range.
+    type Step<Q: Word, const BITS: u32>: Stepper;
+    /// Whether `plane` (of `BITS`-bit values) can be stepped in `Q` over the
+    /// `cols x rows` rectangle of samples without leaving `Q`'s range.
     #[doc(hidden)]
-    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool;
-    /// The stepper for `plane`; `fits::<Q>` must have said yes (always so
-    /// for `i64`).
+    fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool;
+    /// The stepper for `plane`; `fits::<Q, BITS>` must have said yes (always
+    /// so for `i64`).
     #[doc(hidden)]
-    fn stepper<Q: Word>(plane: &Plane) -> Self::Step<Q>;
+    fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> Self::Step<Q, BITS>;
 }
 
 /// The largest `|f(N)|` over the corners of the `cols x rows` rectangle,
@@ -232,9 +258,9 @@ impl<Q: Word> Stepper for ExactStep<Q> {
 }
 
 impl Interpolation for Exact {
-    type Step<Q: Word> = ExactStep<Q>;
+    type Step<Q: Word, const BITS: u32> = ExactStep<Q>;
 
-    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool {
+    fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
         let d = plane.d;
         let step = plane
             .nx
@@ -244,7 +270,7 @@ impl Interpolation for Exact {
         step <= Q::LIMIT && corner_max(plane, cols, rows, |n| div_round(n, d)) <= Q::LIMIT
     }
 
-    fn stepper<Q: Word>(plane: &Plane) -> ExactStep<Q> {
+    fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> ExactStep<Q> {
         let d = plane.d;
         let start = plane.n0 + d / 2;
         // Remainders lie in 0..d <= 2^30; quotients are bounded by `fits`.
@@ -263,17 +289,21 @@ impl Interpolation for Exact {
 /// Stepper of [`Fast`].
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug)]
-pub struct FastStep<Q> {
+pub struct FastStep<Q, const BITS: u32> {
     acc: Q,
     dx: Q,
     dy: Q,
-    frac: u32,
 }
 
-impl<Q: Word> Stepper for FastStep<Q> {
+impl<Q: Word, const BITS: u32> FastStep<Q, BITS> {
+    /// The fraction bits `F`, a constant of the monomorphized stepper.
+    const FRAC: u32 = Q::FRAC_BASE - BITS;
+}
+
+impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
     #[inline(always)]
     fn value(&self) -> i32 {
-        self.acc.shr_to_i32(self.frac)
+        self.acc.shr_to_i32(Self::FRAC)
     }
     #[inline(always)]
     fn step_x(&mut self) {
@@ -293,36 +323,35 @@ impl<Q: Word> Stepper for FastStep<Q> {
     }
 }
 
-/// The fixed-point value `v * 2^F`, rounded, for `F = Q::FRAC_BASE - bits`.
-fn fast_fixed<Q: Word>(plane: &Plane, n: i64) -> i64 {
+/// The fixed-point value `v * 2^F`, rounded, for `F = Q::FRAC_BASE - BITS`.
+fn fast_fixed<Q: Word, const BITS: u32>(plane: &Plane, n: i64) -> i64 {
     // |N| < 2^49 with F <= 13 for 16-bit attributes, |N| < 2^41 with
     // F <= 21 for 8-bit ones: the shifted numerator stays below 2^62.
-    div_round(n << (Q::FRAC_BASE - plane.bits), plane.d)
+    div_round(n << FastStep::<Q, BITS>::FRAC, plane.d)
 }
 
 impl Interpolation for Fast {
-    type Step<Q: Word> = FastStep<Q>;
+    type Step<Q: Word, const BITS: u32> = FastStep<Q, BITS>;
 
-    fn fits<Q: Word>(plane: &Plane, cols: i64, rows: i64) -> bool {
-        let step = fast_fixed::<Q>(plane, plane.nx)
+    fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
+        let step = fast_fixed::<Q, BITS>(plane, plane.nx)
             .abs()
-            .max(fast_fixed::<Q>(plane, plane.ny).abs());
+            .max(fast_fixed::<Q, BITS>(plane, plane.ny).abs());
         // Within LIMIT at the corners, every accumulator the traversal forms
         // is within the steps' accumulated rounding (under 2^12 units) of a
         // corner value, so it stays inside the word.
         step <= Q::LIMIT
-            && corner_max(plane, cols, rows, |n| fast_fixed::<Q>(plane, n)) < Q::LIMIT - (1 << 21)
+            && corner_max(plane, cols, rows, |n| fast_fixed::<Q, BITS>(plane, n))
+                < Q::LIMIT - (1 << 21)
     }
 
-    fn stepper<Q: Word>(plane: &Plane) -> FastStep<Q> {
-        let frac = Q::FRAC_BASE - plane.bits;
+    fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> FastStep<Q, BITS> {
         // The half added once here turns the final shift into rounding.
-        let half = 1i64 << (frac - 1);
+        let half = 1i64 << (FastStep::<Q, BITS>::FRAC - 1);
         FastStep {
-            acc: Q::from_i64(fast_fixed::<Q>(plane, plane.n0) + half),
-            dx: Q::from_i64(fast_fixed::<Q>(plane, plane.nx)),
-            dy: Q::from_i64(fast_fixed::<Q>(plane, plane.ny)),
-            frac,
+            acc: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.n0) + half),
+            dx: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.nx)),
+            dy: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.ny)),
         }
     }
 }

@@ -119,9 +119,9 @@ struct Setup {
 }
 
 impl Setup {
-    /// The plane of an attribute with `bits`-bit values `a` at the vertices
-    /// in the caller's order.
-    fn plane(&self, a: [u16; 3], bits: u32) -> Plane {
+    /// The plane of an attribute with values `a` at the vertices in the
+    /// caller's order.
+    fn plane(&self, a: [u16; 3]) -> Plane {
         let a = self.order.map(|k| i64::from(a[k]));
         let sum = |f: &dyn Fn(usize) -> i64| (0..3).map(|k| f(k) * a[k]).sum::<i64>();
         Plane {
@@ -129,7 +129,6 @@ impl Setup {
             nx: sum(&|k| i64::from(self.edges[k].step_x)),
             ny: sum(&|k| i64::from(self.edges[k].step_y)),
             d: self.d,
-            bits,
         }
     }
 
@@ -166,39 +165,52 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let Some(setup) = Self::setup(target, vertices)? else {
             return Ok(());
         };
-        let z = setup.plane(vertices.map(|v| v.z), 16);
+        let z = setup.plane(vertices.map(|v| v.z));
         match shading {
-            Shading::Flat => Self::run(target, &setup, [z], FlatShader(vertices[0].color)),
+            Shading::Flat => Self::run(target, &setup, z, [], FlatShader(vertices[0].color)),
             Shading::Gouraud => {
                 let channel =
-                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))), 8);
-                let planes = [
-                    z,
+                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
+                let colors = [
                     channel(|c| c.r),
                     channel(|c| c.g),
                     channel(|c| c.b),
                     channel(|c| c.a),
                 ];
-                Self::run(target, &setup, planes, GouraudShader);
+                Self::run(target, &setup, z, colors, GouraudShader);
             }
         }
         Ok(())
     }
 
-    /// Steps `planes` in i32 where they all fit, in i64 otherwise.
-    fn run<T, P, const N: usize>(target: &mut T, setup: &Setup, planes: [Plane; N], shader: P)
-    where
+    /// Steps depth and `N` color planes in i32 where they all fit, in i64
+    /// otherwise.
+    fn run<T, P, const N: usize>(
+        target: &mut T,
+        setup: &Setup,
+        z: Plane,
+        colors: [Plane; N],
+        shader: P,
+    ) where
         T: Target + ?Sized,
         P: PixelShader<N>,
     {
         let (cols, rows) = setup.cols_rows();
-        if planes.iter().all(|p| M::fits::<i32>(p, cols, rows)) {
-            let attrs = planes.map(|p| M::stepper::<i32>(&p));
+        let narrow = M::fits::<i32, 16>(&z, cols, rows)
+            && colors.iter().all(|c| M::fits::<i32, 8>(c, cols, rows));
+        if narrow {
+            let attrs = (
+                M::stepper::<i32, 16>(&z),
+                colors.map(|c| M::stepper::<i32, 8>(&c)),
+            );
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 shader.shade(px, a)
             });
         } else {
-            let attrs = planes.map(|p| M::stepper::<i64>(&p));
+            let attrs = (
+                M::stepper::<i64, 16>(&z),
+                colors.map(|c| M::stepper::<i64, 8>(&c)),
+            );
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 shader.shade(px, a)
             });
@@ -281,17 +293,18 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     }
 }
 
-/// The pixel stage of a shading mode, given its attributes at a covered sample.
+/// The pixel stage of a shading mode, given depth and `N` colors at a
+/// covered sample.
 trait PixelShader<const N: usize> {
-    fn shade<St: Stepper>(&self, px: &mut RgbaZ, attrs: &[St; N]);
+    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, attrs: &(Z, [C; N]));
 }
 
 /// Flat shading: depth interpolated, one color.
 struct FlatShader(Rgba);
 
-impl PixelShader<1> for FlatShader {
+impl PixelShader<0> for FlatShader {
     #[inline(always)]
-    fn shade<St: Stepper>(&self, px: &mut RgbaZ, [z]: &[St; 1]) {
+    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, (z, _): &(Z, [C; 0])) {
         write(px, z.value(), self.0);
     }
 }
@@ -299,9 +312,9 @@ impl PixelShader<1> for FlatShader {
 /// Gouraud shading: depth and R, G, B, A interpolated.
 struct GouraudShader;
 
-impl PixelShader<5> for GouraudShader {
+impl PixelShader<4> for GouraudShader {
     #[inline(always)]
-    fn shade<St: Stepper>(&self, px: &mut RgbaZ, [z, r, g, b, a]: &[St; 5]) {
+    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, (z, [r, g, b, a]): &(Z, [C; 4])) {
         // At covered samples each channel is a convex combination of 8-bit
         // vertex values, rounded: it lies in 0..=255.
         let color = Rgba::new(

@@ -10,7 +10,7 @@
 //! alone: no edge function is evaluated per pixel.
 
 use super::edge::Edge;
-use super::interp::Stepper;
+use super::interp::Attributes;
 use crate::target::{RgbaZ, Target};
 
 /// The rectangle of samples to visit, in pixels of the target, inclusive.
@@ -96,15 +96,15 @@ impl Walker {
 /// span. Only samples in the rectangle, and the one step past a span's end,
 /// are ever visited, which is what the steppers' range checks cover.
 #[inline(always)]
-pub(crate) fn traverse<T, S, const N: usize>(
+pub(crate) fn traverse<T, A>(
     target: &mut T,
     rect: Rect,
     edges: [Edge; 3],
-    mut cursor: [S; N],
-    mut shade: impl FnMut(&mut RgbaZ, &[S; N]),
+    mut cursor: A,
+    mut shade: impl FnMut(&mut RgbaZ, &A),
 ) where
     T: Target + ?Sized,
-    S: Stepper,
+    A: Attributes,
 {
     let mut walkers = edges.map(|e| Walker::new(&e, &rect));
     let (mut cursor_x, mut cursor_y) = (i32::from(rect.x0), rect.y0);
@@ -127,22 +127,28 @@ pub(crate) fn traverse<T, S, const N: usize>(
             continue;
         }
         while cursor_y < y {
-            for s in &mut cursor {
-                s.step_y();
-            }
+            cursor.step_y();
             cursor_y += 1;
         }
-        for s in &mut cursor {
-            s.advance(first - cursor_x);
-        }
+        cursor.advance(first - cursor_x);
         cursor_x = first;
-        let mut a = cursor;
         // first..=last lies in x0..=x1, inside the row.
-        for px in &mut target.row_mut(y)[first as usize..=last as usize] {
-            shade(px, &a);
-            for s in &mut a {
-                s.step_x();
-            }
-        }
+        span(
+            &mut target.row_mut(y)[first as usize..=last as usize],
+            cursor,
+            &mut shade,
+        );
+    }
+}
+
+/// Shades one span of covered samples, the attributes starting at its first.
+///
+/// Kept out of line: alone, the loop's accumulators and increments get the
+/// registers to themselves instead of competing with the row setup's state.
+#[inline(never)]
+fn span<A: Attributes>(row: &mut [RgbaZ], mut a: A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
+    for px in row {
+        shade(px, &a);
+        a.step_x();
     }
 }
