@@ -160,15 +160,29 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
     fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> Self::Step<Q, BITS>;
 }
 
-/// The largest `|f(N)|` over the corners of the `cols x rows` rectangle,
-/// widened by the one step taken past its last column and row. An affine
-/// function takes its extremes over a rectangle at the corners.
-fn corner_max(plane: &Plane, cols: i64, rows: i64, f: impl Fn(i64) -> i64) -> i64 {
+/// The largest `|N|` over the corners of the `cols x rows` rectangle, widened
+/// by the one step taken past a span's last sample. An affine function takes
+/// its extremes over a rectangle at the corners.
+fn corner_max(plane: &Plane, cols: i64, rows: i64) -> i64 {
     [(0, 0), (cols, 0), (0, rows), (cols, rows)]
         .iter()
-        .map(|&(i, j)| f(plane.at(i, j)).abs())
+        .map(|&(i, j)| plane.at(i, j).abs())
         .max()
         .unwrap_or(0)
+}
+
+/// Whether `|N| * 2^shift <= limit * d` at every corner and `|dN| * 2^shift
+/// <= (LIMIT - 1) * d` for both steps: the range checks of both modes, by
+/// multiplication rather than division (setup on a Cortex-M0 has no divider).
+///
+/// `limit * d <= 2^30 * 2^30`; `|N| * 2^shift < 2^61` for the shifts used.
+fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) -> bool {
+    if Q::LIMIT == i64::MAX {
+        return true;
+    }
+    let steps = plane.nx.abs().max(plane.ny.abs());
+    (steps << shift) <= (Q::LIMIT - 1) * plane.d
+        && (corner_max(plane, cols, rows) << shift) <= limit * plane.d
 }
 
 /// Exact interpolation: every covered sample gets `floor(v + 1/2)`, the
@@ -261,13 +275,8 @@ impl Interpolation for Exact {
     type Step<Q: Word, const BITS: u32> = ExactStep<Q>;
 
     fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
-        let d = plane.d;
-        let step = plane
-            .nx
-            .div_euclid(d)
-            .abs()
-            .max(plane.ny.div_euclid(d).abs());
-        step <= Q::LIMIT && corner_max(plane, cols, rows, |n| div_round(n, d)) <= Q::LIMIT
+        // |round(N / d)| <= |N| / d + 1/2 and |floor(dN / d)| <= |dN| / d + 1.
+        within::<Q>(plane, cols, rows, 0, Q::LIMIT - 1)
     }
 
     fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> ExactStep<Q> {
@@ -334,15 +343,18 @@ impl Interpolation for Fast {
     type Step<Q: Word, const BITS: u32> = FastStep<Q, BITS>;
 
     fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
-        let step = fast_fixed::<Q, BITS>(plane, plane.nx)
-            .abs()
-            .max(fast_fixed::<Q, BITS>(plane, plane.ny).abs());
-        // Within LIMIT at the corners, every accumulator the traversal forms
-        // is within the steps' accumulated rounding (under 2^12 units) of a
-        // corner value, so it stays inside the word.
-        step <= Q::LIMIT
-            && corner_max(plane, cols, rows, |n| fast_fixed::<Q, BITS>(plane, n))
-                < Q::LIMIT - (1 << 21)
+        // A corner's accumulator is its rounded fixed value plus the half
+        // (at most 2^20 + 1); every accumulator the traversal forms is within
+        // the steps' accumulated rounding (under 2^12) of that. The margin of
+        // 2^22 below LIMIT covers both, and a value plus a step stays inside
+        // the word.
+        within::<Q>(
+            plane,
+            cols,
+            rows,
+            FastStep::<Q, BITS>::FRAC,
+            Q::LIMIT - (1 << 22),
+        )
     }
 
     fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> FastStep<Q, BITS> {
