@@ -1,0 +1,131 @@
+//! The `fixel-render` command: read a scene, render it, write the PNGs.
+//!
+//! Everything that can be refused is checked before the first byte is
+//! written: the arguments, the scene (parsed, checked and rendered into
+//! memory) and the PNG encoding. Only then are the files written.
+
+mod args;
+
+use std::ffi::OsString;
+use std::fmt;
+use std::fs;
+use std::path::Path;
+use std::process::ExitCode;
+
+pub use args::{parse_args, Command, Options, UsageError};
+
+use crate::png_out::{color_png, depth_png};
+use crate::render::render;
+use crate::scene::Scene;
+
+/// The program's name in messages.
+const NAME: &str = "fixel-render";
+
+/// The text of `--help`.
+pub const USAGE: &str = "\
+fixel-render: renders a screen-space triangle scene with the fixel rasterizer
+
+Usage: fixel-render SCENE.json --color OUT.png [--depth OUT_DEPTH.png] [--mode exact|fast]
+
+Options:
+  --color OUT.png        write the frame's R, G, B, A as an 8-bit RGBA PNG (required)
+  --depth OUT_DEPTH.png  write the frame's Z as a 16-bit greyscale PNG
+  --mode exact|fast      attribute interpolation: exact (default) or fast
+  -h, --help             print this help
+
+The scene format is described in DESIGN.md, section \"Scene files\".
+
+Exit status: 0 on success; 2 on bad input (arguments or scene), with nothing
+written; 1 on any other failure (a file that cannot be read or written).
+";
+
+/// Exit status for bad input: bad arguments or a bad scene; nothing written.
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// Exit status for every other failure, such as an unwritable output.
+pub const EXIT_FAILURE: u8 = 1;
+
+/// Why a run failed, with the exit status that says so.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Failure {
+    /// [`EXIT_BAD_INPUT`] or [`EXIT_FAILURE`].
+    pub code: u8,
+    /// The message for standard error, without the program name.
+    pub message: String,
+}
+
+impl Failure {
+    fn bad_input(message: impl Into<String>) -> Self {
+        Self {
+            code: EXIT_BAD_INPUT,
+            message: message.into(),
+        }
+    }
+
+    fn other(message: impl Into<String>) -> Self {
+        Self {
+            code: EXIT_FAILURE,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{NAME}: error: {}", self.message)
+    }
+}
+
+/// Runs the command on the arguments after the program name, printing
+/// errors to standard error, and returns the exit status.
+pub fn main<I: IntoIterator<Item = OsString>>(args: I) -> ExitCode {
+    match run(args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("{failure}");
+            ExitCode::from(failure.code)
+        }
+    }
+}
+
+/// Runs the command on the arguments after the program name.
+pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), Failure> {
+    let options = match parse_args(args) {
+        Ok(Command::Help) => {
+            print!("{USAGE}");
+            return Ok(());
+        }
+        Ok(Command::Render(options)) => options,
+        Err(UsageError(message)) => {
+            return Err(Failure::bad_input(format!(
+                "{message}\nRun `{NAME} --help` for usage."
+            )))
+        }
+    };
+    let scene_path = options.scene.display();
+    let bytes = fs::read(&options.scene)
+        .map_err(|e| Failure::other(format!("cannot read `{scene_path}`: {e}")))?;
+    let scene = Scene::from_json_bytes(&bytes)
+        .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
+    let frame = render(&scene, options.mode)
+        .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
+    let encoding = |e: png::EncodingError| Failure::other(format!("cannot encode PNG: {e}"));
+    let color = color_png(&frame).map_err(encoding)?;
+    let depth = match &options.depth {
+        Some(path) => Some((path, depth_png(&frame).map_err(encoding)?)),
+        None => None,
+    };
+    write(&options.color, &color)?;
+    if let Some((path, png)) = depth {
+        if let Err(failure) = write(path, &png) {
+            // All or nothing: do not leave the color file of a failed run.
+            let _ = fs::remove_file(&options.color);
+            return Err(failure);
+        }
+    }
+    Ok(())
+}
+
+fn write(path: &Path, data: &[u8]) -> Result<(), Failure> {
+    fs::write(path, data)
+        .map_err(|e| Failure::other(format!("cannot write `{}`: {e}", path.display())))
+}

@@ -1,0 +1,145 @@
+//! Rendering a checked [`Scene`] with the core rasterizer, into memory.
+
+use std::fmt;
+use std::str::FromStr;
+
+use fixel::{Exact, Fast, FrameBuf, Interpolation, RasterError, Rasterizer, RgbaZ, Target};
+
+use crate::scene::{Scene, SceneError};
+
+/// Subpixel bits of the grid vertices snap to: 1/16 pixel, the minimum of the
+/// contract, which gives the widest guard band.
+pub const SUBPIXEL_BITS: u32 = 4;
+
+/// Half the side of the guard band in pixels at [`SUBPIXEL_BITS`]: 1024.
+pub const GUARD_BAND: i32 = Rasterizer::<Exact, SUBPIXEL_BITS>::GUARD_BAND;
+
+/// The largest width or height the rasterizer accepts: a target whose half
+/// side, rounded up, exceeds the guard band is refused. 2048 pixels.
+// GUARD_BAND is 2^(14 - S) <= 2^10, so twice it fits u16.
+pub const MAX_SIDE: u16 = 2 * GUARD_BAND as u16;
+
+/// How attributes are interpolated: the core's two modes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Mode {
+    /// Correctly rounded interpolants ([`fixel::Exact`]).
+    #[default]
+    Exact,
+    /// Fixed-point stepping, within 1 of the exact value ([`fixel::Fast`]).
+    Fast,
+}
+
+impl Mode {
+    /// The name used on the command line: `exact` or `fast`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Exact => "exact",
+            Self::Fast => "fast",
+        }
+    }
+}
+
+impl FromStr for Mode {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "exact" => Ok(Self::Exact),
+            "fast" => Ok(Self::Fast),
+            _ => Err(format!("unknown mode `{s}`, expected `exact` or `fast`")),
+        }
+    }
+}
+
+impl fmt::Display for Mode {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A rendered frame of runtime size, owning its pixels row after row.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rendered {
+    width: u16,
+    height: u16,
+    pixels: Vec<RgbaZ>,
+}
+
+impl Rendered {
+    /// All pixels, row after row.
+    pub fn pixels(&self) -> &[RgbaZ] {
+        &self.pixels
+    }
+}
+
+impl Target for Rendered {
+    fn width(&self) -> u16 {
+        self.width
+    }
+
+    fn height(&self) -> u16 {
+        self.height
+    }
+
+    fn row(&self, y: u16) -> &[RgbaZ] {
+        let w = usize::from(self.width);
+        &self.pixels[usize::from(y) * w..][..w]
+    }
+
+    fn row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
+        let w = usize::from(self.width);
+        &mut self.pixels[usize::from(y) * w..][..w]
+    }
+}
+
+/// Draws every triangle of `scene`, in order, into a frame cleared to its
+/// background.
+///
+/// A scene from [`Scene::from_json`] always renders; one built by hand may
+/// not, and the error then names the target side or the triangle the
+/// rasterizer refused, as the parser would have.
+///
+/// ```
+/// use fixel::{Target, Z_FAR};
+/// use fixel_examples::{render::{render, Mode}, scene::Scene};
+///
+/// let scene = Scene::from_json(r#"{ "width": 3, "height": 2, "background": [9, 8, 7, 6], "triangles": [] }"#)?;
+/// let frame = render(&scene, Mode::Exact)?;
+/// assert_eq!(frame.pixel(2, 1).unwrap().color.to_array(), [9, 8, 7, 6]);
+/// assert_eq!(frame.pixel(2, 1).unwrap().z, Z_FAR);
+/// # Ok::<(), fixel_examples::scene::SceneError>(())
+/// ```
+pub fn render(scene: &Scene, mode: Mode) -> Result<Rendered, SceneError> {
+    match mode {
+        Mode::Exact => render_with::<Exact>(scene),
+        Mode::Fast => render_with::<Fast>(scene),
+    }
+}
+
+fn render_with<M: Interpolation>(scene: &Scene) -> Result<Rendered, SceneError> {
+    let (width, height) = (scene.width, scene.height);
+    let mut pixels =
+        vec![RgbaZ::cleared(scene.background); usize::from(width) * usize::from(height)];
+    let mut frame = FrameBuf::new(&mut pixels, width, height)
+        .map_err(|e| SceneError::new("", e.to_string()))?;
+    let raster = Rasterizer::<M, SUBPIXEL_BITS>::new();
+    for (i, t) in scene.triangles.iter().enumerate() {
+        raster
+            .draw(&mut frame, &t.vertices, t.shading)
+            .map_err(|e| match e {
+                RasterError::TargetTooLarge => {
+                    let key = if width > MAX_SIDE { "width" } else { "height" };
+                    SceneError::new(key, format!("{e}: at most {MAX_SIDE} pixels"))
+                }
+                RasterError::OutsideGuardBand => SceneError::new(
+                    format!("triangles[{i}]"),
+                    format!("{e} ({GUARD_BAND} pixels around the target's center)"),
+                ),
+            })?;
+    }
+    Ok(Rendered {
+        width,
+        height,
+        pixels,
+    })
+}

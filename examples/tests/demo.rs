@@ -1,0 +1,69 @@
+//! `fixel-demo` writes every picture it announces, as the renderer draws it.
+
+use std::fs;
+use std::path::Path;
+use std::process::Command;
+
+use fixel::Target;
+use fixel_examples::png_out::{color_png, depth_png};
+use fixel_examples::render::{render, Mode};
+use fixel_examples::showcase::showcase;
+
+#[test]
+fn the_demo_writes_the_scenes_and_the_showcase() {
+    let out = std::env::temp_dir().join(format!("fixel-demo-{}", std::process::id()));
+    let _ = fs::remove_dir_all(&out);
+    let run = Command::new(env!("CARGO_BIN_EXE_fixel-demo"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("run fixel-demo");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    let mut names = Vec::new();
+    for scene in [
+        "fan",
+        "overlap",
+        "shading",
+        "triangles",
+        "showcase-exact",
+        "showcase-fast",
+    ] {
+        names.push(format!("{scene}.png"));
+        names.push(format!("{scene}-depth.png"));
+    }
+    let written: Vec<&str> = stdout.lines().filter(|l| l.starts_with("wrote ")).collect();
+    assert_eq!(written.len(), names.len(), "{stdout}");
+    for (line, name) in written.iter().zip(&names) {
+        let path = out.join(name);
+        assert!(
+            line.starts_with(&format!("wrote {}", path.display())),
+            "{line}"
+        );
+        assert!(path.is_file(), "{name} missing");
+    }
+    let scene = showcase();
+    for mode in [Mode::Exact, Mode::Fast] {
+        let frame = render(&scene, mode).unwrap();
+        assert_eq!((frame.width(), frame.height()), (320, 240));
+        let color = fs::read(out.join(format!("showcase-{mode}.png"))).unwrap();
+        let depth = fs::read(out.join(format!("showcase-{mode}-depth.png"))).unwrap();
+        assert!(
+            color == color_png(&frame).unwrap(),
+            "showcase-{mode}.png differs"
+        );
+        assert!(
+            depth == depth_png(&frame).unwrap(),
+            "showcase-{mode}-depth.png differs"
+        );
+    }
+    assert!(
+        stdout.contains("fast and exact modes differ in"),
+        "{stdout}"
+    );
+    let _ = fs::remove_dir_all(Path::new(&out));
+}
