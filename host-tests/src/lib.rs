@@ -1,1 +1,10 @@
+//! Host-side checks of fixel: the f64 [`oracle`] of the rendering contract,
+//! the [`compare`]ison of core frames against it, seeded triangle
+//! generators ([`generate`]) and the [`harness`] that runs the core and the
+//! oracle side by side, and [`measure`]ments of the error bounds.
 
+pub mod compare;
+pub mod generate;
+pub mod harness;
+pub mod measure;
+pub mod oracle;
