@@ -115,6 +115,14 @@ fn s8_both_modes() {
     run::<Fast, 8>(0x5eed_0108, 64, 48, 8_000);
 }
 
+/// The largest targets the band admits at S = 8, where the band's edges
+/// are the target's (128) or one pixel off it (127: center 63, band -1..127).
+#[test]
+fn s8_largest_targets() {
+    run::<Exact, 8>(0x5eed_0208, 128, 128, 1_500);
+    run::<Fast, 8>(0x5eed_0308, 127, 33, 3_000);
+}
+
 #[test]
 fn odd_and_tiny_targets() {
     for (k, (w, h)) in [(1, 1), (2, 3), (7, 1), (1, 9), (5, 5)]

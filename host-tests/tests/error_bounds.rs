@@ -116,6 +116,25 @@ fn s4_slivers_use_wide_words() {
     );
 }
 
+/// Slivers spanning the largest target S = 6 admits: the steepest
+/// extrapolated gradients, stepped in i64 by both modes.
+#[test]
+fn slivers_on_the_largest_s6_target() {
+    let m = measure::<6>(
+        "S=6 slivers, largest target",
+        0xe770_0206,
+        (512, 512),
+        40,
+        &[Case::Sliver],
+    );
+    check(&m);
+    assert!(
+        m.wide_gradients > 20,
+        "too few i64-wide slivers: {}",
+        m.wide_gradients
+    );
+}
+
 #[test]
 fn s6_and_s8_mixed() {
     check(&measure::<6>(
