@@ -228,13 +228,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         if (w + 1) / 2 > Self::GUARD_BAND || (h + 1) / 2 > Self::GUARD_BAND {
             return Err(RasterError::TargetTooLarge);
         }
-        if w == 0 || h == 0 {
-            return Ok(None);
-        }
         let (cx, cy) = ((w / 2) << S, (h / 2) << S);
         let mut v = [SubPoint { x: 0, y: 0 }; 3];
         for (p, vertex) in v.iter_mut().zip(vertices) {
             *p = snap_point(vertex.x, vertex.y, S, cx, cy).ok_or(RasterError::OutsideGuardBand)?;
+        }
+        // The vertices are checked first, so a triangle is rejected or
+        // accepted the same way whatever the target's size.
+        if w == 0 || h == 0 {
+            return Ok(None);
         }
         let mut order = [0, 1, 2];
         let mut d = edge::area2(v[0], v[1], v[2]);
