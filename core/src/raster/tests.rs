@@ -794,3 +794,24 @@ fn target_too_large_draws_nothing() {
     assert_eq!(draw_corner::<6, _>(&mut f), Ok(()));
     assert_eq!(written(&f), drawn);
 }
+
+#[test]
+fn empty_target_still_checks_the_guard_band() {
+    // A 0 x 5 target has its center at (0, 2): at S = 4 a snapped x must lie
+    // in [-1024, 1024). Nothing can be drawn, but the same triangles are
+    // refused as on any target.
+    let mut none: [RgbaZ; 0] = [];
+    let mut target = crate::target::FrameBuf::new(&mut none, 0, 5).unwrap();
+    let raster = Rasterizer::<Exact, 4>::new();
+    let color = Rgba::new(1, 2, 3, 4);
+    let inside = [(0.0, 0.0), (1023.9375, 0.0), (0.0, 3.0)];
+    let outside = [(0.0, 0.0), (1024.0, 0.0), (0.0, 3.0)];
+    assert_eq!(
+        raster.draw(&mut target, &uniform(inside, 5, color), Shading::Flat),
+        Ok(())
+    );
+    assert_eq!(
+        raster.draw(&mut target, &uniform(outside, 5, color), Shading::Flat),
+        Err(RasterError::OutsideGuardBand)
+    );
+}
