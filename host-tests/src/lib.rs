@@ -8,3 +8,8 @@ pub mod generate;
 pub mod harness;
 pub mod measure;
 pub mod oracle;
+
+/// The README's example, compiled and run as a doctest so it cannot go stale.
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
