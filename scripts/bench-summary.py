@@ -23,9 +23,10 @@ def main() -> int:
         m = GROUP.match(group.name)
         if not m:
             continue
-        for estimates in sorted(group.glob("*/*/new/estimates.json")):
-            shading, mode = estimates.parts[-4], estimates.parts[-3]
-            median_ns = json.loads(estimates.read_text())["median"]["point_estimate"]
+        for bench in sorted(group.glob("*/new/benchmark.json")):
+            shading, mode = json.loads(bench.read_text())["function_id"].split("/")
+            estimates = json.loads((bench.parent / "estimates.json").read_text())
+            median_ns = estimates["median"]["point_estimate"]
             seconds = median_ns * 1e-9
             rows.append(
                 (
