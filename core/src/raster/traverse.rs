@@ -147,8 +147,12 @@ pub(crate) fn traverse<T, A>(
 /// registers to themselves instead of competing with the row setup's state.
 #[inline(never)]
 fn span<A: Attributes>(row: &mut [RgbaZ], mut a: A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
-    for px in row {
-        shade(px, &a);
+    // Counted by index, not by a slice iterator: the iterator's trip count is
+    // a pointer difference divided by the 6-byte pixel size, a library call
+    // per span on a Cortex-M0, which has no divider.
+    #[allow(clippy::needless_range_loop)]
+    for i in 0..row.len() {
+        shade(&mut row[i], &a);
         a.step_x();
     }
 }
