@@ -33,13 +33,13 @@ pub const EXPECTED_REJECTED: u32 = 1;
 
 /// FNV-1a of the frame drawn in [`Exact`] mode: its value is fixed by the
 /// design contract alone (correctly rounded interpolation).
-pub const EXPECTED_EXACT: u32 = 0xf0d1_fb18;
+pub const EXPECTED_EXACT: u32 = 0x873e_7705;
 
 /// FNV-1a of the frame drawn in [`Fast`] mode: fixed by the fast mode's
 /// fixed-point formats, the same on every platform. On this small frame the
 /// fast mode's error stays so far below half a unit that it rounds every
 /// value as the exact mode does, so the two frames are identical.
-pub const EXPECTED_FAST: u32 = 0xf0d1_fb18;
+pub const EXPECTED_FAST: u32 = 0x873e_7705;
 
 /// FNV-1a, 32 bits: offset basis 2166136261, prime 16777619.
 #[derive(Clone, Copy, Debug)]
@@ -97,10 +97,15 @@ impl XorShift32 {
     }
 
     /// A position in `lo..lo + span` pixels at the full `I16F16` resolution.
+    ///
+    /// Scaled by a widening multiply rather than reduced with `%`: a
+    /// Cortex-M0 has no divider, and the scene's instruction count should be
+    /// the rasterizer's.
     fn coord(&mut self, lo: i32, span: u32) -> I16F16 {
-        // span <= 64 pixels: span << 16 <= 2^22, and the sum stays far
-        // inside i32.
-        I16F16::from_bits((lo << 16) + (self.next() % (span << 16)) as i32)
+        // span <= 64 pixels: the offset is below span << 16 <= 2^22, and
+        // the sum stays far inside i32.
+        let offset = (u64::from(self.next()) * u64::from(span << 16)) >> 32;
+        I16F16::from_bits((lo << 16) + offset as i32)
     }
 
     fn color(&mut self) -> Rgba {
