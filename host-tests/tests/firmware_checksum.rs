@@ -2,10 +2,9 @@
 //! (`examples/cortex-m/src/scene.rs`), so the host and every microcontroller
 //! must produce the same frames, bit for bit.
 //!
-//! The checksums are pinned in `scene.rs`; the firmware checks them on the
-//! target and exits QEMU with a failure when they differ. `.ci/run` also
-//! passes the checksum the firmware printed in `FIXEL_FIRMWARE_CHECKSUM`,
-//! which this test compares with the host's.
+//! The checksums are pinned in `scene.rs`: this test checks them on the
+//! host, the firmware on the target (it exits QEMU with a failure when they
+//! differ), and `.ci/run` runs the firmware on a Cortex-M0 and a Cortex-M4F.
 
 #[path = "../../examples/cortex-m/src/scene.rs"]
 mod scene;
@@ -23,18 +22,6 @@ fn host_draws_the_pinned_frames() {
         "the scene's frames changed: if the core's output changed on purpose, pin the new values in scene.rs"
     );
     assert!(sums.as_expected());
-}
-
-#[test]
-fn firmware_printed_the_host_checksum() {
-    let Ok(printed) = std::env::var("FIXEL_FIRMWARE_CHECKSUM") else {
-        // Outside .ci/run no firmware ran; the pinned values above still tie
-        // host and firmware together.
-        eprintln!("FIXEL_FIRMWARE_CHECKSUM not set: no firmware output to compare");
-        return;
-    };
-    let sums = Checksums::compute(&mut SceneFrame::new(BACKGROUND));
-    assert_eq!(printed.trim(), format!("{:08x}", sums.combined));
 }
 
 /// The checksum covers a real picture: most of the frame drawn, and the quad
