@@ -191,8 +191,9 @@ fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) 
 ///
 /// Bresenham's remainder stepping: the state is `q = floor((N + D/2) / D)`
 /// and `r = (N + D/2) mod D`; a step adds the quotient and remainder of
-/// `dN / D` and carries one when the remainder reaches `D`. Additions and a
-/// compare per step, no division per pixel.
+/// `dN / D` and carries one when the remainder reaches `D`. The remainder is
+/// kept less `D`, in `-D..0`, so the carry test is a sign test. Additions
+/// and a compare per step, no division per pixel.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 
@@ -217,7 +218,8 @@ impl private::Sealed for Fast {}
 #[derive(Clone, Copy, Debug)]
 pub struct ExactStep<Q> {
     q: Q,
-    r: i32,
+    /// The remainder less `d`, in `-d..0`: the carry test is a sign test.
+    s: i32,
     qx: Q,
     rx: i32,
     qy: Q,
@@ -228,9 +230,9 @@ pub struct ExactStep<Q> {
 impl<Q: Word> ExactStep<Q> {
     #[inline(always)]
     fn carry(&mut self) {
-        // r < d and the added remainder < d, with d <= 2^30: no overflow.
-        if self.r >= self.d {
-            self.r -= self.d;
+        // s < 0 and the added remainder < d, with d <= 2^30: s < d, no overflow.
+        if self.s >= 0 {
+            self.s -= self.d;
             self.q += Q::one();
         }
     }
@@ -244,13 +246,13 @@ impl<Q: Word> Stepper for ExactStep<Q> {
     #[inline(always)]
     fn step_x(&mut self) {
         self.q += self.qx;
-        self.r += self.rx;
+        self.s += self.rx;
         self.carry();
     }
     #[inline(always)]
     fn step_y(&mut self) {
         self.q += self.qy;
-        self.r += self.ry;
+        self.s += self.ry;
         self.carry();
     }
     /// Exact steps one at a time: a remainder of `k` steps would need a
@@ -261,10 +263,10 @@ impl<Q: Word> Stepper for ExactStep<Q> {
         }
         for _ in k..0 {
             self.q -= self.qx;
-            self.r -= self.rx;
-            // 0 <= r < d before, 0 <= rx < d: r > -d, no overflow.
-            if self.r < 0 {
-                self.r += self.d;
+            self.s -= self.rx;
+            // -d <= s < 0 before, 0 <= rx < d: s > -2d, no overflow.
+            if self.s < -self.d {
+                self.s += self.d;
                 self.q -= Q::one();
             }
         }
@@ -285,7 +287,7 @@ impl Interpolation for Exact {
         // Remainders lie in 0..d <= 2^30; quotients are bounded by `fits`.
         ExactStep {
             q: Q::from_i64(start.div_euclid(d)),
-            r: start.rem_euclid(d) as i32,
+            s: (start.rem_euclid(d) - d) as i32,
             qx: Q::from_i64(plane.nx.div_euclid(d)),
             rx: plane.nx.rem_euclid(d) as i32,
             qy: Q::from_i64(plane.ny.div_euclid(d)),
