@@ -81,10 +81,44 @@ impl Walker {
         }
     }
 
+    /// Moves to the next row. The edge's vertical step fixes the direction
+    /// the boundary moves in, so one of `settle`'s two walks suffices: a rising
+    /// function grows down a row when `step_y > 0`, moving its first column
+    /// left; a falling one grows too, moving its last column right; and the
+    /// other way round for `step_y < 0`.
     #[inline(always)]
     fn next_row(&mut self, rect: &Rect) {
+        let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
         self.e += self.step_y;
-        self.settle(rect);
+        if self.step_x == 0 || self.step_y == 0 {
+            return;
+        }
+        match (self.step_x > 0, self.step_y > 0) {
+            (true, true) => {
+                while self.col > lo && self.e - self.step_x >= 0 {
+                    self.col -= 1;
+                    self.e -= self.step_x;
+                }
+            }
+            (true, false) => {
+                while self.col <= hi && self.e < 0 {
+                    self.col += 1;
+                    self.e += self.step_x;
+                }
+            }
+            (false, true) => {
+                while self.col < hi && self.e + self.step_x >= 0 {
+                    self.col += 1;
+                    self.e += self.step_x;
+                }
+            }
+            (false, false) => {
+                while self.col >= lo && self.e < 0 {
+                    self.col -= 1;
+                    self.e -= self.step_x;
+                }
+            }
+        }
     }
 }
 
@@ -135,7 +169,7 @@ pub(crate) fn traverse<T, A>(
         // first..=last lies in x0..=x1, inside the row.
         span(
             &mut target.row_mut(y)[first as usize..=last as usize],
-            cursor,
+            &cursor,
             &mut shade,
         );
     }
@@ -146,7 +180,10 @@ pub(crate) fn traverse<T, A>(
 /// Kept out of line: alone, the loop's accumulators and increments get the
 /// registers to themselves instead of competing with the row setup's state.
 #[inline(never)]
-fn span<A: Attributes>(row: &mut [RgbaZ], mut a: A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
+fn span<A: Attributes>(row: &mut [RgbaZ], start: &A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
+    // By reference, then copied here: the state goes straight into registers
+    // instead of through a copy on the stack at every call.
+    let mut a = *start;
     // Counted by index, not by a slice iterator: the iterator's trip count is
     // a pointer difference divided by the 6-byte pixel size, a library call
     // per span on a Cortex-M0, which has no divider.
