@@ -1,7 +1,8 @@
-//! Host-side checks of fixel: the f64 [`oracle`] of the rendering contract,
-//! the [`compare`]ison of core frames against it, seeded triangle
-//! generators ([`generate`]) and the [`harness`] that runs the core and the
-//! oracle side by side, and [`measure`]ments of the error bounds.
+//! Host-side checks of fixel: the f64 [`oracle`] of the rendering contract
+//! and of its 3D pipeline ([`oracle3d`]), the [`compare`]ison of core frames
+//! against it, seeded triangle generators ([`generate`]) and the
+//! [`harness`] that runs the core and the oracle side by side, and
+//! [`measure`]ments of the error bounds.
 
 pub mod compare;
 pub mod generate;

@@ -533,6 +533,12 @@ fn a_triangle_crossing_the_near_plane_becomes_two() {
             [((64.0, 48.0), 0), ((16.0, 36.0), Z_AT_4), ((0.0, 48.0), 0)],
         ];
         assert_eq!(prims.len(), 2);
+        // The new vertices interpolate every attribute in clip space: half
+        // way along (0, -0.5, 2) - (2, -0.5, -4) and (-2, -0.5, -4) - (0, -0.5, 2).
+        let (i01, i20) = (prims[0].vertices[0], prims[1].vertices[2]);
+        assert_eq!(i01.view, DVec3::new(1.0, -0.5, -1.0));
+        assert_eq!(i20.view, DVec3::new(-1.0, -0.5, -1.0));
+        assert_eq!((i01.normal, i20.normal), (DVec3::Y, DVec3::Y));
         for (prim, want) in prims.iter().zip(want) {
             assert_eq!(prim.triangle, 0);
             for (v, ((x, y), z)) in prim.vertices.iter().zip(want) {

@@ -113,3 +113,70 @@ pub fn clip_triangle(tri: [ClipVertex; 3], cfg: &Config) -> Vec<[ClipVertex; 3]>
     }
     fan(&poly)
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::*;
+
+    fn vertex(clip: DVec4) -> ClipVertex {
+        ClipVertex {
+            clip,
+            view: DVec3::ZERO,
+            normal: DVec3::ZERO,
+            intensity: DVec3::ZERO,
+        }
+    }
+
+    #[test]
+    fn guard_band_planes_sit_on_the_band_edges() {
+        // W = 33, H = 17, S = 4: cx = 16, cy = 8, G = 1024, grid 1/16.
+        let cfg = Config {
+            subpixel_bits: 4,
+            width: 33,
+            height: 17,
+        };
+        let [x_lo, x_hi, y_lo, y_hi] = guard_band_planes(&cfg);
+        // A clip point with w = 2 on each plane, back on screen.
+        let screen_x = |x_ndc: f64| (x_ndc + 1.0) / 2.0 * 33.0;
+        let screen_y = |y_ndc: f64| (1.0 - y_ndc) / 2.0 * 17.0;
+        let on = |p: Plane, axis: usize| {
+            // Solve p . (v, w = 2) = 0 along `axis`, the other coordinates 0.
+            let v = -2.0 * p.w / p[axis];
+            v / 2.0
+        };
+        assert!((screen_x(on(x_lo, 0)) - (16.0 - 1024.0)).abs() < 1e-9);
+        assert!((screen_x(on(x_hi, 0)) - (16.0 + 1024.0 - 0.0625)).abs() < 1e-9);
+        assert!((screen_y(on(y_lo, 1)) - (8.0 - 1024.0)).abs() < 1e-9);
+        assert!((screen_y(on(y_hi, 1)) - (8.0 + 1024.0 - 0.0625)).abs() < 1e-9);
+        // The center of the screen is inside all four.
+        let center = DVec4::new(0.0, 0.0, 0.0, 1.0);
+        assert!([x_lo, x_hi, y_lo, y_hi].iter().all(|p| p.dot(center) > 0.0));
+    }
+
+    #[test]
+    fn near_clipping_order_and_shared_intersections() {
+        let near = |z: f64| vertex(DVec4::new(z, 0.0, z, 1.0));
+        // Vertex 0 behind the near plane (z = -3 < -w): (I01, v1, v2, I20).
+        let tri = [near(-3.0), near(1.0), near(0.0)];
+        let poly = clip_polygon(&tri, NEAR);
+        assert_eq!(poly.len(), 4);
+        assert_eq!(poly[1], tri[1]);
+        assert_eq!(poly[2], tri[2]);
+        // d = z + 1: -2, 2, 1. I01 at t = 2 / 4 from v1, I20 at t = 1 / 3
+        // from v2: both on z = -1.
+        assert_eq!(poly[0].clip, DVec4::new(-1.0, 0.0, -1.0, 1.0));
+        assert_eq!(poly[3].clip.z, -1.0);
+        // Walking the edge the other way gives the same vertex.
+        let back = clip_polygon(&[tri[0], tri[2], tri[1]], NEAR);
+        assert!(back.contains(&poly[0]) && back.contains(&poly[3]));
+        // Two vertices behind: one triangle; all behind: nothing.
+        assert_eq!(
+            clip_polygon(&[near(-3.0), near(-2.0), near(1.0)], NEAR).len(),
+            3
+        );
+        assert!(clip_polygon(&[near(-3.0), near(-2.0), near(-4.0)], NEAR).is_empty());
+        assert_eq!(fan(&poly).len(), 2);
+    }
+}

@@ -65,6 +65,7 @@ mod clip;
 mod frame;
 mod light;
 mod mesh;
+mod normals;
 mod pipeline;
 mod scene;
 mod screen;
@@ -78,6 +79,7 @@ pub use clip::{
 pub use frame::{Frame, Pixel};
 pub use light::{attenuation, to_255, to_byte, Light, Material, ViewLights, Viewer};
 pub use mesh::{Cull, Mesh, Shading};
+pub use normals::averaged_normals;
 pub use pipeline::{flat_intensity, project, render_mesh, Primitive};
 pub use scene::Scene;
 pub use screen::ScreenVertex;
