@@ -4,12 +4,14 @@
 
 use std::collections::BTreeSet;
 
-use fixel_host_tests::oracle::{covered_samples, guard_band};
+use fixel_host_tests::oracle::{covered_samples, guard_band, snap_vertex};
 use fixel_host_tests::oracle3d::{
-    attenuation, project, render_mesh, vertex_z, viewport, Camera, Cull, Fragment, Frame, Light,
-    Material, Mesh, Projection, Scene, Shading, Viewer,
+    attenuation, averaged_normals, project, render_mesh, vertex_z, viewport, Camera, Cull,
+    Fragment, Frame, Light, Material, Mesh, Projection, Scene, Shading, Viewer,
 };
 use glam::{DMat4, DVec2, DVec3};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
 
 const SHADINGS: [Shading; 3] = [Shading::Flat, Shading::Gouraud, Shading::Phong];
 
@@ -719,4 +721,125 @@ fn the_frame_keeps_the_nearest_fragment() {
     frame.draw(&s, &again).unwrap();
     assert_eq!(frame.pixel(32, 32).color, [255, 0, 0, 255]);
     assert_eq!(frame.pixel(32, 32).z, Z_AT_4);
+}
+
+/// A cube of half side `s` about the origin: 8 shared corners, 12 triangles
+/// counter-clockwise seen from outside, averaged normals.
+fn cube(s: f64, shading: Shading, cull: Cull) -> Mesh {
+    let corners: Vec<DVec3> = (0..8)
+        .map(|k| {
+            let c = |bit: u32| if k & (1 << bit) != 0 { s } else { -s };
+            DVec3::new(c(0), c(1), c(2))
+        })
+        .collect();
+    let mut indices = Vec::new();
+    for axis in 0..3 {
+        for side in [0u32, 1] {
+            let bit = |k: u32, b: u32| (k >> b) & 1;
+            // The face's corners in order around it, then wound outwards.
+            let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+            let at = |a: u32, b: u32| (side << axis) | (a << u) | (b << v);
+            let mut quad = [at(0, 0), at(1, 0), at(1, 1), at(0, 1)];
+            let p = quad.map(|k| corners[k as usize]);
+            let outward = (p[1] - p[0]).cross(p[2] - p[0]).dot(p[0]) > 0.0;
+            if !outward {
+                quad.reverse();
+            }
+            debug_assert!(quad.iter().all(|&k| bit(k, axis) == side));
+            indices.push([quad[0], quad[1], quad[2]]);
+            indices.push([quad[0], quad[2], quad[3]]);
+        }
+    }
+    let normals = averaged_normals(&corners, &indices);
+    let m = Material { ka: 1.0, ..black() };
+    Mesh::new(corners, normals, indices, m, shading, cull)
+}
+
+/// Over random cameras around a cube (often far larger than the guard band,
+/// often cut by the near plane), the front faces and the back faces each
+/// cover a sample at most once; when the near plane cuts nothing, both cover
+/// exactly the silhouette. Clipping keeps shared edges watertight.
+#[test]
+fn a_closed_cube_is_watertight_from_random_cameras() {
+    let mut rng = Pcg64::seed_from_u64(0x3d0_c0be);
+    let (mut cut, mut whole, mut banded, mut samples) = (0, 0, 0, 0);
+    for _ in 0..400 {
+        let s = rng.random_range(0.5..60.0);
+        let dir = DVec3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        )
+        .normalize_or(DVec3::Z);
+        // From just outside a corner (3^(1/2) s) to far away.
+        // Close cameras with a small near distance see the cube spill far
+        // beyond the guard band without the near plane cutting it.
+        let close = rng.random_bool(0.3);
+        let eye = dir * s * rng.random_range(1.75..if close { 2.0 } else { 5.0 });
+        let target = DVec3::new(
+            rng.random_range(-s..s),
+            rng.random_range(-s..s),
+            rng.random_range(-s..s),
+        ) * 0.5;
+        let near = s * if close {
+            rng.random_range(0.005..0.05)
+        } else {
+            rng.random_range(0.02..1.5)
+        };
+        let projection = if rng.random_bool(0.8) {
+            Projection::Perspective {
+                fov_y_deg: rng.random_range(10.0..120.0),
+                near,
+                far: 20.0 * s,
+            }
+        } else {
+            Projection::Orthographic {
+                height: s * rng.random_range(0.2..4.0),
+                near,
+                far: 20.0 * s,
+            }
+        };
+        let f = (target - eye).normalize();
+        let up = if f.y.abs() > 0.9 { DVec3::X } else { DVec3::Y };
+        let camera = Camera {
+            eye,
+            target,
+            up,
+            projection,
+        };
+        let mut sc = scene(camera, vec![], Viewer::Local);
+        sc.width = rng.random_range(16..=64);
+        sc.height = rng.random_range(16..=64);
+        sc.subpixel_bits = if rng.random_bool(0.5) { 4 } else { 8 };
+        sc.ambient = DVec3::ONE;
+        let covered = |cull| -> BTreeSet<(u16, u16)> {
+            let frags = render_mesh(&sc, &cube(s, Shading::Flat, cull)).unwrap();
+            let set: BTreeSet<_> = pixels(&frags).into_iter().collect();
+            assert_eq!(set.len(), frags.len(), "{cull:?}: a sample covered twice");
+            set
+        };
+        let (front, back) = (covered(Cull::Back), covered(Cull::Front));
+        let mesh = cube(s, Shading::Flat, Cull::None);
+        let view = sc.camera.view();
+        if mesh
+            .positions
+            .iter()
+            .any(|&p| -view.transform_point3(p).z < near)
+        {
+            cut += 1;
+        } else {
+            whole += 1;
+            assert_eq!(front, back, "silhouettes differ: {sc:?}");
+            let cfg = sc.config();
+            if mesh.positions.iter().any(|&p| {
+                let (at, _) = screen_point(&sc, p);
+                !guard_band(snap_vertex(at, cfg.subpixel_bits), &cfg)
+            }) {
+                banded += 1;
+            }
+        }
+        samples += front.len();
+    }
+    println!("cube scenes: {cut} cut by the near plane, {whole} whole ({banded} clipped to the band), {samples} front samples");
+    assert!(cut >= 30 && whole >= 30 && banded >= 30 && samples > 100_000);
 }
