@@ -8,6 +8,11 @@
 //! [`Frame`] it draws into, which [`flush`] sends to any embedded-graphics
 //! display.
 //!
+//! The [`num`] module holds the fixed-point functions of lighting and
+//! projection, each with a stated error bound: normalization by reciprocal
+//! square root, the specular power `cos^n`, and the reciprocal for the
+//! perspective divide.
+//!
 //! The conventions (screen space, coverage, depth, color) are those of the
 //! project's design contract; `ARCHITECTURE.md` records the formats, the
 //! error bounds and the guard band.
@@ -37,6 +42,7 @@
 #![deny(missing_docs, missing_debug_implementations)]
 
 pub mod color;
+pub mod num;
 pub mod raster;
 pub mod target;
 

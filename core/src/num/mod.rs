@@ -1,0 +1,35 @@
+//! Fixed-point functions for lighting and projection, integer-only.
+//!
+//! Each function family lives in its own file and states its input range,
+//! its output format and a bound on its error given the fixed-point input
+//! exactly (the host tests compare every one against `f64`):
+//!
+//! | function | input | output | bound |
+//! |---|---|---|---|
+//! | [`rsqrt`] | `u64` integer `s > 0` | [`Rsqrt`]: `U1F31` mantissa in [1/2, 1] x 2^exp | relative 3 x 2^-31 |
+//! | [`normalize`] / [`normalize_raw`] | three `I16F16` (or any common scale, raw `i32`) | unit vector, `I2F30` | 2 LSB (2^-29) per component |
+//! | [`powi_unit`] | `I2F30` clipped to [0, 1], `n: u32` | `I2F30` in [0, 1] | `(n - 1) 2^-33 + 2^-31` |
+//! | [`recip`] | `I16F16` `w > 0` | [`Recip`]: `U1F31` mantissa in (1/2, 1] x 2^exp | mantissa correctly rounded (relative 2^-31) |
+//!
+//! Why these formats: a unit vector's components lie in [-1, 1], which
+//! `I2F30` holds with 30 fraction bits, so a dot product of two of them is
+//! accurate to about 2^-29, and `cos^n` near 1 (whose slope is `n`, up to
+//! 1024 = 2^10) still ends near 2^-19, far below the 2^-9 of one 8-bit color
+//! step. Reciprocals are kept as mantissa and exponent because `1 / w` over the
+//! clip-space range of `w` spans 31 binary orders of magnitude: no single fixed
+//! format holds it to the 2^-24 relative accuracy a 2048-pixel viewport with
+//! 8 subpixel bits needs.
+//!
+//! None of these functions divides: a Cortex-M0 has no division instruction.
+//! Square roots and reciprocals come from a small table (computed at compile
+//! time from the formula in its comment) refined by Newton-Raphson steps in
+//! 32 x 32 -> 64-bit products. None panics: out-of-range inputs are clipped by
+//! the rule each function states or give `None`.
+
+mod pow;
+mod recip;
+mod rsqrt;
+
+pub use pow::powi_unit;
+pub use recip::{recip, Recip};
+pub use rsqrt::{normalize, normalize_raw, rsqrt, Rsqrt};

@@ -1,0 +1,150 @@
+//! The power `x^n` of a unit-interval value: the specular term `cos(psi)^n`.
+
+use fixed::types::I2F30;
+
+/// One in `U0F32` working units (value = raw * 2^-32); `2^32` needs the
+/// `u64` the work is done in.
+const ONE_U0F32: u64 = 1 << 32;
+
+/// `x^n` for `x` in [0, 1] and any integer `n`, by binary exponentiation
+/// (square and multiply) in 32 fraction bits.
+///
+/// # Range and clipping
+///
+/// `x` is an `I2F30` (range [-2, 2), resolution 2^-30). It is clipped to
+/// [0, 1] first, the rule of the illumination model (`cos(psi)` is clamped
+/// at 0; a value above 1 can only be a rounding excess of a dot product of
+/// unit vectors). `n = 0` gives 1 (also for `x = 0`). The result is an
+/// `I2F30` in [0, 1].
+///
+/// # Error bound
+///
+/// Given the input `x` exactly (after clipping), for `n >= 1`:
+///
+/// `|powi_unit(x, n) - x^n| <= (n - 1) 2^-33 + 2^-31`
+///
+/// that is `(n - 1) / 8 + 1/2` LSB of `I2F30`; for `n = 1024` below
+/// 2^-22.9 (1.3e-7), ten thousand times below one 8-bit color step. The
+/// bound holds for every `x`, also near 1 where `x^n` is most sensitive
+/// (slope `n`). Why: every intermediate value is at most 1 and each multiply
+/// rounds to nearest in `U0F32` (error at most 2^-33); if `a` and `b`
+/// approximate `x^i` and `x^j` with errors `E_i` and `E_j`, then
+/// `|round(a b) - x^(i+j)| <= |a| E_j + x^j E_i + 2^-33 <= E_i + E_j + 2^-33`,
+/// so by induction `E_n <= (n - 1) 2^-33`, whatever the order of the
+/// products (the first multiply, by exactly 1, is exact). The final rounding
+/// to `I2F30` adds at most 2^-31.
+///
+/// # Cost
+///
+/// At most `2 * bits(n)` multiplies of 32 x 32 -> 64 bits (20 for
+/// `n = 1023`, 11 for `n = 1024`), fewer when the power underflows to 0.
+///
+/// ```
+/// use fixel::fixed::types::I2F30;
+/// use fixel::num::powi_unit;
+///
+/// let half = I2F30::from_bits(1 << 29);
+/// assert_eq!(powi_unit(half, 10), I2F30::from_bits(1 << 20)); // 2^-10, exact
+/// assert_eq!(powi_unit(I2F30::ONE, 1024), I2F30::ONE);
+/// assert_eq!(powi_unit(-half, 3), I2F30::ZERO); // clipped at 0
+///
+/// // (1 - 2^-10)^1024 = 0.36769973..., 394814589 LSB correctly rounded.
+/// let x = I2F30::from_bits((1 << 30) - (1 << 20));
+/// let c = powi_unit(x, 1024).to_bits();
+/// assert!((c - 394_814_589).abs() <= 1023 / 8 + 1);
+/// ```
+pub fn powi_unit(x: I2F30, n: u32) -> I2F30 {
+    let raw = x.to_bits();
+    if n == 0 || raw >= I2F30::ONE.to_bits() {
+        return I2F30::ONE;
+    }
+    if raw <= 0 {
+        return I2F30::ZERO;
+    }
+    // 0 < raw < 2^30, so base = x in U0F32 lies in (0, 2^32): exact.
+    let mut base = (raw as u64) << 2;
+    let mut acc = ONE_U0F32;
+    let mut e = n;
+    loop {
+        if e & 1 != 0 {
+            acc = mul_u0f32(acc, base);
+        }
+        e >>= 1;
+        if e == 0 {
+            break;
+        }
+        base = mul_u0f32(base, base);
+        if base == 0 {
+            // Some bit of `e` is still set, so the product becomes 0.
+            return I2F30::ZERO;
+        }
+    }
+    // acc <= 2^32, so (acc + 2) >> 2 <= 2^30 fits an i32: round to I2F30.
+    I2F30::from_bits(((acc + 2) >> 2) as i32)
+}
+
+/// `round(a b)` in `U0F32` (ties up), for `a <= 2^32` and `b < 2^32`.
+///
+/// No overflow: `a b <= 2^32 (2^32 - 1) = 2^64 - 2^32`, and adding `2^31`
+/// stays below 2^64. The result is at most `b < 2^32`, so the next product
+/// keeps the precondition.
+#[inline]
+fn mul_u0f32(a: u64, b: u64) -> u64 {
+    (a * b + (1 << 31)) >> 32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fx(raw: i32) -> I2F30 {
+        I2F30::from_bits(raw)
+    }
+
+    #[test]
+    fn powers_of_two_are_exact() {
+        // (2^-k)^n = 2^-(k n) is representable while k n <= 30.
+        for k in 1..=30 {
+            for n in 1..=30 / k {
+                assert_eq!(powi_unit(fx(1 << (30 - k)), n), fx(1 << (30 - k * n)));
+            }
+        }
+        // 2^-31 rounds up to one LSB of I2F30 (ties up); 2^-32 and below to 0.
+        assert_eq!(powi_unit(fx(1 << 15), 2), fx(1));
+        assert_eq!(powi_unit(fx(1 << 14), 2), fx(0)); // 2^-32: rounds to 0
+        assert_eq!(powi_unit(fx(1 << 29), 32), fx(0));
+    }
+
+    #[test]
+    fn clipping_and_edges() {
+        let one = I2F30::ONE;
+        for n in [0, 1, 2, 1024, u32::MAX] {
+            assert_eq!(powi_unit(one, n), one);
+            assert_eq!(powi_unit(I2F30::MAX, n), one);
+        }
+        for x in [I2F30::MIN, fx(-1), I2F30::ZERO] {
+            assert_eq!(powi_unit(x, 0), one);
+            assert_eq!(powi_unit(x, 1), I2F30::ZERO);
+            assert_eq!(powi_unit(x, u32::MAX), I2F30::ZERO);
+        }
+        // n = 1 returns the input unchanged.
+        for raw in [1, 3, 12345, (1 << 30) - 1] {
+            assert_eq!(powi_unit(fx(raw), 1), fx(raw));
+        }
+    }
+
+    #[test]
+    fn squares_and_cubes_round_to_nearest() {
+        // x = 3/4: x^2 = 9/16, x^3 = 27/64, exact in I2F30.
+        let x = fx(3 << 28);
+        assert_eq!(powi_unit(x, 2), fx(9 << 26));
+        assert_eq!(powi_unit(x, 3), fx(27 << 24));
+        // x = 1 - 2^-30: x^2 = 1 - 2^-29 + 2^-60 -> 2^30 - 2 LSB.
+        let x = fx((1 << 30) - 1);
+        assert_eq!(powi_unit(x, 2), fx((1 << 30) - 2));
+        // x^1024 = 1 - 2^-20 + ..., within the bound of 1024 / 8 + 1/2 LSB.
+        let p = powi_unit(x, 1024).to_bits();
+        let exact = (1 << 30) - 1024; // (1 - 2^-30)^1024 = 1 - 2^-20 + 2^-41.0 ...
+        assert!((p - exact).abs() <= 128, "{p} vs {exact}");
+    }
+}

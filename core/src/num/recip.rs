@@ -1,0 +1,211 @@
+//! The reciprocal `1 / w` for the perspective divide, without a divider.
+
+use fixed::types::{I16F16, U1F31};
+
+/// `1 / w` as a mantissa and a power of two: `mantissa * 2^exp`.
+///
+/// # Guarantees
+///
+/// `mantissa` (a `U1F31`, resolution 2^-31) lies in (1/2, 1] and is the
+/// correctly rounded value of `2^-exp / w`, so the relative error of the
+/// pair is at most 2^-31 (half an LSB of a mantissa of at least 1/2). For
+/// an `I16F16` `w` in [2^-16, 2^15), `exp` lies in [-14, 16].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Recip {
+    mantissa: U1F31,
+    exp: i32,
+}
+
+impl Recip {
+    /// The mantissa, in (1/2, 1].
+    pub const fn mantissa(self) -> U1F31 {
+        self.mantissa
+    }
+
+    /// The power of two: the reciprocal is `mantissa * 2^exp`.
+    pub const fn exp(self) -> i32 {
+        self.exp
+    }
+
+    /// `round(x 2^shift / w)` as an `i32` (ties towards +infinity), or
+    /// `None` when it does not fit; `x` is an integer and `w` the value (not
+    /// the raw bits) this reciprocal was taken of.
+    ///
+    /// With `x` an `I16F16` raw value, `shift = 0` gives the `I16F16` raw
+    /// value of `x / w`, and `shift = 14` the `I2F30` raw value. The error is
+    /// at most `1/2 + |x 2^shift / w| 2^-31` LSB of the result: below
+    /// 1.5 LSB for any result that fits, below 0.501 LSB for results under
+    /// 2^22 (the mantissa's relative error, then the final rounding).
+    pub fn mul_raw(self, x: i32, shift: u32) -> Option<i32> {
+        // |x| <= 2^31 and mantissa <= 2^31: |p| <= 2^62 fits an i64.
+        let p = i64::from(x) * i64::from(self.mantissa.to_bits());
+        // x 2^shift / w = p 2^(exp + shift - 31): shift p right by `right`.
+        let right = 31 - i64::from(self.exp) - i64::from(shift);
+        if right > 0 {
+            if right >= 64 {
+                // |p| < 2^63 <= 2^(right - 1): rounds to 0 (or -0).
+                return Some(0);
+            }
+            // |p| <= 2^62 and the half is at most 2^62: no overflow.
+            let half = 1i64 << (right - 1);
+            i32::try_from((p + half) >> right).ok()
+        } else if p == 0 {
+            Some(0)
+        } else if right <= -32 {
+            // |p| >= 1 times 2^32 cannot fit an i32.
+            None
+        } else {
+            // 0 <= -right <= 31 and |p| <= 2^62: checked.
+            let v = p.checked_mul(1i64 << -right)?;
+            i32::try_from(v).ok()
+        }
+    }
+
+    /// `x / w` as an `I16F16`, correctly rounded up to the bound of
+    /// [`Recip::mul_raw`], or `None` when it does not fit.
+    pub fn quotient(self, x: I16F16) -> Option<I16F16> {
+        self.mul_raw(x.to_bits(), 0).map(I16F16::from_bits)
+    }
+}
+
+/// The reciprocal of a positive `I16F16`, as mantissa and exponent.
+///
+/// `w` may be any positive `I16F16`, 2^-16 to 2^15 - 2^-16 (a clip-space
+/// `w` after near-plane clipping is at least the near distance); `w <= 0`
+/// gives `None`. The mantissa is correctly rounded (see [`Recip`]). No
+/// division: a 32-entry table (128 bytes) gives 6 bits, three Newton steps
+/// `r (2 - d r)` give 31, and one remainder check rounds the last bit.
+///
+/// ```
+/// use fixel::fixed::types::{I16F16, U1F31};
+/// use fixel::num::recip;
+///
+/// let r = recip(I16F16::from_num(4)).unwrap();
+/// assert_eq!((r.mantissa(), r.exp()), (U1F31::ONE, -2)); // 1/4 exactly
+///
+/// // 1 / 3 = 0.333...: mantissa round(2^31 * 2/3) = 1431655765, exp -1.
+/// let r = recip(I16F16::from_num(3)).unwrap();
+/// assert_eq!((r.mantissa().to_bits(), r.exp()), (1_431_655_765, -1));
+/// assert_eq!(r.quotient(I16F16::from_num(12)), Some(I16F16::from_num(4)));
+///
+/// assert_eq!(recip(I16F16::ZERO), None);
+/// ```
+pub fn recip(w: I16F16) -> Option<Recip> {
+    let raw = w.to_bits();
+    if raw <= 0 {
+        return None;
+    }
+    // 0 < raw < 2^31, so 1 <= lz <= 31 and d lies in [2^31, 2^32): d is the
+    // U1F31 value D in [1, 2) with w = D 2^(15 - lz), so 1/w = (1/D) 2^(lz - 15).
+    let lz = raw.leading_zeros();
+    let d = (raw as u32) << lz;
+    Some(Recip {
+        mantissa: U1F31::from_bits(recip_mantissa(d)),
+        exp: lz as i32 - 15,
+    })
+}
+
+/// Guesses of `1 / D` (`U1F31`) for `D` in `[1 + i/32, 1 + (i + 1)/32)`: the
+/// reciprocal of the interval's midpoint, `2^31 * 64 / (65 + 2 i)`, relative
+/// error at most 2^-6 over the interval.
+const GUESS: [u32; 32] = {
+    let mut t = [0u32; 32];
+    let mut i = 0;
+    while i < 32 {
+        t[i] = ((1u64 << 37) / (65 + 2 * i as u64)) as u32;
+        i += 1;
+    }
+    t
+};
+
+/// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
+/// `U1F31` value `d`, in (2^30, 2^31].
+fn recip_mantissa(d: u32) -> u32 {
+    let d64 = u64::from(d);
+    // Bits 30..26 of d: the first five fraction bits of D.
+    let mut r = u64::from(GUESS[((d >> 26) & 31) as usize]);
+    // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so
+    // 2^-6 -> 2^-12 -> 2^-24 -> 2^-48, then a few LSB of truncation.
+    // Bounds: r < 2^31 (1/D < 1 within 2^-6: r <= 2^31 (1 + 2^-6)), d < 2^32,
+    // so d r < 2^64 and (d r) >> 31 < 2^33; 2 - D r lies within (1/2, 3/2)
+    // as D r is within 2^-6 of 1, so t in (2^30, 2^32) and r t < 2^64.
+    let mut k = 0;
+    while k < 3 {
+        let dr = (d64 * r) >> 31; // D r in U1F31 (about 2^31)
+        let t = (1u64 << 32) - dr; // 2 - D r in U1F31, positive (see above)
+        r = (r * t) >> 31;
+        k += 1;
+    }
+    // Round: r = floor(2^62 / d + 1/2) <=> -d <= 2 e < d with e = 2^62 - d r.
+    // Newton's result is within a few LSB, so the loop ends in a few steps;
+    // 8 steps are a hard cap (the host tests show 1 suffices). No ties:
+    // 2^63 = d (2 r + 1) has no solution for d >= 2^31.
+    // |e| < 2^40 here, so e and 2 e fit an i64.
+    let di = i64::from(d);
+    let mut e = (1i64 << 62) - di * r as i64;
+    let mut k = 0;
+    while k < 8 {
+        if 2 * e >= di {
+            r += 1;
+            e -= di;
+        } else if 2 * e < -di {
+            r -= 1;
+            e += di;
+        } else {
+            break;
+        }
+        k += 1;
+    }
+    // r is in (2^30, 2^31]: fits a u32.
+    r as u32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powers_of_two_are_exact() {
+        for b in 0..31 {
+            let r = recip(I16F16::from_bits(1 << b)).unwrap();
+            assert_eq!(r.mantissa(), U1F31::ONE);
+            assert_eq!(r.exp(), 16 - b);
+        }
+    }
+
+    #[test]
+    fn mantissa_is_correctly_rounded() {
+        // Every d from 2^31 on in steps of 2^31 / 4096 (covers each table
+        // interval 128 times) and the largest, checked by its remainder.
+        let mut d: u64 = 1 << 31;
+        while d < 1 << 32 {
+            let r = i64::from(recip_mantissa(d as u32));
+            let e = (1i64 << 62) - d as i64 * r;
+            assert!(-(d as i64) <= 2 * e && 2 * e < d as i64, "d = {d}");
+            d += (1 << 31) / 4096 + 7;
+        }
+        // 2^62 / (2^32 - 1) = 2^30 + 1/4 + ...: rounds down to 2^30.
+        assert_eq!(recip_mantissa(u32::MAX), 1 << 30);
+    }
+
+    #[test]
+    fn edges() {
+        assert_eq!(recip(I16F16::ZERO), None);
+        assert_eq!(recip(I16F16::MIN), None);
+        assert_eq!(recip(-I16F16::DELTA), None);
+        let r = recip(I16F16::DELTA).unwrap(); // 1 / 2^-16 = 2^16
+        assert_eq!((r.mantissa(), r.exp()), (U1F31::ONE, 16));
+        assert_eq!(r.quotient(I16F16::ONE), None); // 65536 does not fit I16F16
+        assert_eq!(r.mul_raw(1, 0), Some(1 << 16));
+        let r = recip(I16F16::MAX).unwrap(); // about 2^-15
+        assert_eq!(r.exp(), -14);
+        assert_eq!(r.quotient(I16F16::MAX), Some(I16F16::ONE));
+        assert_eq!(r.quotient(I16F16::MIN), Some(-I16F16::ONE)); // -2^15 / (2^15 - 2^-16)
+        assert_eq!(r.mul_raw(i32::MAX, u32::MAX), None);
+        assert_eq!(r.mul_raw(0, u32::MAX), Some(0));
+        assert_eq!(r.mul_raw(1, 0), Some(0));
+        // 3 / 2 in I2F30: shift 14 turns the I16F16 raw into I2F30.
+        let r = recip(I16F16::from_num(2)).unwrap();
+        assert_eq!(r.mul_raw(3 << 16, 14), Some(3 << 29));
+    }
+}

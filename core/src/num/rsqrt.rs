@@ -1,0 +1,222 @@
+//! Reciprocal square root and the normalization of 3-vectors (unit normals
+//! for the illumination model).
+
+use fixed::types::{I16F16, I2F30, U1F31};
+
+/// `1 / sqrt(s)` as a mantissa and a power of two: `mantissa * 2^exp`.
+///
+/// # Guarantees
+///
+/// `mantissa` (a `U1F31`, resolution 2^-31) lies in [1/2, 1] and `exp` in
+/// [-31, 0]; the pair's relative error is at most `3 * 2^-31` (2^-29.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rsqrt {
+    mantissa: U1F31,
+    exp: i32,
+}
+
+impl Rsqrt {
+    /// The mantissa, in [1/2, 1].
+    pub const fn mantissa(self) -> U1F31 {
+        self.mantissa
+    }
+
+    /// The power of two: the reciprocal square root is `mantissa * 2^exp`.
+    pub const fn exp(self) -> i32 {
+        self.exp
+    }
+}
+
+/// The reciprocal square root of a positive integer, `s` in [1, 2^64).
+///
+/// For a fixed-point `s` with `f` fraction bits, `1 / sqrt(s 2^-f)` is this
+/// result times `2^(f/2)`. `s = 0` gives `None`.
+///
+/// # Error bound
+///
+/// Relative error at most `3 * 2^-31`: `s` is scaled by an even power of two
+/// into `M` in [1, 4) and `M` rounded to 32 bits (relative 2^-31, so 2^-32
+/// on the root); a 48-entry table gives 6 bits, three Newton steps
+/// `r (3 - M r^2) / 2` reach 2^-42 before rounding, and the last step's
+/// three roundings add at most 2^-31 + 2^-32 + 2^-33. No division.
+///
+/// ```
+/// use fixel::fixed::types::U1F31;
+/// use fixel::num::rsqrt;
+///
+/// let r = rsqrt(1 << 40).unwrap(); // 1 / 2^20
+/// assert_eq!((r.mantissa(), r.exp()), (U1F31::ONE, -20));
+/// let r = rsqrt(2).unwrap(); // 0.7071067811865476 = 1518500249.99... 2^-31
+/// assert!((r.mantissa().to_bits() as i64 - 1_518_500_250).abs() <= 3);
+/// assert_eq!(r.exp(), 0);
+/// assert_eq!(rsqrt(0), None);
+/// ```
+pub fn rsqrt(s: u64) -> Option<Rsqrt> {
+    if s == 0 {
+        return None;
+    }
+    // The even shift 2k puts the leading one at bit 62 or 63: m = s 2^(2k)
+    // in [2^62, 2^64), M = m 2^-62 in [1, 4), k in [0, 31]. Then
+    // 1/sqrt(s) = 2^k / (sqrt(M) 2^31) = (1/sqrt(M)) 2^(k - 31).
+    let k = s.leading_zeros() / 2;
+    let m = s << (2 * k);
+    Some(Rsqrt {
+        mantissa: U1F31::from_bits(rsqrt_mantissa(m)),
+        exp: k as i32 - 31,
+    })
+}
+
+/// The unit vector `v / |v|` of three `I16F16`, or `None` for the zero vector.
+///
+/// Same as [`normalize_raw`] on the raw values: normalization does not
+/// depend on the common scale, so every `I16F16` vector is accepted.
+///
+/// ```
+/// use fixel::fixed::types::{I16F16, I2F30};
+/// use fixel::num::normalize;
+///
+/// let n = normalize([I16F16::from_num(3), I16F16::ZERO, I16F16::from_num(-4)]).unwrap();
+/// // (0.6, 0, -0.8), each within 2 LSB of I2F30 (2^-29).
+/// assert!((n[0].to_bits() - 644_245_094).abs() <= 2);
+/// assert_eq!(n[1], I2F30::ZERO);
+/// assert!((n[2].to_bits() + 858_993_459).abs() <= 2);
+/// assert_eq!(normalize([I16F16::ZERO; 3]), None);
+/// ```
+pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
+    normalize_raw(v.map(I16F16::to_bits)).map(|u| u.map(I2F30::from_bits))
+}
+
+/// The unit vector `v / |v|` of three integers (any common fixed-point
+/// scale), as `I2F30` raw values, or `None` for the zero vector.
+///
+/// # Range and error bound
+///
+/// Every `i32` triple but zero is accepted (the squared length, up to
+/// `3 * 2^62`, is summed in a `u64`). Each component is within 2 LSB of
+/// `I2F30` (2^-29) of the exact `v_i / |v|`: the reciprocal square root's
+/// relative error (at most `3 * 2^-31`, see [`rsqrt`]) gives at most 1.5 LSB
+/// on a component of magnitude at most 1, the final rounding 1/2. Components
+/// are clipped to [-1, 1] (which only moves them towards the exact value), so
+/// dot products of two results stay within [-3, 3] before any rounding.
+pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
+    // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
+    let s = v
+        .iter()
+        .map(|&c| i64::from(c).unsigned_abs().pow(2))
+        .sum::<u64>();
+    if s == 0 {
+        return None;
+    }
+    let k = s.leading_zeros() / 2;
+    let r = i64::from(rsqrt_mantissa(s << (2 * k)));
+    // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
+    // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
+    let right = 32 - k;
+    let half = 1i64 << (right - 1);
+    Some(v.map(|c| {
+        // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62; half <= 2^31: no overflow.
+        let q = (i64::from(c) * r + half) >> right;
+        q.clamp(-(1 << 30), 1 << 30) as i32
+    }))
+}
+
+/// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,
+/// `i` in 16..64: the value at the interval's midpoint,
+/// `2^31 sqrt(32 / (2 i + 1)) = 4 sqrt(2^63 / (2 i + 1))` (the last two bits
+/// dropped), relative error at most 2^-6 over the interval.
+const GUESS: [u32; 48] = {
+    let mut t = [0u32; 48];
+    let mut j = 0;
+    while j < 48 {
+        let i = j as u64 + 16;
+        t[j] = (((1u64 << 63) / (2 * i + 1)).isqrt() << 2) as u32;
+        j += 1;
+    }
+    t
+};
+
+/// `1 / sqrt(M)` in `U1F31`, in [2^30, 2^31], for `m` in [2^62, 2^64), the
+/// `U2F62` value `M` in [1, 4).
+fn rsqrt_mantissa(m: u64) -> u32 {
+    // M rounded to U2F30: in [2^30, 2^32] (a u64: 2^32 needs 33 bits).
+    let mm = (m >> 32) + ((m >> 31) & 1);
+    // Index by the four bits below the leading 2 bits' position: m >> 58
+    // is i = floor(16 M) in [16, 63].
+    let mut r = u64::from(GUESS[(m >> 58) as usize - 16]);
+    // Newton: r' = r (3 - M r^2) / 2; relative error e -> -(3/2) e^2 - e^3/2:
+    // 2^-6 -> 2^-11.4 -> 2^-21.8 -> 2^-42.
+    // Bounds: r <= 2^31 (1 + 2^-6) throughout (Newton approaches 1/sqrt(M)
+    // <= 1 from below, plus rounding), so r^2 < 2^63; r2 < 2^31 (1 + 2^-5)
+    // and mm <= 2^32, so mm r2 < 2^64; M r^2 is within 2^-4 of 1, so h > 0
+    // and h < 2^31 (1 + 2^-5), r h < 2^63.
+    let mut k = 0;
+    while k < 3 {
+        let r2 = (r * r + (1 << 30)) >> 31; // r^2 in U1F31
+        let t = (mm * r2 + (1 << 30)) >> 31; // M r^2 in U2F30
+                                             // (3 - M r^2) / 2 in U1F31 has the raw value of 3 - M r^2 in U2F30.
+        let h = (3u64 << 30) - t;
+        r = (r * h + (1 << 30)) >> 31;
+        k += 1;
+    }
+    // 1/sqrt(M) lies in (1/2, 1]: clipping only moves r towards it.
+    r.clamp(1 << 30, 1 << 31) as u32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powers_of_four_are_exact() {
+        for b in 0..32 {
+            let r = rsqrt(1u64 << (2 * b)).unwrap();
+            assert_eq!((r.mantissa(), r.exp()), (U1F31::ONE, -b));
+        }
+        // 2^(2b + 1): mantissa 2^-1/2, exponent -b.
+        for b in 0..32 {
+            let r = rsqrt(1u64 << (2 * b + 1)).unwrap();
+            assert_eq!(r.exp(), -b);
+            assert!((i64::from(r.mantissa().to_bits()) - 1_518_500_250).abs() <= 3);
+        }
+    }
+
+    #[test]
+    fn axes_and_edges() {
+        assert_eq!(rsqrt(0), None);
+        assert_eq!(normalize_raw([0; 3]), None);
+        let one = 1 << 30;
+        for c in [1, 7, -1, 1 << 20, i32::MAX, i32::MIN] {
+            let s = c.signum();
+            assert_eq!(normalize_raw([c, 0, 0]), Some([s * one, 0, 0]));
+            assert_eq!(normalize_raw([0, c, 0]), Some([0, s * one, 0]));
+            assert_eq!(normalize_raw([0, 0, c]), Some([0, 0, s * one]));
+        }
+        // The largest squared length, 3 * 2^62: (-1, -1, -1) / sqrt(3).
+        // 2^30 / sqrt(3) = 619925131.1...
+        let n = normalize_raw([i32::MIN; 3]).unwrap();
+        for c in n {
+            assert!((c + 619_925_131).abs() <= 2, "{c}");
+        }
+        let r = rsqrt(u64::MAX).unwrap(); // 2^-32 (1 + 2^-65)
+        assert_eq!(r.exp(), -31);
+        assert!(r.mantissa().to_bits() >= (1 << 30) && r.mantissa().to_bits() <= (1 << 30) + 2);
+    }
+
+    #[test]
+    fn pythagorean_triples() {
+        // (3, 4, 12) / 13 and (2, 3, 6) / 7 at several scales.
+        for scale in [1, 3, 1000, 1 << 16, 100_000] {
+            for (v, d) in [([3, 4, 12], 13i64), ([2, -3, 6], 7)] {
+                let n = normalize_raw(v.map(|c| c * scale)).unwrap();
+                for (c, vc) in n.iter().zip(v) {
+                    // Exact: vc 2^30 / d, rounded; compared in multiplied form.
+                    let exact2 = i64::from(vc) * (1 << 31);
+                    assert!(
+                        (i64::from(*c) * 2 * d - exact2).abs() <= 4 * d,
+                        "{v:?} {scale}"
+                    );
+                }
+            }
+        }
+    }
+}
