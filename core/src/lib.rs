@@ -42,6 +42,7 @@
 #![deny(missing_docs, missing_debug_implementations)]
 
 pub mod color;
+pub mod mesh;
 pub mod num;
 pub mod raster;
 pub mod target;
