@@ -6,7 +6,7 @@ use std::collections::BTreeSet;
 
 use fixel_host_tests::oracle::{covered_samples, guard_band, snap_vertex};
 use fixel_host_tests::oracle3d::{
-    attenuation, averaged_normals, project, render_mesh, vertex_z, viewport, Camera, Cull,
+    attenuation, averaged_normals, project, render_mesh, to_byte, vertex_z, viewport, Camera, Cull,
     Fragment, Frame, Light, Material, Mesh, Projection, Scene, Shading, Viewer,
 };
 use glam::{DMat4, DVec2, DVec3};
@@ -842,4 +842,35 @@ fn a_closed_cube_is_watertight_from_random_cameras() {
     }
     println!("cube scenes: {cut} cut by the near plane, {whole} whole ({banded} clipped to the band), {samples} front samples");
     assert!(cut >= 30 && whole >= 30 && banded >= 30 && samples > 100_000);
+}
+
+#[test]
+fn normals_follow_the_model_transform_by_its_inverse_transpose() {
+    // The plane z = y (normal (0, -1, 1) / sqrt 2) stretched by 2 in y
+    // becomes z = y / 2, of normal (0, -1, 2) / sqrt 5: lit head-on,
+    // cos(alpha) = 2 / sqrt 5 for every method.
+    let m = Material { kd: 1.0, ..black() };
+    let s = scene(front_camera(PERSPECTIVE), vec![head_on()], Viewer::Local);
+    let want = 255.0 * 2.0 / 5f64.sqrt();
+    for shading in SHADINGS {
+        let mut mesh = triangle(
+            [
+                DVec3::new(-1.0, -1.0, -1.0),
+                DVec3::new(1.0, -1.0, -1.0),
+                DVec3::new(0.0, 1.0, 1.0),
+            ],
+            [DVec3::new(0.0, -1.0, 1.0).normalize(); 3],
+            m,
+            shading,
+            Cull::Back,
+        );
+        mesh.model = DMat4::from_scale(DVec3::new(1.0, 2.0, 1.0));
+        let frags = render_mesh(&s, &mesh).unwrap();
+        assert!(frags.len() > 100, "{shading:?}");
+        for f in &frags {
+            assert_rgb(f, [want; 3]);
+            assert_eq!(f.rounded_color(), [228, 228, 228, 255]);
+        }
+    }
+    assert_eq!(to_byte(2.0 / 5f64.sqrt()), 228);
 }
