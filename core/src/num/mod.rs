@@ -23,12 +23,14 @@
 //! None of these functions divides: a Cortex-M0 has no division instruction.
 //! Square roots and reciprocals come from a small table (computed at compile
 //! time from the formula in its comment) refined by Newton-Raphson steps in
-//! 32 x 32 -> 64-bit products. None panics: out-of-range inputs are clipped by
+//! 32 x 32 -> 64-bit products (four 16-bit multiplies on a Cortex-M0, which
+//! has no 64-bit multiply). None panics: out-of-range inputs are clipped by
 //! the rule each function states or give `None`.
 
 mod pow;
 mod recip;
 mod rsqrt;
+mod wide;
 
 pub use pow::powi_unit;
 pub use recip::{recip, Recip};

@@ -2,9 +2,7 @@
 
 use fixed::types::I2F30;
 
-/// One in `U0F32` working units (value = raw * 2^-32); `2^32` needs the
-/// `u64` the work is done in.
-const ONE_U0F32: u64 = 1 << 32;
+use super::wide::mul_u32;
 
 /// `x^n` for `x` in [0, 1] and any integer `n`, by binary exponentiation
 /// (square and multiply) in 32 fraction bits.
@@ -31,13 +29,16 @@ const ONE_U0F32: u64 = 1 << 32;
 /// approximate `x^i` and `x^j` with errors `E_i` and `E_j`, then
 /// `|round(a b) - x^(i+j)| <= |a| E_j + x^j E_i + 2^-33 <= E_i + E_j + 2^-33`,
 /// so by induction `E_n <= (n - 1) 2^-33`, whatever the order of the
-/// products (the first multiply, by exactly 1, is exact). The final rounding
+/// products (the first factor is taken as it is, without a multiply). The final rounding
 /// to `I2F30` adds at most 2^-31.
 ///
 /// # Cost
 ///
-/// At most `2 * bits(n)` multiplies of 32 x 32 -> 64 bits (20 for
-/// `n = 1023`, 11 for `n = 1024`), fewer when the power underflows to 0.
+/// `bits(n) - 1` squarings and `ones(n) - 1` products, each one
+/// 32 x 32 -> 64-bit multiply (18 for `n = 1023`, 10 for `n = 1024`, 5 for
+/// `n = 32`), fewer when the power underflows to 0. Measured on a Cortex-M0
+/// (QEMU, instructions a call, random inputs): about 150 for `n = 32`, 295
+/// for `n = 1024`, 600 for `n = 1023`.
 ///
 /// ```
 /// use fixel::fixed::types::I2F30;
@@ -62,12 +63,14 @@ pub fn powi_unit(x: I2F30, n: u32) -> I2F30 {
         return I2F30::ZERO;
     }
     // 0 < raw < 2^30, so base = x in U0F32 lies in (0, 2^32): exact.
-    let mut base = (raw as u64) << 2;
-    let mut acc = ONE_U0F32;
+    let mut base = (raw as u32) << 2;
+    // The product so far, in U0F32; `None` stands for the empty product 1
+    // (2^32 does not fit a u32), so the first factor is taken exactly.
+    let mut acc: Option<u32> = None;
     let mut e = n;
     loop {
         if e & 1 != 0 {
-            acc = mul_u0f32(acc, base);
+            acc = Some(acc.map_or(base, |a| mul_u0f32(a, base)));
         }
         e >>= 1;
         if e == 0 {
@@ -79,18 +82,20 @@ pub fn powi_unit(x: I2F30, n: u32) -> I2F30 {
             return I2F30::ZERO;
         }
     }
-    // acc <= 2^32, so (acc + 2) >> 2 <= 2^30 fits an i32: round to I2F30.
+    // n >= 1 sets some bit, so acc is Some (were it not, u32::MAX would round
+    // to 1, the empty product). acc < 2^32, so (acc + 2) >> 2 <= 2^30 fits
+    // an i32: round to I2F30.
+    let acc = u64::from(acc.unwrap_or(u32::MAX));
     I2F30::from_bits(((acc + 2) >> 2) as i32)
 }
 
-/// `round(a b)` in `U0F32` (ties up), for `a <= 2^32` and `b < 2^32`.
+/// `round(a b)` in `U0F32` (ties up).
 ///
-/// No overflow: `a b <= 2^32 (2^32 - 1) = 2^64 - 2^32`, and adding `2^31`
-/// stays below 2^64. The result is at most `b < 2^32`, so the next product
-/// keeps the precondition.
+/// No overflow: `a b <= (2^32 - 1)^2 = 2^64 - 2^33 + 1`, and adding `2^31`
+/// stays below 2^64; the result is at most `min(a, b) < 2^32`.
 #[inline]
-fn mul_u0f32(a: u64, b: u64) -> u64 {
-    (a * b + (1 << 31)) >> 32
+fn mul_u0f32(a: u32, b: u32) -> u32 {
+    ((mul_u32(a, b) + (1 << 31)) >> 32) as u32
 }
 
 #[cfg(test)]

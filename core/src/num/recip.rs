@@ -2,6 +2,8 @@
 
 use fixed::types::{I16F16, U1F31};
 
+use super::wide::mul_u32;
+
 /// `1 / w` as a mantissa and a power of two: `mantissa * 2^exp`.
 ///
 /// # Guarantees
@@ -38,7 +40,8 @@ impl Recip {
     /// 2^22 (the mantissa's relative error, then the final rounding).
     pub fn mul_raw(self, x: i32, shift: u32) -> Option<i32> {
         // |x| <= 2^31 and mantissa <= 2^31: |p| <= 2^62 fits an i64.
-        let p = i64::from(x) * i64::from(self.mantissa.to_bits());
+        let m = mul_u32(x.unsigned_abs(), self.mantissa.to_bits()) as i64;
+        let p = if x < 0 { -m } else { m };
         // x 2^shift / w = p 2^(exp + shift - 31): shift p right by `right`.
         let right = 31 - i64::from(self.exp) - i64::from(shift);
         if right > 0 {
@@ -121,28 +124,28 @@ const GUESS: [u32; 32] = {
 /// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
 /// `U1F31` value `d`, in (2^30, 2^31].
 fn recip_mantissa(d: u32) -> u32 {
-    let d64 = u64::from(d);
     // Bits 30..26 of d: the first five fraction bits of D.
-    let mut r = u64::from(GUESS[((d >> 26) & 31) as usize]);
+    let mut r = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so
     // 2^-6 -> 2^-12 -> 2^-24 -> 2^-48, then a few LSB of truncation.
-    // Bounds: r < 2^31 (1/D < 1 within 2^-6: r <= 2^31 (1 + 2^-6)), d < 2^32,
-    // so d r < 2^64 and (d r) >> 31 < 2^33; 2 - D r lies within (1/2, 3/2)
-    // as D r is within 2^-6 of 1, so t in (2^30, 2^32) and r t < 2^64.
+    // Bounds: r <= 2^31 (Newton approaches 1/D <= 1 from below), d < 2^32,
+    // so d r < 2^63 and dr = (d r) >> 31 < 2^32; D r is within 2^-6 of 1,
+    // so t = 2 - D r lies in (2^31 (1 - 2^-6), 2^31 (1 + 2^-6)) and r t < 2^63.
     let mut k = 0;
     while k < 3 {
-        let dr = (d64 * r) >> 31; // D r in U1F31 (about 2^31)
-        let t = (1u64 << 32) - dr; // 2 - D r in U1F31, positive (see above)
-        r = (r * t) >> 31;
+        let dr = (mul_u32(d, r) >> 31) as u32; // D r in U1F31 (about 2^31)
+        let t = (1u64 << 32) - u64::from(dr); // 2 - D r in U1F31, positive
+        r = (mul_u32(r, t as u32) >> 31) as u32;
         k += 1;
     }
     // Round: r = floor(2^62 / d + 1/2) <=> -d <= 2 e < d with e = 2^62 - d r.
     // Newton's result is within a few LSB, so the loop ends in a few steps;
     // 8 steps are a hard cap (the host tests show 1 suffices). No ties:
     // 2^63 = d (2 r + 1) has no solution for d >= 2^31.
-    // |e| < 2^40 here, so e and 2 e fit an i64.
+    // d r < 2^63 fits an i64, and |e| < 2^40 here, so 2 e fits too.
     let di = i64::from(d);
-    let mut e = (1i64 << 62) - di * r as i64;
+    let mut r = i64::from(r);
+    let mut e = (1i64 << 62) - mul_u32(d, r as u32) as i64;
     let mut k = 0;
     while k < 8 {
         if 2 * e >= di {

@@ -3,6 +3,8 @@
 
 use fixed::types::{I16F16, I2F30, U1F31};
 
+use super::wide::mul_u32;
+
 /// `1 / sqrt(s)` as a mantissa and a power of two: `mantissa * 2^exp`.
 ///
 /// # Guarantees
@@ -102,20 +104,23 @@ pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
     // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
     let s = v
         .iter()
-        .map(|&c| i64::from(c).unsigned_abs().pow(2))
+        .map(|&c| mul_u32(c.unsigned_abs(), c.unsigned_abs()))
         .sum::<u64>();
     if s == 0 {
         return None;
     }
     let k = s.leading_zeros() / 2;
-    let r = i64::from(rsqrt_mantissa(s << (2 * k)));
+    let r = rsqrt_mantissa(s << (2 * k));
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;
     let half = 1i64 << (right - 1);
     Some(v.map(|c| {
-        // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62; half <= 2^31: no overflow.
-        let q = (i64::from(c) * r + half) >> right;
+        // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62 fits an i64; half <= 2^31:
+        // no overflow.
+        let m = mul_u32(c.unsigned_abs(), r) as i64;
+        let p = if c < 0 { -m } else { m };
+        let q = (p + half) >> right;
         q.clamp(-(1 << 30), 1 << 30) as i32
     }))
 }
@@ -138,28 +143,29 @@ const GUESS: [u32; 48] = {
 /// `1 / sqrt(M)` in `U1F31`, in [2^30, 2^31], for `m` in [2^62, 2^64), the
 /// `U2F62` value `M` in [1, 4).
 fn rsqrt_mantissa(m: u64) -> u32 {
-    // M rounded to U2F30: in [2^30, 2^32] (a u64: 2^32 needs 33 bits).
-    let mm = (m >> 32) + ((m >> 31) & 1);
-    // Index by the four bits below the leading 2 bits' position: m >> 58
-    // is i = floor(16 M) in [16, 63].
-    let mut r = u64::from(GUESS[(m >> 58) as usize - 16]);
+    // M rounded to U2F30, in [2^30, 2^32); at the very top (m >= 2^64 - 2^31)
+    // the rounding would give 2^32, kept at 2^32 - 1 (relative error 2^-32).
+    let mm = ((m >> 32) as u32).saturating_add(((m >> 31) & 1) as u32);
+    // m >> 58 is i = floor(16 M) in [16, 63].
+    let mut r = GUESS[(m >> 58) as usize - 16];
     // Newton: r' = r (3 - M r^2) / 2; relative error e -> -(3/2) e^2 - e^3/2:
     // 2^-6 -> 2^-11.4 -> 2^-21.8 -> 2^-42.
     // Bounds: r <= 2^31 (1 + 2^-6) throughout (Newton approaches 1/sqrt(M)
-    // <= 1 from below, plus rounding), so r^2 < 2^63; r2 < 2^31 (1 + 2^-5)
-    // and mm <= 2^32, so mm r2 < 2^64; M r^2 is within 2^-4 of 1, so h > 0
-    // and h < 2^31 (1 + 2^-5), r h < 2^63.
+    // <= 1 from below, plus rounding), so r < 2^32 and r^2 < 2^63; r2 < 2^31
+    // (1 + 2^-5) and mm < 2^32, so t < 2^32 (M r^2 is within 2^-4 of 1);
+    // h > 0 and h < 2^31 (1 + 2^-5) < 2^32. Each product is a u32 x u32
+    // below 2^64, and each rounding half (2^30) keeps the sum below 2^64.
     let mut k = 0;
     while k < 3 {
-        let r2 = (r * r + (1 << 30)) >> 31; // r^2 in U1F31
-        let t = (mm * r2 + (1 << 30)) >> 31; // M r^2 in U2F30
-                                             // (3 - M r^2) / 2 in U1F31 has the raw value of 3 - M r^2 in U2F30.
-        let h = (3u64 << 30) - t;
-        r = (r * h + (1 << 30)) >> 31;
+        let r2 = ((mul_u32(r, r) + (1 << 30)) >> 31) as u32; // r^2 in U1F31
+        let t = ((mul_u32(mm, r2) + (1 << 30)) >> 31) as u32; // M r^2 in U2F30
+                                                              // (3 - M r^2) / 2 in U1F31 has the raw value of 3 - M r^2 in U2F30.
+        let h = (3u32 << 30) - t;
+        r = ((mul_u32(r, h) + (1 << 30)) >> 31) as u32;
         k += 1;
     }
     // 1/sqrt(M) lies in (1/2, 1]: clipping only moves r towards it.
-    r.clamp(1 << 30, 1 << 31) as u32
+    r.clamp(1 << 30, 1 << 31)
 }
 
 #[cfg(test)]
