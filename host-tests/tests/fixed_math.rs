@@ -339,6 +339,25 @@ fn recip_mantissa_and_products() {
             ),
         }
     }
+    // Small w and large shifts: results that need a left shift, up to and
+    // beyond the i32 limits.
+    for w in 1..=64 {
+        let r = recip(I16F16::from_bits(w)).unwrap();
+        for shift in 0..=40 {
+            for x in [-3, -2, -1, 0, 1, 2, 3, 1000, -77_777, i32::MIN, i32::MAX] {
+                let exact = f64::from(x) * pow2(shift + 16) / f64::from(w);
+                let bound = 0.5 + exact.abs() * pow2(-31);
+                match r.mul_raw(x, shift as u32) {
+                    Some(q) => {
+                        let err = (f64::from(q) - exact).abs();
+                        prod.add(err, || format!("x = {x}, w = {w}, shift {shift}"));
+                        assert!(err <= bound + EPS, "x = {x}, w = {w}, shift {shift}");
+                    }
+                    None => assert!(exact.abs() + bound >= 2f64.powi(31) - 1.0),
+                }
+            }
+        }
+    }
     prod.print("recip mul_raw error", "LSB of the result");
     let r = recip(I16F16::from_num(3)).unwrap();
     assert_eq!(r.quotient(I16F16::from_num(-9)), Some(I16F16::from_num(-3)));

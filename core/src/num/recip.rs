@@ -58,9 +58,13 @@ impl Recip {
             // |p| >= 1 times 2^32 cannot fit an i32.
             None
         } else {
-            // 0 <= -right <= 31 and |p| <= 2^62: checked.
-            let v = p.checked_mul(1i64 << -right)?;
-            i32::try_from(v).ok()
+            // 0 <= left <= 31. |p| > 2^(31 - left) cannot fit; otherwise
+            // |p 2^left| <= 2^31 fits an i64 and the last check is exact.
+            let left = (-right) as u32;
+            if p.unsigned_abs() > 1 << (31 - left) {
+                return None;
+            }
+            i32::try_from(p << left).ok()
         }
     }
 
@@ -200,6 +204,12 @@ mod tests {
         assert_eq!((r.mantissa(), r.exp()), (U1F31::ONE, 16));
         assert_eq!(r.quotient(I16F16::ONE), None); // 65536 does not fit I16F16
         assert_eq!(r.mul_raw(1, 0), Some(1 << 16));
+        // x 2^(16 + shift): the left-shift branches and their limits.
+        assert_eq!(r.mul_raw(1, 14), Some(1 << 30));
+        assert_eq!(r.mul_raw(1, 15), None);
+        assert_eq!(r.mul_raw(-1, 15), Some(i32::MIN));
+        assert_eq!(r.mul_raw(-1, 16), None);
+        assert_eq!(r.mul_raw(0, 16), Some(0));
         let r = recip(I16F16::MAX).unwrap(); // about 2^-15
         assert_eq!(r.exp(), -14);
         assert_eq!(r.quotient(I16F16::MAX), Some(I16F16::ONE));

@@ -6,14 +6,16 @@
 /// On a Cortex-M0 (ARMv6-M: no `UMULL`, and a `u64` product is a call of
 /// the full 64 x 64-bit `__aeabi_lmul`) by [`mul_u32_split`]; elsewhere the
 /// native widening multiply (one `UMULL` on ARMv7-M, one `MUL` on 64-bit
-/// hosts).
+/// hosts). ARMv6-M is told apart by `target_has_atomic = "32"`, which it
+/// lacks (no compare-and-swap) and ARMv7-M has: ARM's target features, such
+/// as `thumb2`, are not visible to `cfg` on a stable compiler.
 #[inline(always)]
 pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
-    #[cfg(all(target_arch = "arm", not(target_feature = "thumb2")))]
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
     {
         mul_u32_split(a, b)
     }
-    #[cfg(not(all(target_arch = "arm", not(target_feature = "thumb2"))))]
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
     {
         u64::from(a) * u64::from(b)
     }
@@ -21,7 +23,7 @@ pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
 
 /// `a b` from four 16 x 16 -> 32-bit products (`MULS`) and two carries.
 #[cfg_attr(
-    not(all(target_arch = "arm", not(target_feature = "thumb2"))),
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
     allow(dead_code)
 )]
 #[inline(always)]
