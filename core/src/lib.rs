@@ -41,7 +41,9 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs, missing_debug_implementations)]
 
+pub mod camera;
 pub mod color;
+pub mod geom;
 pub mod mesh;
 pub mod num;
 pub mod raster;
@@ -50,5 +52,6 @@ pub mod target;
 pub use fixed;
 
 pub use color::Rgba;
+pub use raster::{Cull, Position};
 pub use raster::{Exact, Fast, Interpolation, RasterError, Rasterizer, ScreenVertex, Shading};
 pub use target::{flush, Frame, FrameBuf, RgbaZ, SizeError, Target, Z_FAR};

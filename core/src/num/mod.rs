@@ -8,7 +8,9 @@
 //! |---|---|---|---|
 //! | [`rsqrt`] | `u64` integer `s > 0` | [`Rsqrt`]: `U1F31` mantissa in [1/2, 1] x 2^exp | relative 3 x 2^-31 |
 //! | [`normalize`] / [`normalize_raw`] | three `I16F16` (or any common scale, raw `i32`) | unit vector, `I2F30` | 2 LSB (2^-29) per component |
+//! | [`normalize_wide`] | three `i128` (any common scale) | unit vector, `I2F30` | 3 LSB (3 x 2^-30) per component |
 //! | [`powi_unit`] | `I2F30` clipped to [0, 1], `n: u32` | `I2F30` in [0, 1] | `(n - 1) 2^-33 + 2^-31` |
+//! | [`recip_u64`] | integer `w >= 1` | [`Recip`] | relative 2^-30 |
 //! | [`recip`] | `I16F16` `w > 0` | [`Recip`]: `U1F31` mantissa in (1/2, 1] x 2^exp | mantissa correctly rounded (relative 2^-31) |
 //!
 //! Why these formats: a unit vector's components lie in [-1, 1], which
@@ -33,5 +35,5 @@ mod rsqrt;
 mod wide;
 
 pub use pow::powi_unit;
-pub use recip::{recip, Recip};
-pub use rsqrt::{normalize, normalize_raw, rsqrt, Rsqrt};
+pub use recip::{recip, recip_u64, Recip};
+pub use rsqrt::{normalize, normalize_raw, normalize_wide, rsqrt, Rsqrt};

@@ -112,6 +112,28 @@ pub fn recip(w: I16F16) -> Option<Recip> {
     })
 }
 
+/// The reciprocal of a positive integer `w` (`w >= 1`; 0 gives `None`), as
+/// mantissa and exponent: `1 / w = mantissa * 2^exp`, `exp` in [-63, 0].
+///
+/// For a fixed-point `w` with `f` fraction bits (an `I32F32` raw value, say),
+/// the reciprocal of the value is this one times `2^f`: add `f` to `exp`.
+/// The top 32 significant bits of `w` are used (truncated, relative error
+/// below 2^-31), then the mantissa is correctly rounded: relative error of
+/// the pair below 2^-30. No division.
+pub fn recip_u64(w: u64) -> Option<Recip> {
+    if w == 0 {
+        return None;
+    }
+    // 0 <= lz <= 63: d in [2^31, 2^32) is the U1F31 value D in [1, 2) with
+    // w = D 2^(63 - lz) (up to the truncated bits), so 1/w = (1/D) 2^(lz - 63).
+    let lz = w.leading_zeros();
+    let d = ((w << lz) >> 32) as u32;
+    Some(Recip {
+        mantissa: U1F31::from_bits(recip_mantissa(d)),
+        exp: lz as i32 - 63,
+    })
+}
+
 /// Guesses of `1 / D` (`U1F31`) for `D` in `[1 + i/32, 1 + (i + 1)/32)`: the
 /// reciprocal of the interval's midpoint, `2^31 * 64 / (65 + 2 i)`, relative
 /// error at most 2^-6 over the interval.

@@ -125,6 +125,27 @@ pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
     }))
 }
 
+/// The unit vector `v / |v|` of three wide integers (any common scale), as
+/// `I2F30` raw values, or `None` for the zero vector.
+///
+/// The triple is first shifted right (rounding towards -infinity) by the
+/// smallest `k` that brings every component into `i32`; that moves each
+/// component by less than `2^k`, at most `2^-30` of the largest one, which
+/// adds at most 1 LSB of `I2F30` to the 2 LSB of [`normalize_raw`]. Bound:
+/// 3 LSB (`3 * 2^-30`) per component. Every `i128` triple but zero is
+/// accepted.
+pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
+    // The magnitude's bit length; |c| < 2^31 for every c after the shift.
+    let bits = v
+        .iter()
+        .map(|c| 128 - c.unsigned_abs().leading_zeros())
+        .max()
+        .unwrap_or(0);
+    let k = bits.saturating_sub(31);
+    // After the shift every component lies in [-2^31, 2^31): fits an i32.
+    normalize_raw(v.map(|c| (c >> k) as i32))
+}
+
 /// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,
 /// `i` in 16..64: the value at the interval's midpoint,
 /// `2^31 sqrt(32 / (2 i + 1)) = 4 sqrt(2^63 / (2 i + 1))` (the last two bits

@@ -1,0 +1,211 @@
+//! Points, vectors and affine transforms of 3D space in fixed point.
+//!
+//! # Formats
+//!
+//! Model, world and view coordinates and every matrix entry are `I32F32`:
+//! range `-2^31 ..< 2^31`, resolution `2^-32`. The 32 fraction bits matter
+//! most for depth: near the near plane `n` the 16-bit Z changes by one unit
+//! when the view-space depth changes by about `n / 65535`, so a scene with
+//! `n = 1/16` needs view-space depth to about `2^-20`, and composed
+//! transforms lose a few bits each. Every product of two `I32F32` values is
+//! formed exactly in `i128` (below `2^126`) and rounded once to the nearest
+//! `2^-32`, ties towards +infinity; sums of three or four such products stay
+//! below `2^128` before the rounding. A result outside `I32F32` is `None`,
+//! never wrapped.
+
+use fixed::types::I32F32;
+
+/// A point or vector: `[x, y, z]`.
+pub type Vec3 = [I32F32; 3];
+
+/// `round(p / 2^32)` of an exact `i128` sum of products of raw `I32F32`
+/// values, or `None` outside `i64`.
+pub(crate) fn round_raw(p: i128) -> Option<i64> {
+    // |p| < 2^127 - 2^31 for every sum formed here (at most four products
+    // below 2^126 plus a term below 2^95): the half cannot overflow.
+    i64::try_from((p + (1 << 31)) >> 32).ok()
+}
+
+/// The cross product `a x b` of two raw triples, exact.
+///
+/// Each product of two `i64` is below `2^126` in magnitude, each difference
+/// below `2^127`: no overflow.
+pub(crate) fn cross_raw(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
+    let m = |x: i64, y: i64| i128::from(x) * i128::from(y);
+    [
+        m(a[1], b[2]) - m(a[2], b[1]),
+        m(a[2], b[0]) - m(a[0], b[2]),
+        m(a[0], b[1]) - m(a[1], b[0]),
+    ]
+}
+
+/// The raw bits of a [`Vec3`].
+pub(crate) fn raw(v: Vec3) -> [i64; 3] {
+    v.map(I32F32::to_bits)
+}
+
+/// An affine transform `p -> L p + t` of 3D points, as three rows
+/// `[L_i0, L_i1, L_i2, t_i]` of `I32F32` entries.
+///
+/// Rows are what a transform's user writes down: a rotation's rows are the
+/// new axes, a scale the diagonal, a translation the last column. Composing
+/// and applying round every entry to `2^-32` once (see the module docs).
+///
+/// ```
+/// use fixel::fixed::types::I32F32;
+/// use fixel::geom::Affine;
+///
+/// let v = |x: i32, y: i32, z: i32| [x, y, z].map(I32F32::from_num);
+/// let move_x = Affine::translation(v(3, 0, 0));
+/// let double = Affine::scale(v(2, 2, 2));
+/// // First double, then move: (1, 2, 3) -> (2, 4, 6) -> (5, 4, 6).
+/// let t = double.then(&move_x).unwrap();
+/// assert_eq!(t.point(v(1, 2, 3)), Some(v(5, 4, 6)));
+/// // Vectors are not moved.
+/// assert_eq!(t.vector(v(1, 2, 3)), Some(v(2, 4, 6)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Affine {
+    rows: [[I32F32; 4]; 3],
+}
+
+impl Default for Affine {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl Affine {
+    /// The identity.
+    pub const IDENTITY: Self = {
+        let (o, z) = (I32F32::ONE, I32F32::ZERO);
+        Self {
+            rows: [[o, z, z, z], [z, o, z, z], [z, z, o, z]],
+        }
+    };
+
+    /// The transform with these rows `[L_i0, L_i1, L_i2, t_i]`.
+    pub const fn from_rows(rows: [[I32F32; 4]; 3]) -> Self {
+        Self { rows }
+    }
+
+    /// The rows.
+    pub const fn rows(&self) -> [[I32F32; 4]; 3] {
+        self.rows
+    }
+
+    /// The translation by `t`.
+    pub const fn translation(t: Vec3) -> Self {
+        let mut a = Self::IDENTITY;
+        a.rows[0][3] = t[0];
+        a.rows[1][3] = t[1];
+        a.rows[2][3] = t[2];
+        a
+    }
+
+    /// The scale by `s` along the axes.
+    pub const fn scale(s: Vec3) -> Self {
+        let z = I32F32::ZERO;
+        Self {
+            rows: [[s[0], z, z, z], [z, s[1], z, z], [z, z, s[2], z]],
+        }
+    }
+
+    /// Raw entries: row `i`, column `j`.
+    fn at(&self, i: usize, j: usize) -> i64 {
+        self.rows[i][j].to_bits()
+    }
+
+    /// The linear part applied to raw `v`, plus `t_i * 2^32` when `point`,
+    /// rounded; `None` when a result leaves `I32F32`.
+    fn apply(&self, v: [i64; 3], point: bool) -> Option<[i64; 3]> {
+        let mut out = [0; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            // Each product is below 2^126, but three of them and the
+            // translation may not fit i128: the sum is checked.
+            let mut s: i128 = 0;
+            for (j, &c) in v.iter().enumerate() {
+                s = s.checked_add(i128::from(self.at(i, j)) * i128::from(c))?;
+            }
+            if point {
+                s = s.checked_add(i128::from(self.at(i, 3)) << 32)?;
+            }
+            *o = round_raw(s)?;
+        }
+        Some(out)
+    }
+
+    /// `L p + t`, or `None` when a coordinate leaves `I32F32`.
+    pub fn point(&self, p: Vec3) -> Option<Vec3> {
+        self.apply(raw(p), true).map(|r| r.map(I32F32::from_bits))
+    }
+
+    /// `L v`, or `None` when a coordinate leaves `I32F32`.
+    pub fn vector(&self, v: Vec3) -> Option<Vec3> {
+        self.apply(raw(v), false).map(|r| r.map(I32F32::from_bits))
+    }
+
+    /// Raw form of [`Affine::point`].
+    pub(crate) fn point_raw(&self, p: [i64; 3]) -> Option<[i64; 3]> {
+        self.apply(p, true)
+    }
+
+    /// Raw form of [`Affine::vector`].
+    pub(crate) fn vector_raw(&self, v: [i64; 3]) -> Option<[i64; 3]> {
+        self.apply(v, false)
+    }
+
+    /// `after ∘ self`: first `self`, then `after`. `None` when an entry
+    /// leaves `I32F32`.
+    pub fn then(&self, after: &Affine) -> Option<Affine> {
+        let mut rows = [[I32F32::ZERO; 4]; 3];
+        for (i, row) in rows.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                let mut s: i128 = 0;
+                for k in 0..3 {
+                    s = s.checked_add(i128::from(after.at(i, k)) * i128::from(self.at(k, j)))?;
+                }
+                if j == 3 {
+                    s = s.checked_add(i128::from(after.at(i, 3)) << 32)?;
+                }
+                *e = I32F32::from_bits(round_raw(s)?);
+            }
+        }
+        Some(Affine { rows })
+    }
+
+    /// The cofactor matrix of the linear part, times the sign of its
+    /// determinant: the inverse transpose up to a positive scale, which is
+    /// what normals need (they are renormalized after the transform). Raw
+    /// entries with 64 fraction bits, exact (each a difference of two
+    /// products below `2^126`). All zero for a singular linear part.
+    pub(crate) fn normal_matrix(&self) -> [[i128; 3]; 3] {
+        let a = |i: usize, j: usize| i128::from(self.at(i, j));
+        let mut c = [[0i128; 3]; 3];
+        for (i, row) in c.iter_mut().enumerate() {
+            for (j, e) in row.iter_mut().enumerate() {
+                let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+                let (j1, j2) = ((j + 1) % 3, (j + 2) % 3);
+                *e = a(i1, j1) * a(i2, j2) - a(i1, j2) * a(i2, j1);
+            }
+        }
+        // det = sum_j a(0, j) c(0, j); its sign only. Both factors are
+        // shifted down to at most 62 significant bits, so each product is
+        // below 2^124 and the sum below 2^126; the relative error, 2^-61,
+        // only matters for a linear part singular to that precision, which
+        // gets the positive sign.
+        let width = |x: &[i128]| {
+            let bits = x
+                .iter()
+                .map(|v| 128 - v.unsigned_abs().leading_zeros())
+                .max()
+                .unwrap_or(0);
+            bits.saturating_sub(62)
+        };
+        let row0 = [a(0, 0), a(0, 1), a(0, 2)];
+        let (sa, sc) = (width(&row0), width(&c[0]));
+        let det: i128 = (0..3).map(|j| (row0[j] >> sa) * (c[0][j] >> sc)).sum();
+        let det_sign = if det < 0 { -1 } else { 1 };
+        c.map(|row| row.map(|e| e * det_sign))
+    }
+}
