@@ -3,9 +3,60 @@
 //! Vertices are snapped to a grid of `2^-S` pixel, coverage follows the
 //! top-left rule, and depth and colors are interpolated linearly in screen
 //! space with integer steps, exactly or fast (see [`Exact`], [`Fast`]).
+//!
+//! # 3D entry points
+//!
+//! [`Rasterizer::draw_flat`], [`Rasterizer::draw_intensity`] and
+//! [`Rasterizer::draw_linear`] take [`Position`]s, snap them like [`Rasterizer::draw`], cover
+//! exactly the samples `draw` covers for the same positions, interpolate and
+//! test depth the same way, and return `Ok(true)` when the triangle was kept
+//! by the cull rule (drawn, or kept but off the target) and `Ok(false)` when
+//! it was culled or has zero area after snapping. Errors are `draw`'s.
+//!
+//! ## Facing
+//!
+//! Front faces are counter-clockwise as seen by the camera: with y down,
+//! twice the signed area of the snapped triangle in the caller's vertex
+//! order, `(x1 - x0)(y2 - y0) - (y1 - y0)(x2 - x0)`, is negative. [`Cull`]
+//! says which facing is dropped. A zero-area triangle covers nothing and is
+//! reported as culled whatever the rule.
+//!
+//! ## Intensities (Gouraud)
+//!
+//! [`Rasterizer::draw_intensity`] takes per-vertex R, G, B intensities in an
+//! "8.8" format: a `u16` holding `round(I * 255 * 256)` for an intensity `I`
+//! in `[0, 1]`, range `0..=INTENSITY_MAX = 65280` (255.0 in byte units),
+//! resolution `1/256` of a byte step. Larger inputs are clipped to
+//! `INTENSITY_MAX`. Each channel is interpolated as a 16-bit attribute in
+//! the rasterizer's mode (like Z) and the pixel's byte is `(v + 128) >> 8`,
+//! the 8.8 value rounded to the nearest byte (ties up), at most 255.
+//!
+//! Bound. Let `x` be the unrounded interpolant of the 8.8 vertex values,
+//! in byte units (the 8.8 plane divided by 256). [`Exact`] rounds `256 x`
+//! to an integer (error at most 1/2 of an 8.8 unit) and that to a byte (at
+//! most 1/2 byte), so `|byte - x| <= 1/2 + 1/512`. [`Fast`] is within one
+//! 8.8 unit of `256 x` before the byte rounding, so `|byte - x| < 1/2 +
+//! 1/256`. Against the unrounded `I * 255` of the vertex intensities,
+//! their rounding to 8.8 adds at most 1/512: the byte is within one of the
+//! correctly rounded `round(I * 255)` in both modes.
+//!
+//! ## Linear numerators (Phong)
+//!
+//! [`Rasterizer::draw_linear`] steps `N` components per vertex (an
+//! unnormalized normal, `N = 3`; normal and view-space position, `N = 6`)
+//! as exact numerators: at each sample the shader gets, per component,
+//! `L(p) = D * (w0 a0 + w1 a1 + w2 a2)` where `w` are the barycentric
+//! weights of the caller's vertices and `D` twice the snapped triangle's
+//! area (`1..=2^30`, the same for every sample of a triangle). Equivalently
+//! `L = ±(E12(p) a0 + E20(p) a1 + E01(p) a2)` with the edge functions of the
+//! caller's order, the sign that of its area. Components are clipped to
+//! `±LINEAR_MAX = ±(2^30 - 1)`, which bounds `|L|` below `2^62` at every
+//! point the traversal visits; `L` is stepped by `i64` additions only.
 
 mod edge;
 mod interp;
+mod linear;
+mod lit;
 mod snap;
 #[cfg(test)]
 mod tests;
@@ -16,6 +67,7 @@ use core::marker::PhantomData;
 use fixed::types::I16F16;
 
 pub use interp::{Exact, Fast, Interpolation};
+pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 
 use crate::color::Rgba;
 use crate::target::{RgbaZ, Target};
@@ -118,6 +170,16 @@ struct Setup {
     d: i64,
 }
 
+/// What setup found for a triangle.
+enum Prepared {
+    /// Dropped by the cull rule, or of zero area after snapping.
+    Culled,
+    /// Kept, but no sample of the target lies inside its bounding box.
+    Empty,
+    /// Kept, with samples to visit.
+    Ready(Setup),
+}
+
 impl Setup {
     /// The plane of an attribute with values `a` at the vertices in the
     /// caller's order.
@@ -162,12 +224,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         vertices: &[ScreenVertex; 3],
         shading: Shading,
     ) -> Result<(), RasterError> {
-        let Some(setup) = Self::setup(target, vertices)? else {
+        let xy = vertices.map(|v| (v.x, v.y));
+        let Prepared::Ready(setup) = Self::setup(target, xy, Cull::None)? else {
             return Ok(());
         };
         let z = setup.plane(vertices.map(|v| v.z));
         match shading {
-            Shading::Flat => Self::run(target, &setup, z, [], FlatShader(vertices[0].color)),
+            Shading::Flat => {
+                Self::run::<_, _, 0, 8>(target, &setup, z, [], FlatShader(vertices[0].color));
+            }
             Shading::Gouraud => {
                 let channel =
                     |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
@@ -177,15 +242,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
                     channel(|c| c.b),
                     channel(|c| c.a),
                 ];
-                Self::run(target, &setup, z, colors, GouraudShader);
+                Self::run::<_, _, 4, 8>(target, &setup, z, colors, GouraudShader);
             }
         }
         Ok(())
     }
 
-    /// Steps depth and `N` color planes in i32 where they all fit, in i64
-    /// otherwise.
-    fn run<T, P, const N: usize>(
+    /// Steps depth and `N` color planes of `CB`-bit values in i32 where they
+    /// all fit, in i64 otherwise.
+    fn run<T, P, const N: usize, const CB: u32>(
         target: &mut T,
         setup: &Setup,
         z: Plane,
@@ -197,11 +262,11 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     {
         let (cols, rows) = setup.cols_rows();
         let narrow = M::fits::<i32, 16>(&z, cols, rows)
-            && colors.iter().all(|c| M::fits::<i32, 8>(c, cols, rows));
+            && colors.iter().all(|c| M::fits::<i32, CB>(c, cols, rows));
         if narrow {
             let attrs = (
                 M::stepper::<i32, 16>(&z),
-                colors.map(|c| M::stepper::<i32, 8>(&c)),
+                colors.map(|c| M::stepper::<i32, CB>(&c)),
             );
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 shader.shade(px, a)
@@ -209,7 +274,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         } else {
             let attrs = (
                 M::stepper::<i64, 16>(&z),
-                colors.map(|c| M::stepper::<i64, 8>(&c)),
+                colors.map(|c| M::stepper::<i64, CB>(&c)),
             );
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 shader.shade(px, a)
@@ -217,12 +282,13 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         }
     }
 
-    /// Snaps the vertices, orders them clockwise and finds the samples to
-    /// visit; `None` when there are none.
+    /// Snaps the vertices, applies the cull rule to the snapped triangle,
+    /// orders it clockwise and finds the samples to visit.
     fn setup<T: Target + ?Sized>(
         target: &T,
-        vertices: &[ScreenVertex; 3],
-    ) -> Result<Option<Setup>, RasterError> {
+        xy: [(I16F16, I16F16); 3],
+        cull: Cull,
+    ) -> Result<Prepared, RasterError> {
         let (w, h) = (i32::from(target.width()), i32::from(target.height()));
         // Every sample center must lie in the guard band around the center.
         if (w + 1) / 2 > Self::GUARD_BAND || (h + 1) / 2 > Self::GUARD_BAND {
@@ -230,19 +296,21 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         }
         let (cx, cy) = ((w / 2) << S, (h / 2) << S);
         let mut v = [SubPoint { x: 0, y: 0 }; 3];
-        for (p, vertex) in v.iter_mut().zip(vertices) {
-            *p = snap_point(vertex.x, vertex.y, S, cx, cy).ok_or(RasterError::OutsideGuardBand)?;
+        for (p, &(x, y)) in v.iter_mut().zip(&xy) {
+            *p = snap_point(x, y, S, cx, cy).ok_or(RasterError::OutsideGuardBand)?;
+        }
+        // Facing is a property of the snapped triangle alone, decided before
+        // the target's size is looked at.
+        let mut d = edge::area2(v[0], v[1], v[2]);
+        if d == 0 || cull.drops(d) {
+            return Ok(Prepared::Culled);
         }
         // The vertices are checked first, so a triangle is rejected or
         // accepted the same way whatever the target's size.
         if w == 0 || h == 0 {
-            return Ok(None);
+            return Ok(Prepared::Empty);
         }
         let mut order = [0, 1, 2];
-        let mut d = edge::area2(v[0], v[1], v[2]);
-        if d == 0 {
-            return Ok(None);
-        }
         if d < 0 {
             v.swap(1, 2);
             order.swap(1, 2);
@@ -269,7 +337,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let (x0, x1) = span(x_lo, x_hi, cx, w);
         let (y0, y1) = span(y_lo, y_hi, cy, h);
         if x0 > x1 || y0 > y1 {
-            return Ok(None);
+            return Ok(Prepared::Empty);
         }
         let p0 = SubPoint {
             x: (x0 << S) + half - cx,
@@ -285,7 +353,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             x1: x1 as u16,
             y1: y1 as u16,
         };
-        Ok(Some(Setup {
+        Ok(Prepared::Ready(Setup {
             order,
             rect,
             edges,
