@@ -22,6 +22,7 @@
 
 mod errors;
 mod fill_rule;
+mod lit;
 mod shading;
 
 use core::fmt;
