@@ -44,6 +44,7 @@
 pub mod camera;
 pub mod color;
 pub mod geom;
+pub mod light;
 pub mod mesh;
 pub mod num;
 pub mod raster;

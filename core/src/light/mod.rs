@@ -1,0 +1,157 @@
+//! The Phong illumination model of the contract ("Illumination"), in fixed
+//! point, in view space:
+//!
+//! ```text
+//! I_c = I_a,c k_a O_a,c + sum f_att I_p,c (k_d O_d,c cos(alpha) + k_s O_s,c cos(psi)^n)
+//! cos(alpha) = V_l . n  (clamped at 0; when it is 0 the light adds nothing)
+//! cos(psi)   = V_r . V_e = 2 (n . V_l)(n . V_e) - V_l . V_e  (clamped at 0)
+//! f_att      = 1 (directional), min(1, 1 / (c1 + c2 d + c3 d^2)) (point; 1 for a zero denominator)
+//! ```
+//!
+//! [`Lights::new`] moves one frame's lights to view space (directions by
+//! the view's linear part, then `V_l = normalize(-direction)`; positions by
+//! the whole view transform). [`Lights::shader`] multiplies out, per light
+//! and channel, the products `I_p k_d O_d` and `I_p k_s O_s` of one
+//! material, and [`Shader::intensity`] evaluates the model at a normal and a
+//! view-space point, once per vertex (Gouraud) or per pixel (Phong).
+//!
+//! # Formats
+//!
+//! | value | format | range (accepted) | resolution |
+//! |---|---|---|---|
+//! | `k_a`, `k_d`, `k_s`, `O_a`, `O_d`, `O_s` | `I16F16` | [0, 1], else [`LightError::OutOfRange`] | 2^-16 |
+//! | `I_a`, `I_p` (light colors) | `I16F16` | [0, 256), else [`LightError::OutOfRange`] | 2^-16 |
+//! | `c1`, `c2`, `c3` | `I16F16` | [0, 2^15), negative: [`LightError::OutOfRange`] | 2^-16 |
+//! | `n` (exponent) | `u32` | 0 ..= [`MAX_EXPONENT`] = 1024, else [`LightError::ExponentTooLarge`] | 1 |
+//! | directions, positions, `p` | `I32F32` (raw `i64` for `p`) | all | 2^-32 |
+//! | unit vectors `n`, `V_l`, `V_e` | `I2F30` raw `i32` | components in [-1, 1] | 2^-30 |
+//! | dot products | 60 fraction bits in `i64`, then `I2F30` | [-3, 3] | 2^-60, 2^-30 |
+//! | products `I k O` per light and channel | `U8F24` in `u32` | [0, 256) | 2^-24 (rounded to nearest) |
+//! | `D cos(alpha) + S cos(psi)^n` | 54 fraction bits in `u64`, then `U9F24` | [0, 512) | 2^-24 |
+//! | `f_att` | `U1F31` in `u32` | [0, 1] | 2^-31 |
+//! | distance `d` | 32-bit mantissa, power-of-two exponent | (0, 2^33) | relative 2^-29 |
+//! | `c1 + c2 d + c3 d^2` | `u128`, 32 fraction bits | [0, 2^118) | 2^-32 |
+//! | sum `I_c` | `u64`, 24 fraction bits, saturating | [0, 2^40) | 2^-24 |
+//! | result | `u16` "8.8" of the 8-bit scale | 0 ..= 65280 | 1/256 of an 8-bit step |
+//!
+//! The result is `round(clamp(I_c, 0, 1) * 255 * 256)`, half up.
+//!
+//! # Error bound
+//!
+//! Against the model in `f64` evaluated from the same fixed-point inputs,
+//! the unrounded 8.8 value is off by less than 1 unit (0.004 of an 8-bit
+//! step) before the final rounding for `n <= 1024`, so the returned value
+//! is within 1.5 units: the unit vectors carry at most 3 LSB of `I2F30`
+//! (`3 * 2^-30`) per component, so a cosine is within about `2^-27`, and
+//! the specular power, whose slope is at most `n / cos(psi)` wherever its
+//! term `S cos(psi)^n` is below 1 (else the channel saturates), moves by at
+//! most about `1030 * 2^-27 = 2^-17`, 0.5 units of 8.8; every product is
+//! rounded at 2^-24 or finer. The host tests (`host-tests/tests/lighting.rs`)
+//! measure it over 100,000 and more random evaluations.
+//!
+//! # Cost
+//!
+//! No division (a Cortex-M0 has none): unit vectors and distances come
+//! from [`crate::num::rsqrt`], the attenuation's reciprocal from
+//! [`crate::num::recip_u64`], powers from [`crate::num::powi_unit`].
+//! Directional lights skip the distance and the attenuation, a point light
+//! with `c2 = c3 = 0` uses its constant `f_att` computed once, the specular
+//! term is skipped when `k_s O_s I_p = 0` or `cos(alpha) = 0`, and the
+//! infinite viewer's `V_e = (0, 0, 1)` turns its dot products into a
+//! component read.
+
+mod attenuation;
+mod lights;
+mod material;
+mod model;
+
+pub use lights::{Light, Lights, Viewer};
+pub use material::{Material, Shader};
+
+/// The largest specular exponent `n` a [`Material`] may have.
+///
+/// The error of `cos(psi)^n` grows with `n` (its slope is `n` near 1); at
+/// 1024 the model stays within the bound of the module docs, and the
+/// contract asks for exponents up to 1024. A larger `n` is
+/// [`LightError::ExponentTooLarge`].
+pub const MAX_EXPONENT: u32 = 1024;
+
+/// Why lights or a material could not be set up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightError {
+    /// More lights than the capacity `L` of [`Lights`].
+    TooManyLights,
+    /// A directional light's direction is zero (after the view transform).
+    ZeroDirection,
+    /// A material's exponent exceeds [`MAX_EXPONENT`].
+    ExponentTooLarge,
+    /// A coefficient, color or attenuation coefficient is outside the
+    /// range of the module docs' table, or a moved direction or position
+    /// leaves `I32F32`.
+    OutOfRange,
+}
+
+impl core::fmt::Display for LightError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            Self::TooManyLights => "more lights than the capacity",
+            Self::ZeroDirection => "a directional light has a zero direction",
+            Self::ExponentTooLarge => "the specular exponent exceeds MAX_EXPONENT",
+            Self::OutOfRange => "a light or material value is outside its documented range",
+        })
+    }
+}
+
+impl core::error::Error for LightError {}
+
+/// `I2F30` one, the length of a unit vector's component along an axis.
+const ONE30: i32 = 1 << 30;
+
+/// The three `i128` components shifted right (towards -infinity) by the
+/// smallest `k` that brings each into `i32`, and `k`.
+///
+/// Each component moves by less than `2^k`, at most `2^-30` of the largest
+/// one (which has at least 31 bits when `k > 0`).
+fn fit_i32(v: [i128; 3]) -> ([i32; 3], u32) {
+    let bits = v
+        .iter()
+        .map(|c| 128 - c.unsigned_abs().leading_zeros())
+        .max()
+        .unwrap_or(0);
+    let k = bits.saturating_sub(31);
+    // After the shift every component lies in [-2^31, 2^31): fits an i32.
+    (v.map(|c| (c >> k) as i32), k)
+}
+
+/// The squared length of an `i32` triple: each square at most 2^62, the
+/// sum at most `3 * 2^62 < 2^64`.
+fn norm2(v: [i32; 3]) -> u64 {
+    v.iter()
+        .map(|&c| u64::from(c.unsigned_abs()) * u64::from(c.unsigned_abs()))
+        .sum()
+}
+
+/// `sum a_i b_i` of two `I2F30`-scale raw triples, exact, in 60 fraction
+/// bits (for unit vectors).
+///
+/// With `|a_i| <= 2^31` and `|b_i| <= 2^30` each product is at most 2^61
+/// and the sum at most `3 * 2^61 < 2^63`: fits an `i64`.
+#[inline]
+fn dot60(a: [i32; 3], b: [i32; 3]) -> i64 {
+    // Each i32 x i32 product is below 2^62 in magnitude; see above for the sum.
+    i64::from(a[0]) * i64::from(b[0])
+        + i64::from(a[1]) * i64::from(b[1])
+        + i64::from(a[2]) * i64::from(b[2])
+}
+
+/// A 60-fraction-bit value rounded to 30 fraction bits (half up).
+///
+/// `x + 2^29` cannot overflow for `|x| < 2^63 - 2^29`, which every dot
+/// product of [`dot60`] satisfies.
+#[inline]
+fn round30(x: i64) -> i64 {
+    (x + (1 << 29)) >> 30
+}
+
+#[cfg(test)]
+mod tests;
