@@ -150,11 +150,6 @@ impl Affine {
         self.apply(p, true)
     }
 
-    /// Raw form of [`Affine::vector`].
-    pub(crate) fn vector_raw(&self, v: [i64; 3]) -> Option<[i64; 3]> {
-        self.apply(v, false)
-    }
-
     /// `after ∘ self`: first `self`, then `after`. `None` when an entry
     /// leaves `I32F32`.
     pub fn then(&self, after: &Affine) -> Option<Affine> {

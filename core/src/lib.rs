@@ -47,6 +47,7 @@ pub mod geom;
 pub mod light;
 pub mod mesh;
 pub mod num;
+pub mod pipeline;
 pub mod raster;
 pub mod target;
 

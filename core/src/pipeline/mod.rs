@@ -1,0 +1,505 @@
+//! The 3D pipeline: meshes through the vertex stage, the primitive stage
+//! (trivial rejection, near-plane and guard-band clipping, perspective
+//! divide, snapping, culling) and the rasterizer, shaded flat, Gouraud or
+//! Phong with the illumination model of [`crate::light`].
+//!
+//! The rules where the contract is silent (the order of the stages, the
+//! guard-band planes, clipping, culling on the snapped triangle, lighting
+//! in view space) are those of `ARCHITECTURE.md`, "3D pipeline rules",
+//! which the host's f64 oracle implements too.
+//!
+//! ```
+//! use fixel::camera::{look_at, Projection};
+//! use fixel::fixed::types::{I16F16, I2F30, I32F32};
+//! use fixel::light::{Light, Lights, Material, Viewer};
+//! use fixel::mesh::Mesh;
+//! use fixel::pipeline::{draw_mesh, Camera, MeshDraw, Method};
+//! use fixel::{geom::Affine, Cull, Exact, Frame, Rasterizer, Rgba, Target};
+//!
+//! let v32 = |x: f32, y: f32, z: f32| [x, y, z].map(I32F32::from_num);
+//! let v16 = |x: f32, y: f32, z: f32| [x, y, z].map(I16F16::from_num);
+//! // One triangle facing the camera, normals towards it.
+//! let positions = [v16(-1.0, -1.0, 0.0), v16(1.0, -1.0, 0.0), v16(0.0, 1.0, 0.0)];
+//! let normals = [[I2F30::ZERO, I2F30::ZERO, I2F30::ONE]; 3];
+//! let mesh = Mesh::new(&positions, Some(&normals), &[[0, 1, 2]]).unwrap();
+//! let camera = Camera {
+//!     view: look_at(v32(0.0, 0.0, 4.0), v32(0.0, 0.0, 0.0), v32(0.0, 1.0, 0.0)).unwrap(),
+//!     projection: Projection::Perspective {
+//!         focal: I32F32::from_num(2.414_213_5),
+//!         near: I32F32::ONE,
+//!         far: I32F32::from_num(10),
+//!     },
+//! };
+//! let white = [I16F16::ONE; 3];
+//! let light = Light::Directional { direction: v32(0.0, 0.0, -1.0), color: white };
+//! let lights = Lights::<1>::new(white, &[light], Viewer::Infinite, &camera.view).unwrap();
+//! let material = Material {
+//!     ka: I16F16::from_num(0.1),
+//!     kd: I16F16::from_num(0.8),
+//!     ks: I16F16::ZERO,
+//!     n: 1,
+//!     ambient_color: [I16F16::ONE, I16F16::ZERO, I16F16::ZERO],
+//!     diffuse_color: [I16F16::ONE, I16F16::ZERO, I16F16::ZERO],
+//!     specular_color: white,
+//!     alpha: 255,
+//! };
+//! let draw = MeshDraw { mesh, model: Affine::IDENTITY, material, method: Method::Gouraud, cull: Cull::Back };
+//! let mut frame = Frame::<32, 24>::new(Rgba::BLACK);
+//! let stats = draw_mesh(&Rasterizer::<Exact, 4>::new(), &mut frame, &camera, &lights, &draw).unwrap();
+//! assert_eq!(stats.drawn, 1);
+//! // Lit head-on: (0.1 + 0.8) * 255 = 229.5 in red.
+//! let centre = frame.pixel(16, 12).unwrap();
+//! assert!((229..=230).contains(&centre.color.r) && centre.color.g == 0);
+//! ```
+
+mod clip;
+mod screen;
+mod vertex;
+
+use crate::camera::{CameraError, Projection};
+use crate::color::Rgba;
+use crate::geom::{cross_raw, Affine};
+use crate::light::{LightError, Lights, Material, Shader};
+use crate::mesh::Mesh;
+use crate::num::{normalize_wide, recip_u64};
+use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
+use crate::target::Target;
+
+use clip::{clip_triangle, guard_band_planes};
+use screen::snap;
+use vertex::{ClipVertex, Needs, Transforms};
+
+/// The camera: the view transform (world to view space, e.g. from
+/// [`crate::camera::look_at`]) and the projection.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Camera {
+    /// World to view space.
+    pub view: Affine,
+    /// View to clip space.
+    pub projection: Projection,
+}
+
+/// How a mesh is shaded (the contract's "Illumination").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Method {
+    /// One face normal per triangle, lit once at its centroid.
+    Flat,
+    /// The model evaluated at the vertices, the intensities interpolated.
+    #[default]
+    Gouraud,
+    /// Normals (and view-space positions where the lights or the viewer
+    /// need them) interpolated, the normal renormalized and the model
+    /// evaluated per sample.
+    Phong,
+}
+
+/// One mesh to draw, with everything that says how.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshDraw<'a> {
+    /// The triangles; Gouraud and Phong shading need its normals.
+    pub mesh: Mesh<'a>,
+    /// Model to world space.
+    pub model: Affine,
+    /// The material.
+    pub material: Material,
+    /// The shading method.
+    pub method: Method,
+    /// Which faces are dropped, decided on the snapped screen triangle.
+    pub cull: Cull,
+}
+
+/// Why a mesh could not be drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawError {
+    /// The target is larger than the guard band admits, or the projection
+    /// is invalid for it.
+    Camera(CameraError),
+    /// The material does not fit the lighting formats.
+    Light(LightError),
+    /// The rasterizer refused the target.
+    Raster(RasterError),
+    /// Gouraud and Phong shading need vertex normals; the mesh has none.
+    MissingNormals,
+    /// A transformed coordinate left `I32F32` (the triangles before it
+    /// were drawn).
+    OutOfRange {
+        /// The triangle's position in the mesh.
+        triangle: usize,
+    },
+}
+
+impl core::fmt::Display for DrawError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::Camera(e) => write!(f, "camera: {e}"),
+            Self::Light(e) => write!(f, "lighting: {e}"),
+            Self::Raster(e) => write!(f, "rasterizer: {e}"),
+            Self::MissingNormals => f.write_str("the shading method needs vertex normals"),
+            Self::OutOfRange { triangle } => {
+                write!(f, "triangle {triangle} leaves the I32F32 range")
+            }
+        }
+    }
+}
+
+impl core::error::Error for DrawError {}
+
+impl From<CameraError> for DrawError {
+    fn from(e: CameraError) -> Self {
+        Self::Camera(e)
+    }
+}
+
+impl From<LightError> for DrawError {
+    fn from(e: LightError) -> Self {
+        Self::Light(e)
+    }
+}
+
+impl From<RasterError> for DrawError {
+    fn from(e: RasterError) -> Self {
+        Self::Raster(e)
+    }
+}
+
+/// What happened to a mesh's triangles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawStats {
+    /// Mesh triangles processed.
+    pub triangles: usize,
+    /// Triangles dropped whole by trivial rejection.
+    pub rejected: usize,
+    /// Triangles cut by the near plane or the guard band.
+    pub clipped: usize,
+    /// Primitives (triangles or pieces of them) culled or of zero area.
+    pub culled: usize,
+    /// Primitives handed to the rasterizer's pixel loop.
+    pub drawn: usize,
+}
+
+/// The 8-bit channel of an 8.8 intensity: `(v + 128) >> 8`, at most 255.
+fn byte(v: u16) -> u8 {
+    // v <= 65280, so (v + 128) >> 8 <= 255.
+    ((u32::from(v) + 128) >> 8).min(255) as u8
+}
+
+fn color(i: [u16; 3], alpha: u8) -> Rgba {
+    Rgba::new(byte(i[0]), byte(i[1]), byte(i[2]), alpha)
+}
+
+/// The flat intensity of the triangle with view-space vertices `p`: the
+/// normal `normalize((p1 - p0) x (p2 - p0))` lit at the centroid. A
+/// degenerate triangle gets a zero normal (ambient only).
+fn flat_intensity<const L: usize>(shader: &Shader<'_, L>, p: [[i64; 3]; 3]) -> Option<[u16; 3]> {
+    let mut e = [[0i64; 3]; 2];
+    for k in 0..3 {
+        e[0][k] = p[1][k].checked_sub(p[0][k])?;
+        e[1][k] = p[2][k].checked_sub(p[0][k])?;
+    }
+    let n = normalize_wide(cross_raw(e[0], e[1])).unwrap_or([0; 3]);
+    // Three values below 2^63 sum below 2^65; the centroid lies among them.
+    let c = core::array::from_fn(|k| {
+        let s = i128::from(p[0][k]) + i128::from(p[1][k]) + i128::from(p[2][k]);
+        (2 * s + 3).div_euclid(6) as i64
+    });
+    Some(shader.intensity(n, c))
+}
+
+/// One primitive ready for the rasterizer: a mesh triangle, or a piece of
+/// one cut by clipping, snapped to the screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Primitive {
+    /// The mesh triangle it comes from.
+    pub triangle: usize,
+    /// Its snapped positions and vertex depths, in the mesh triangle's
+    /// winding.
+    pub positions: [Position; 3],
+    vertices: [ClipVertex; 3],
+    /// Flat shading: the mesh triangle's intensity, shared by its pieces.
+    flat: [u16; 3],
+}
+
+/// One mesh prepared for one target: its transforms, its material's
+/// lighting and the target's guard band.
+///
+/// [`draw_mesh`] is [`MeshPass::for_each`] with [`MeshPass::draw`]; the
+/// two steps are open so that a caller can sort, bin (strip rendering) or
+/// inspect the primitives between them.
+#[derive(Debug)]
+pub struct MeshPass<'a, const L: usize> {
+    draw: &'a MeshDraw<'a>,
+    shader: Shader<'a, L>,
+    needs: Needs,
+    tf: Transforms,
+    planes: [clip::Plane; 4],
+    width: u16,
+    height: u16,
+    subpixel_bits: u32,
+}
+
+impl<'a, const L: usize> MeshPass<'a, L> {
+    /// Prepares `draw` for a `width x height` target and the rasterizer
+    /// `Rasterizer<M, S>`.
+    ///
+    /// # Errors
+    ///
+    /// [`DrawError`] except [`DrawError::OutOfRange`].
+    pub fn new<M: Interpolation, const S: u32>(
+        _raster: &Rasterizer<M, S>,
+        camera: &Camera,
+        lights: &'a Lights<L>,
+        draw: &'a MeshDraw<'a>,
+        width: u16,
+        height: u16,
+    ) -> Result<Self, DrawError> {
+        let band = Rasterizer::<M, S>::GUARD_BAND;
+        if (i32::from(width) + 1) / 2 > band || (i32::from(height) + 1) / 2 > band {
+            return Err(RasterError::TargetTooLarge.into());
+        }
+        let shader = lights.shader(&draw.material)?;
+        let needs = match draw.method {
+            Method::Flat => Needs::Position,
+            Method::Gouraud => Needs::Intensity,
+            Method::Phong => Needs::Normal,
+        };
+        if needs != Needs::Position && draw.mesh.normals().is_none() {
+            return Err(DrawError::MissingNormals);
+        }
+        let clip_map = camera.projection.clip_map(width.max(1), height.max(1))?;
+        let model_view = draw
+            .model
+            .then(&camera.view)
+            .ok_or(CameraError::OutOfRange)?;
+        Ok(Self {
+            draw,
+            shader,
+            needs,
+            tf: Transforms::new(model_view, clip_map),
+            planes: guard_band_planes(width, height, S),
+            width,
+            height,
+            subpixel_bits: S,
+        })
+    }
+
+    /// Calls `visit` with every primitive of the mesh, in triangle order,
+    /// the pieces of a clipped triangle in fan order.
+    ///
+    /// # Errors
+    ///
+    /// [`DrawError::OutOfRange`] for the first triangle whose transformed
+    /// coordinates leave `I32F32`; the primitives before it were visited.
+    pub fn for_each(
+        &self,
+        mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
+    ) -> Result<DrawStats, DrawError> {
+        let mut stats = DrawStats::default();
+        if self.width == 0 || self.height == 0 {
+            return Ok(stats);
+        }
+        let mesh = &self.draw.mesh;
+        let (positions, normals) = (mesh.positions(), mesh.normals());
+        for (k, idx) in mesh.indices().iter().enumerate() {
+            stats.triangles += 1;
+            let out_of_range = DrawError::OutOfRange { triangle: k };
+            let mut tri = [None; 3];
+            for (t, &i) in tri.iter_mut().zip(idx) {
+                // Mesh::new checked every index against the positions and
+                // the normals' count.
+                let i = usize::from(i);
+                let p = *positions.get(i).ok_or(out_of_range)?;
+                let n = normals.and_then(|n| n.get(i).copied());
+                *t = self.tf.vertex(p, n, self.needs, &self.shader);
+            }
+            let [Some(a), Some(b), Some(c)] = tri else {
+                return Err(out_of_range);
+            };
+            let flat = match self.draw.method {
+                Method::Flat => {
+                    flat_intensity(&self.shader, [a.view, b.view, c.view]).ok_or(out_of_range)?
+                }
+                _ => [0; 3],
+            };
+            let Some(poly) = clip_triangle([a, b, c], &self.planes) else {
+                stats.rejected += 1;
+                continue;
+            };
+            if poly[..] != [a, b, c] {
+                stats.clipped += 1;
+            }
+            for j in 1..poly.len().saturating_sub(1) {
+                let vertices = [poly[0], poly[j], poly[j + 1]];
+                let snapped =
+                    vertices.map(|v| snap(&v.clip, self.width, self.height, self.subpixel_bits));
+                let [Some(p0), Some(p1), Some(p2)] = snapped else {
+                    // w <= 0 cannot survive near-plane clipping; a piece
+                    // that somehow does is dropped rather than drawn wrapped.
+                    stats.culled += 1;
+                    continue;
+                };
+                let prim = Primitive {
+                    triangle: k,
+                    positions: [p0, p1, p2],
+                    vertices,
+                    flat,
+                };
+                if visit(&prim)? {
+                    stats.drawn += 1;
+                } else {
+                    stats.culled += 1;
+                }
+            }
+        }
+        Ok(stats)
+    }
+
+    /// Rasterizes one primitive of this pass with the mesh's method and
+    /// culling rule; `Ok(false)` when it is culled or of zero area.
+    ///
+    /// # Errors
+    ///
+    /// The rasterizer's, for a target of another size than the pass's.
+    pub fn draw<T, M, const S: u32>(
+        &self,
+        raster: &Rasterizer<M, S>,
+        target: &mut T,
+        prim: &Primitive,
+    ) -> Result<bool, DrawError>
+    where
+        T: Target + ?Sized,
+        M: Interpolation,
+    {
+        Ok(shade_primitive(
+            raster,
+            target,
+            prim,
+            self.draw,
+            &self.shader,
+        )?)
+    }
+}
+
+/// Draws one mesh into `target`, with the depth test.
+///
+/// The mesh goes through the vertex stage (model-view transform, normals
+/// by the inverse transpose, Gouraud intensities), trivial rejection,
+/// clipping against the near plane and the guard band, the perspective
+/// divide and snapping; each resulting primitive is culled on its snapped
+/// screen triangle and rasterized with the shading method. Nothing is
+/// drawn for a zero-sized target.
+///
+/// # Errors
+///
+/// [`DrawError`]: checked before any triangle is drawn, except
+/// [`DrawError::OutOfRange`].
+pub fn draw_mesh<T, M, const S: u32, const L: usize>(
+    raster: &Rasterizer<M, S>,
+    target: &mut T,
+    camera: &Camera,
+    lights: &Lights<L>,
+    draw: &MeshDraw<'_>,
+) -> Result<DrawStats, DrawError>
+where
+    T: Target + ?Sized,
+    M: Interpolation,
+{
+    let pass = MeshPass::new(
+        raster,
+        camera,
+        lights,
+        draw,
+        target.width(),
+        target.height(),
+    )?;
+    pass.for_each(|prim| pass.draw(raster, target, prim))
+}
+
+/// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.
+fn shade_primitive<T, M, const S: u32, const L: usize>(
+    raster: &Rasterizer<M, S>,
+    target: &mut T,
+    prim: &Primitive,
+    draw: &MeshDraw<'_>,
+    shader: &Shader<'_, L>,
+) -> Result<bool, RasterError>
+where
+    T: Target + ?Sized,
+    M: Interpolation,
+{
+    let alpha = shader.alpha();
+    let cull = draw.cull;
+    let (pos, piece) = (&prim.positions, &prim.vertices);
+    match draw.method {
+        Method::Flat => raster.draw_flat(target, pos, cull, color(prim.flat, alpha)),
+        Method::Gouraud => {
+            raster.draw_intensity(target, pos, cull, piece.map(|v| v.intensity), alpha)
+        }
+        Method::Phong if !shader.needs_position() => {
+            let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
+            raster.draw_linear(target, pos, cull, values, |_| {
+                move |l: &[i64; 3]| {
+                    let n = normalize_wide(l.map(i128::from)).unwrap_or([0; 3]);
+                    color(shader.intensity(n, [0; 3]), alpha)
+                }
+            })
+        }
+        Method::Phong => {
+            let (values, origin, shift) = phong_values(piece);
+            raster.draw_linear(target, pos, cull, values, |d| {
+                let r = recip_u64(d.unsigned_abs());
+                move |l: &[i64; 6]| {
+                    let n = normalize_wide([l[0], l[1], l[2]].map(i128::from)).unwrap_or([0; 3]);
+                    let p = match r {
+                        Some(r) => position(origin, [l[3], l[4], l[5]], r, shift),
+                        None => origin,
+                    };
+                    color(shader.intensity(n, p), alpha)
+                }
+            })
+        }
+    }
+}
+
+/// The view-space position at a sample: `origin + (L / D) 2^shift`, with
+/// `1 / D = m 2^(exp - 31)` from [`recip_u64`].
+#[inline(always)]
+fn position(origin: [i64; 3], l: [i64; 3], r: crate::num::Recip, shift: u32) -> [i64; 3] {
+    let right = 31 - r.exp() - shift as i32;
+    let m = i128::from(r.mantissa().to_bits());
+    core::array::from_fn(|k| {
+        // |L| < 2^63 and m < 2^32: the product is below 2^95.
+        let q = i128::from(l[k]) * m;
+        let q = if right > 0 {
+            (q + (1 << (right - 1))) >> right
+        } else {
+            q << (-right).min(32)
+        };
+        // The sample's position lies between the primitive's vertices,
+        // within I32F32 (up to the rounding of the offsets).
+        (i128::from(origin[k]) + q).clamp(i64::MIN.into(), i64::MAX.into()) as i64
+    })
+}
+
+/// Phong's per-vertex values with positions: the normal, then the view
+/// position less vertex 0's, shifted right by `shift` so every component
+/// is within [`LINEAR_MAX`]; also vertex 0's position and the shift.
+fn phong_values(piece: &[ClipVertex; 3]) -> ([[i32; 6]; 3], [i64; 3], u32) {
+    let origin = piece[0].view;
+    let off = piece.map(|v| {
+        core::array::from_fn::<i128, 3, _>(|k| i128::from(v.view[k]) - i128::from(origin[k]))
+    });
+    let bits = off
+        .iter()
+        .flatten()
+        .map(|c| 128 - c.unsigned_abs().leading_zeros())
+        .max()
+        .unwrap_or(0);
+    let shift = bits.saturating_sub(29);
+    let values = core::array::from_fn(|j| {
+        let n = piece[j].normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX));
+        // After the shift every offset is below 2^29 in magnitude.
+        let o = off[j].map(|c| (c >> shift) as i32);
+        [n[0], n[1], n[2], o[0], o[1], o[2]]
+    });
+    (values, origin, shift)
+}

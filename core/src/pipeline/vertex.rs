@@ -1,0 +1,131 @@
+//! The vertex stage: model-view transform, normals to view space, Gouraud
+//! intensities, clip-space position.
+
+use fixed::types::{I16F16, I2F30};
+
+use crate::camera::ClipMap;
+use crate::geom::Affine;
+use crate::light::Shader;
+use crate::num::normalize_wide;
+
+/// A vertex after the vertex stage, with everything later stages
+/// interpolate. Clipping makes new ones by interpolating every field
+/// linearly in clip space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct ClipVertex {
+    /// Clip-space `[x, y, z, w]`, raw `I32F32`.
+    pub clip: [i64; 4],
+    /// View-space position, raw `I32F32`.
+    pub view: [i64; 3],
+    /// View-space normal, raw `I2F30`: unit at mesh vertices, an
+    /// unnormalized interpolant at clipped ones (components in [-1, 1]).
+    pub normal: [i32; 3],
+    /// Gouraud: clamped intensities R, G, B in 8.8 of the 8-bit scale
+    /// (`0..=65280`); zero for the other methods.
+    pub intensity: [u16; 3],
+}
+
+/// `a + round((b - a) t 2^-32)` for `t` in `0..=2^32`.
+fn lerp(a: i64, b: i64, t: i64) -> i64 {
+    // |b - a| < 2^64 and t <= 2^32: the product is below 2^96; the result
+    // lies between a and b, so it fits an i64.
+    let d = i128::from(b) - i128::from(a);
+    (i128::from(a) + ((d * i128::from(t) + (1 << 31)) >> 32)) as i64
+}
+
+impl ClipVertex {
+    /// `self + t (other - self)` field by field, `t` in `0..=2^32` (a
+    /// `U0F32`-scaled fraction, 2^32 = 1).
+    pub fn lerp(&self, other: &Self, t: i64) -> Self {
+        Self {
+            clip: core::array::from_fn(|k| lerp(self.clip[k], other.clip[k], t)),
+            view: core::array::from_fn(|k| lerp(self.view[k], other.view[k], t)),
+            // Between two values in [-2^30, 2^30] and two in 0..=65280: the
+            // results stay in those ranges.
+            normal: core::array::from_fn(|k| {
+                lerp(self.normal[k].into(), other.normal[k].into(), t) as i32
+            }),
+            intensity: core::array::from_fn(|k| {
+                lerp(self.intensity[k].into(), other.intensity[k].into(), t) as u16
+            }),
+        }
+    }
+}
+
+/// What the vertex stage computes for each mesh vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Needs {
+    /// Position only (flat shading lights the face).
+    Position,
+    /// Position and unit normal (Phong).
+    Normal,
+    /// Position, normal and lit intensity (Gouraud).
+    Intensity,
+}
+
+/// The transforms of one mesh in one frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Transforms {
+    pub model_view: Affine,
+    pub clip: ClipMap,
+    /// The cofactor matrix of `V M`'s linear part (the inverse transpose
+    /// up to a positive scale), shifted right by a common amount so every
+    /// entry is below `2^94` and a row times an `I2F30` normal stays below
+    /// `2^126` a term, `2^127` a sum.
+    pub normal: [[i128; 3]; 3],
+}
+
+impl Transforms {
+    pub fn new(model_view: Affine, clip: ClipMap) -> Self {
+        let c = model_view.normal_matrix();
+        let bits = c
+            .iter()
+            .flatten()
+            .map(|e| 128 - e.unsigned_abs().leading_zeros())
+            .max()
+            .unwrap_or(0);
+        let k = bits.saturating_sub(94);
+        Self {
+            model_view,
+            clip,
+            normal: c.map(|row| row.map(|e| e >> k)),
+        }
+    }
+
+    /// Mesh vertex `p` (normal `n` when the mesh has normals) through the
+    /// stage, or `None` when a coordinate leaves `I32F32`.
+    pub fn vertex<const L: usize>(
+        &self,
+        p: [I16F16; 3],
+        n: Option<[I2F30; 3]>,
+        needs: Needs,
+        shader: &Shader<'_, L>,
+    ) -> Option<ClipVertex> {
+        // I16F16 to I32F32 raw: 16 more fraction bits, below 2^47.
+        let view = self
+            .model_view
+            .point_raw(p.map(|c| i64::from(c.to_bits()) << 16))?;
+        let clip = self.clip.clip(view)?;
+        let mut v = ClipVertex {
+            clip,
+            view,
+            normal: [0; 3],
+            intensity: [0; 3],
+        };
+        if needs != Needs::Position {
+            let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
+            let m = self.normal.map(|row| {
+                // Entries below 2^94, components at most 2^30 in magnitude:
+                // each product below 2^124, the sum below 2^126.
+                (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
+            });
+            // A zero normal (or a singular transform) stays zero: it is lit
+            // by the ambient term only, like the oracle's.
+            v.normal = normalize_wide(m).unwrap_or([0; 3]);
+            if needs == Needs::Intensity {
+                v.intensity = shader.intensity(v.normal, view);
+            }
+        }
+        Some(v)
+    }
+}
