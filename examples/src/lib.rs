@@ -1,9 +1,14 @@
 //! Host-side tools around the fixel rasterizer: the `fixel-render` command
 //! and the demos.
 //!
-//! - [`scene`]: the JSON scene format of DESIGN.md, parsed and checked so that
-//!   every error names its key path;
-//! - [`render`]: draws a checked scene into memory with the core;
+//! - [`scene`]: the JSON scene format of DESIGN.md, screen-space triangles or
+//!   3D scenes (camera, lights, materials, meshes), parsed and checked so
+//!   that every error names its key path; its docs list every key and its
+//!   default;
+//! - [`mesh`]: meshes built on the host in `f64` (the UV sphere, averaged
+//!   normals) and converted to the core's formats;
+//! - [`render`]: draws a checked scene into memory with the core, 3D scenes
+//!   through its pipeline;
 //! - [`png_out`]: encodes a target's color (8-bit RGBA) and depth (16-bit grey);
 //! - [`cli`]: the `fixel-render` command line;
 //! - [`showcase`]: the demo picture built in code.
@@ -11,6 +16,7 @@
 #![deny(missing_docs, missing_debug_implementations)]
 
 pub mod cli;
+pub mod mesh;
 pub mod png_out;
 pub mod render;
 pub mod scene;

@@ -417,36 +417,72 @@ fn an_unknown_mode_is_a_usage_error() {
     );
 }
 
+/// DESIGN.md's 3D example with `replace` applied to its text.
+fn design_3d(replace: &[(&str, &str)]) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/design.json");
+    let mut text = fs::read_to_string(path).expect("read design.json");
+    for (from, to) in replace {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
 #[test]
-fn a_3d_scene_is_refused_naming_the_key() {
-    // DESIGN.md's 3D example.
-    let scene = r#"{
-      "width": 320, "height": 240,
-      "camera": { "eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0],
-                  "perspective": { "fov_y_deg": 45, "near": 1, "far": 10 } },
-      "ambient": [1.0, 1.0, 1.0],
-      "lights": [ { "directional": { "direction": [-1, -1, -1], "color": [1, 1, 1] } } ],
-      "viewer": "local",
-      "materials": { "red": { "ka": 0.2, "kd": 0.7, "ks": 0.5, "n": 32, "alpha": 1.0 } },
-      "meshes": [ { "sphere": { "center": [0, 0, 0], "radius": 1, "stacks": 16, "slices": 32 },
-                    "normals": "analytic", "material": "red", "shading": "phong", "cull": "back" } ]
-    }"#;
-    refuse(
-        "3d",
-        Some(scene),
-        &OUT,
-        2,
-        "camera: 3D scenes are not supported by this version of fixel-render \
-         (found `camera`, `ambient`, `lights`, `viewer`, `materials`, `meshes`)",
-    );
-    let lights_only = r#"{ "width": 4, "height": 4, "triangles": [], "lights": [] }"#;
-    refuse(
-        "3d-lights",
-        Some(lights_only),
-        &OUT,
-        2,
-        "lights: 3D scenes are not supported",
-    );
+fn bad_3d_scenes_are_refused_naming_the_key_and_writing_nothing() {
+    for (name, replace, expected) in [
+        (
+            "3d-material",
+            (
+                "\"material\": \"red\", \"shading\": \"gouraud\"",
+                "\"material\": \"blue\"",
+            ),
+            "meshes[1].material: no material named \"blue\" (defined: `red`)",
+        ),
+        (
+            "3d-attenuation",
+            ("[1, 0.1, 0.01]", "[1, 0.1]"),
+            "lights[1].point.attenuation: invalid length 2, expected an array of length 3 \
+             at line 8 column 83",
+        ),
+        (
+            "3d-fov",
+            ("\"fov_y_deg\": 45", "\"fov_y_deg\": 180"),
+            "camera.perspective.fov_y_deg: 180 is outside 0 < fov_y_deg < 180 (degrees)",
+        ),
+        (
+            "3d-viewer",
+            ("\"viewer\": \"local\"", "\"viewer\": \"near\""),
+            "viewer: unknown variant `near`, expected `local` or `infinite` at line 10 column 18",
+        ),
+        (
+            "3d-ambient",
+            ("[1.0, 1.0, 1.0]", "[1.0, 1.0, 300]"),
+            "ambient[2]: 300 is outside the range of intensities: 0 <= value < 256",
+        ),
+        (
+            "3d-stacks",
+            ("\"stacks\": 16", "\"stacks\": 1"),
+            "meshes[0].sphere.stacks: must be at least 2, found 1",
+        ),
+        (
+            "3d-alpha",
+            ("\"alpha\": 1.0", "\"alpha\": 2"),
+            "materials.red.alpha: 2 is outside 0 <= alpha <= 1",
+        ),
+        (
+            "3d-cull",
+            ("\"cull\": \"back\"", "\"cul\": \"back\""),
+            "meshes[0].cul: unknown field `cul`",
+        ),
+        (
+            "3d-mixed",
+            ("\"width\": 320,", "\"width\": 320, \"triangles\": [],"),
+            "triangles: screen-space `triangles` cannot be mixed with the 3D keys",
+        ),
+    ] {
+        refuse(name, Some(&design_3d(&[replace])), &OUT, 2, expected);
+    }
 }
 
 #[test]

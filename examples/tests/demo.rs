@@ -6,7 +6,8 @@ use std::process::Command;
 
 use fixel::Target;
 use fixel_examples::png_out::{color_png, depth_png};
-use fixel_examples::render::{render, Mode};
+use fixel_examples::render::{render, render_world, Mode};
+use fixel_examples::scene::World;
 use fixel_examples::showcase::showcase;
 
 #[test]
@@ -26,8 +27,12 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
     let stdout = String::from_utf8_lossy(&run.stdout);
     let mut names = Vec::new();
     for scene in [
+        "design",
         "fan",
         "overlap",
+        "reference-flat",
+        "reference-gouraud",
+        "reference-phong",
         "shading",
         "triangles",
         "showcase-exact",
@@ -45,6 +50,21 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
             "{line}"
         );
         assert!(path.is_file(), "{name} missing");
+    }
+    // The 3D scenes, in exact mode, as the library renders them.
+    for name in [
+        "design",
+        "reference-flat",
+        "reference-gouraud",
+        "reference-phong",
+    ] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenes/{name}.json"));
+        let world = World::from_json(&fs::read_to_string(path).unwrap()).unwrap();
+        let frame = render_world(&world, Mode::Exact).unwrap();
+        assert!(
+            fs::read(out.join(format!("{name}.png"))).unwrap() == color_png(&frame).unwrap(),
+            "{name}.png differs"
+        );
     }
     let scene = showcase();
     for mode in [Mode::Exact, Mode::Fast] {

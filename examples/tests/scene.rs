@@ -9,7 +9,7 @@ use fixel::{
     Exact, FrameBuf, RasterError, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading, Target, Z_FAR,
 };
 use fixel_examples::render::{render, Mode, GUARD_BAND, MAX_SIDE};
-use fixel_examples::scene::{Scene, Triangle};
+use fixel_examples::scene::{AnyScene, Scene, Triangle};
 use fixel_examples::showcase::showcase;
 
 fn scenes_dir() -> std::path::PathBuf {
@@ -144,11 +144,26 @@ fn every_shipped_scene_renders_in_both_modes() {
         .filter(|n| n.ends_with(".json"))
         .collect();
     names.sort();
+    // The screen-space scenes; the 3D ones are checked in `scene3d.rs` and
+    // `render3d.rs`.
+    let (screen, world): (Vec<String>, Vec<String>) = names.into_iter().partition(|name| {
+        let text = fs::read_to_string(scenes_dir().join(name)).unwrap();
+        matches!(AnyScene::from_json(&text), Ok(AnyScene::Screen(_)))
+    });
     assert_eq!(
-        names,
+        screen,
         ["fan.json", "overlap.json", "shading.json", "triangles.json"]
     );
-    for name in &names {
+    assert_eq!(
+        world,
+        [
+            "design.json",
+            "reference-flat.json",
+            "reference-gouraud.json",
+            "reference-phong.json"
+        ]
+    );
+    for name in &screen {
         let scene = load(name);
         for mode in [Mode::Exact, Mode::Fast] {
             let frame = render(&scene, mode).unwrap();

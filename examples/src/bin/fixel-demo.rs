@@ -1,8 +1,9 @@
 //! `fixel-demo [--out DIR]`: renders the demo pictures into `DIR` (default
 //! `out`, relative to the current directory).
 //!
-//! Every scene in `examples/scenes` is rendered in exact mode to
-//! `NAME.png` (color) and `NAME-depth.png` (depth); the showcase picture of
+//! Every scene in `examples/scenes`, screen-space or 3D, is rendered in
+//! exact mode to `NAME.png` (color) and `NAME-depth.png` (depth); the
+//! showcase picture of
 //! [`fixel_examples::showcase`] is rendered in both modes. Each file written
 //! is printed.
 
@@ -13,8 +14,8 @@ use std::process::ExitCode;
 
 use fixel::Target;
 use fixel_examples::png_out::{color_png, depth_png};
-use fixel_examples::render::{render, Mode, Rendered};
-use fixel_examples::scene::Scene;
+use fixel_examples::render::{render, render_any, Mode, Rendered};
+use fixel_examples::scene::AnyScene;
 use fixel_examples::showcase::showcase;
 
 const USAGE: &str = "\
@@ -67,8 +68,8 @@ fn run(out: &Path) -> Result<(), Box<dyn Error>> {
     for file in &files {
         let bytes = fs::read(file).map_err(|e| format!("cannot read `{}`: {e}", file.display()))?;
         let scene =
-            Scene::from_json_bytes(&bytes).map_err(|e| format!("{}: {e}", file.display()))?;
-        let frame = render(&scene, Mode::Exact)?;
+            AnyScene::from_json_bytes(&bytes).map_err(|e| format!("{}: {e}", file.display()))?;
+        let frame = render_any(&scene, Mode::Exact)?;
         let stem = file.file_stem().unwrap_or_default().to_string_lossy();
         save(out, &stem, &frame)?;
     }

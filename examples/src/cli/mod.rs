@@ -15,15 +15,15 @@ use std::process::ExitCode;
 pub use args::{parse_args, Command, Options, UsageError};
 
 use crate::png_out::{color_png, depth_png};
-use crate::render::render;
-use crate::scene::Scene;
+use crate::render::render_any;
+use crate::scene::AnyScene;
 
 /// The program's name in messages.
 const NAME: &str = "fixel-render";
 
 /// The text of `--help`.
 pub const USAGE: &str = "\
-fixel-render: renders a screen-space triangle scene with the fixel rasterizer
+fixel-render: renders a scene file with the fixel rasterizer
 
 Usage: fixel-render SCENE.json --color OUT.png [--depth OUT_DEPTH.png] [--mode exact|fast]
 
@@ -33,7 +33,13 @@ Options:
   --mode exact|fast      attribute interpolation: exact (default) or fast
   -h, --help             print this help
 
-The scene format is described in DESIGN.md, section \"Scene files\".
+The scene format is described in DESIGN.md, section \"Scene files\": screen-space
+`triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
+`materials` and `meshes`. 3D defaults: no ambient light, no lights, viewer
+\"local\", camera up [0, 1, 0], material colors [1, 1, 1] and alpha 1, shading
+\"gouraud\", normals \"analytic\" for spheres and averaged for triangle meshes
+without normals, cull \"back\" for spheres and \"none\" for triangle meshes;
+at most 8 lights. The fixel_examples::scene docs list every key and range.
 
 Exit status: 0 on success; 2 on bad input (arguments or scene), with nothing
 written; 1 on any other failure (a file that cannot be read or written).
@@ -104,9 +110,9 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), Failure> {
     let scene_path = options.scene.display();
     let bytes = fs::read(&options.scene)
         .map_err(|e| Failure::other(format!("cannot read `{scene_path}`: {e}")))?;
-    let scene = Scene::from_json_bytes(&bytes)
+    let scene = AnyScene::from_json_bytes(&bytes)
         .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
-    let frame = render(&scene, options.mode)
+    let frame = render_any(&scene, options.mode)
         .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
     let encoding = |e: png::EncodingError| Failure::other(format!("cannot encode PNG: {e}"));
     let color = color_png(&frame).map_err(encoding)?;

@@ -1,11 +1,15 @@
-//! Rendering a checked [`Scene`] with the core rasterizer, into memory.
+//! Rendering a checked scene with the core, into memory: screen-space
+//! [`Scene`]s with the rasterizer ([`render`]), 3D [`World`]s with the 3D
+//! pipeline ([`render_world`]), either through [`render_any`].
 
 use std::fmt;
 use std::str::FromStr;
 
 use fixel::{Exact, Fast, FrameBuf, Interpolation, RasterError, Rasterizer, RgbaZ, Target};
 
-use crate::scene::{Scene, SceneError};
+mod world;
+
+use crate::scene::{AnyScene, Scene, SceneError, World};
 
 /// Subpixel bits of the grid vertices snap to: 1/16 pixel, the minimum of the
 /// contract, which gives the widest guard band.
@@ -89,6 +93,45 @@ impl Target for Rendered {
     fn row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
         let w = usize::from(self.width);
         &mut self.pixels[usize::from(y) * w..][..w]
+    }
+}
+
+/// Renders a checked scene of either kind.
+pub fn render_any(scene: &AnyScene, mode: Mode) -> Result<Rendered, SceneError> {
+    match scene {
+        AnyScene::Screen(scene) => render(scene, mode),
+        AnyScene::World(world) => render_world(world, mode),
+    }
+}
+
+/// Draws every mesh of `world`, in order, into a frame cleared to its
+/// background.
+///
+/// A world from [`World::from_json`] renders unless a transformed
+/// coordinate leaves the core's `I32F32` range; the error then names the
+/// mesh (`meshes[2]`).
+///
+/// ```
+/// use fixel::{Target, Z_FAR};
+/// use fixel_examples::{render::{render_world, Mode}, scene::World};
+///
+/// let world = World::from_json(r#"{ "width": 32, "height": 24,
+///     "camera": { "eye": [0, 0, 4], "target": [0, 0, 0],
+///                 "perspective": { "fov_y_deg": 45, "near": 1, "far": 10 } },
+///     "ambient": [1, 1, 1],
+///     "materials": { "grey": { "ka": 0.5, "kd": 0, "ks": 0, "n": 1 } },
+///     "meshes": [ { "sphere": { "center": [0, 0, 0], "radius": 1, "stacks": 8, "slices": 12 },
+///                   "material": "grey" } ] }"#)?;
+/// let frame = render_world(&world, Mode::Exact)?;
+/// // Ambient only: 0.5 * 255 = 127.5, rounded up.
+/// assert_eq!(frame.pixel(16, 12).unwrap().color.to_array(), [128, 128, 128, 255]);
+/// assert_eq!(frame.pixel(0, 0).unwrap().z, Z_FAR);
+/// # Ok::<(), fixel_examples::scene::SceneError>(())
+/// ```
+pub fn render_world(world: &World, mode: Mode) -> Result<Rendered, SceneError> {
+    match mode {
+        Mode::Exact => world::render_world_with::<Exact>(world),
+        Mode::Fast => world::render_world_with::<Fast>(world),
     }
 }
 

@@ -7,20 +7,8 @@ use super::file::{SceneFile, ShadingFile, TriangleFile, VertexFile};
 use super::{Scene, SceneError, Triangle};
 use crate::render::{GUARD_BAND, MAX_SIDE, SUBPIXEL_BITS};
 
-/// Checks a parsed file and converts it to a [`Scene`].
+/// Checks a parsed file without 3D keys and converts it to a [`Scene`].
 pub(super) fn scene(file: SceneFile) -> Result<Scene, SceneError> {
-    let three_d = file.three_d_keys();
-    if let Some(first) = three_d.first() {
-        let keys: Vec<String> = three_d.iter().map(|k| format!("`{k}`")).collect();
-        return Err(SceneError::new(
-            *first,
-            format!(
-                "3D scenes are not supported by this version of fixel-render \
-                 (found {}); it renders screen-space `triangles` only",
-                keys.join(", ")
-            ),
-        ));
-    }
     let width = side("width", file.width)?;
     let height = side("height", file.height)?;
     let triangles = file
@@ -40,7 +28,7 @@ pub(super) fn scene(file: SceneFile) -> Result<Scene, SceneError> {
 
 /// A width or height: at least one pixel, and no larger than the guard band
 /// admits (the rasterizer refuses larger targets).
-fn side(key: &str, value: u16) -> Result<u16, SceneError> {
+pub(super) fn side(key: &str, value: u16) -> Result<u16, SceneError> {
     if value == 0 {
         Err(SceneError::new(key, "must be at least 1 pixel, found 0"))
     } else if value > MAX_SIDE {

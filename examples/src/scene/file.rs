@@ -5,8 +5,9 @@
 //! expresses (`u16` depth, `u8` channels, 4-element colors) are checked by
 //! serde here; the others by [`super::check`].
 
-use serde::de::{Deserializer, IgnoredAny};
 use serde::Deserialize;
+
+pub(super) use super::file3d::{CameraFile, LightFile, MaterialsFile, MeshFile, ViewerFile};
 
 /// The top level of a scene file.
 #[derive(Debug, Deserialize)]
@@ -16,36 +17,28 @@ pub(super) struct SceneFile {
     pub height: u16,
     #[serde(default = "opaque_black")]
     pub background: [u8; 4],
-    /// Optional here only so that a 3D scene, which has none, reaches the
-    /// "not supported" message instead of "missing field".
+    /// The screen-space triangles; required unless the scene is 3D.
     pub triangles: Option<Vec<TriangleFile>>,
-    // The keys of DESIGN.md's 3D scenes, accepted by the parser only to be
-    // reported as unsupported by name. (Not a flattened struct: flattening
+    // The keys of DESIGN.md's 3D scenes. (Not a flattened struct: flattening
     // buffers the map and loses the line and column of later errors.)
-    #[serde(default, deserialize_with = "present")]
-    pub camera: bool,
-    #[serde(default, deserialize_with = "present")]
-    pub ambient: bool,
-    #[serde(default, deserialize_with = "present")]
-    pub lights: bool,
-    #[serde(default, deserialize_with = "present")]
-    pub viewer: bool,
-    #[serde(default, deserialize_with = "present")]
-    pub materials: bool,
-    #[serde(default, deserialize_with = "present")]
-    pub meshes: bool,
+    pub camera: Option<CameraFile>,
+    pub ambient: Option<[f64; 3]>,
+    pub lights: Option<Vec<LightFile>>,
+    pub viewer: Option<ViewerFile>,
+    pub materials: Option<MaterialsFile>,
+    pub meshes: Option<Vec<MeshFile>>,
 }
 
 impl SceneFile {
     /// The 3D keys present, in the order DESIGN.md lists them.
     pub fn three_d_keys(&self) -> Vec<&'static str> {
         [
-            (self.camera, "camera"),
-            (self.ambient, "ambient"),
-            (self.lights, "lights"),
-            (self.viewer, "viewer"),
-            (self.materials, "materials"),
-            (self.meshes, "meshes"),
+            (self.camera.is_some(), "camera"),
+            (self.ambient.is_some(), "ambient"),
+            (self.lights.is_some(), "lights"),
+            (self.viewer.is_some(), "viewer"),
+            (self.materials.is_some(), "materials"),
+            (self.meshes.is_some(), "meshes"),
         ]
         .into_iter()
         .filter_map(|(found, key)| found.then_some(key))
@@ -82,9 +75,4 @@ pub(super) struct VertexFile {
 
 fn opaque_black() -> [u8; 4] {
     [0, 0, 0, 255]
-}
-
-/// Records that a key is there, whatever its value (even `null`).
-fn present<'de, D: Deserializer<'de>>(deserializer: D) -> Result<bool, D::Error> {
-    IgnoredAny::deserialize(deserializer).map(|_| true)
 }

@@ -1,6 +1,8 @@
-//! Screen-space scene files: parsing, validation and the checked scene.
+//! Scene files: parsing, validation and the checked scenes, screen-space
+//! ([`Scene`]) or 3D ([`World`]).
 //!
-//! A scene file is the JSON format of DESIGN.md's "Scene files" section:
+//! A scene file is the JSON format of DESIGN.md's "Scene files" section.
+//! A screen-space scene lists triangles in pixels:
 //!
 //! ```json
 //! { "width": 64, "height": 48, "background": [0, 0, 0, 255],
@@ -10,13 +12,66 @@
 //!     { "x": 12.75, "y": 44.0, "z": 65000, "color": [0, 0, 255, 128] } ] } ] }
 //! ```
 //!
-//! [`Scene::from_json`] checks everything the rasterizer would refuse before
+//! A file with any of the 3D keys (`camera`, `ambient`, `lights`, `viewer`,
+//! `materials`, `meshes`) is a 3D scene ([`World`]); it may not also have
+//! `triangles`. `examples/scenes/design.json` is DESIGN.md's example.
+//!
+//! # 3D keys and their defaults
+//!
+//! | key | value | default |
+//! |---|---|---|
+//! | `width`, `height` | pixels, `1..=2048` | required |
+//! | `background` | RGBA bytes | `[0, 0, 0, 255]` |
+//! | `camera.eye`, `camera.target` | world points | required |
+//! | `camera.up` | world vector, not parallel to `target - eye` | `[0, 1, 0]` |
+//! | `camera.perspective` | `{ "fov_y_deg": (0, 180), "near": > 0, "far": > near }` | one of the two is required |
+//! | `camera.orthographic` | `{ "height": > 0, "near", "far": > near }` | |
+//! | `ambient` | `[r, g, b]`, each in `[0, 256)` | `[0, 0, 0]` |
+//! | `lights` | at most [`MAX_LIGHTS`] (8) of the two below | `[]` |
+//! | `lights[i].directional` | `{ "direction": non-zero (where the light travels), "color": [0, 256) each }` | |
+//! | `lights[i].point` | `{ "position", "color": [0, 256) each, "attenuation": [c1, c2, c3], each in [0, 32768) }` | |
+//! | `viewer` | `"local"` or `"infinite"` | `"local"` |
+//! | `materials.NAME` | `{ "ka", "kd", "ks": [0, 1], "n": 0..=1024, "ambient_color", "diffuse_color", "specular_color": [0, 1] each, "alpha": [0, 1] }` | colors `[1, 1, 1]`, `alpha` 1; the others required |
+//! | `meshes` | a list of the meshes below, drawn in order | required |
+//! | `meshes[i].sphere` | `{ "center", "radius": > 0, "stacks": >= 2, "slices": >= 3 }` | one of the two is required |
+//! | `meshes[i].triangles` | `{ "positions": [[x, y, z], ...], "normals": one per position (optional), "indices": [[a, b, c], ...] }` | |
+//! | `meshes[i].normals` | `"analytic"` or `"averaged"` | sphere: `"analytic"`; triangles: the given normals, else `"averaged"` |
+//! | `meshes[i].material` | the name of a material | required |
+//! | `meshes[i].shading` | `"flat"`, `"gouraud"` or `"phong"` | `"gouraud"` |
+//! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | sphere (closed): `"back"`; triangles (maybe open): `"none"` |
+//!
+//! World points and vectors (camera, lights) must fit `I32F32`
+//! (`|x| < 2^31`); mesh positions (a sphere's whole extent) `I16F16`
+//! (`-32768 <= x < 32768`); a mesh has at most 65536 vertices (a sphere
+//! `2 + (stacks - 1) slices`, see [`crate::mesh::uv_sphere`] for its layout
+//! and its `2 stacks slices - 2 slices` triangles). Front faces are
+//! counter-clockwise as seen by the camera. For `triangles`, `"analytic"`
+//! means the given `normals` (normalized), and `"averaged"` the
+//! area-weighted average of the face normals around each vertex, computed
+//! on the host in `f64` ([`crate::mesh::averaged_normals`]). Positions are
+//! world coordinates: the model transform is the identity.
+//!
+//! # Checks
+//!
+//! [`AnyScene::from_json`] checks everything the core would refuse before
 //! anything is drawn, and every [`SceneError`] names the key path of the
-//! offending value (`triangles[2].vertices[1].z`), plus the line and column
-//! for errors the JSON parser finds.
+//! offending value (`triangles[2].vertices[1].z`,
+//! `meshes[1].material: no material named "blue"`,
+//! `lights[0].point.attenuation[1]`), plus the line and column for errors
+//! the JSON parser finds. Unknown keys are errors, and so is a material
+//! name given twice.
 
 mod check;
+mod check3d;
 mod file;
+mod file3d;
+mod world;
+
+pub use check3d::{ATTENUATION_MAX, LIGHT_MAX};
+pub use world::{
+    wide, wide3, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ProjectionSpec,
+    ViewerSpec, World, MAX_LIGHTS,
+};
 
 use std::fmt;
 
@@ -63,12 +118,84 @@ impl Scene {
     /// Parses and checks a scene file given as bytes; text that is not UTF-8
     /// is an error with its line and column.
     pub fn from_json_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        match AnyScene::from_json_bytes(bytes)? {
+            AnyScene::Screen(scene) => Ok(scene),
+            AnyScene::World(_) => Err(SceneError::new(
+                "",
+                "a 3D scene, not a screen-space one: read it with `AnyScene` or `World`",
+            )),
+        }
+    }
+}
+
+impl World {
+    /// Parses and checks a 3D scene file.
+    ///
+    /// ```
+    /// use fixel_examples::scene::World;
+    ///
+    /// let err = World::from_json(r#"{ "width": 8, "height": 8,
+    ///     "camera": { "eye": [0, 0, 4], "target": [0, 0, 0],
+    ///                 "perspective": { "fov_y_deg": 45, "near": 1, "far": 10 } },
+    ///     "materials": { "red": { "ka": 0.2, "kd": 0.7, "ks": 0.5, "n": 32 } },
+    ///     "meshes": [ { "sphere": { "center": [0, 0, 0], "radius": 1, "stacks": 4, "slices": 6 },
+    ///                   "material": "blue" } ] }"#).unwrap_err();
+    /// assert_eq!(err.to_string(), r#"meshes[0].material: no material named "blue" (defined: `red`)"#);
+    /// ```
+    pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        Self::from_json_bytes(text.as_bytes())
+    }
+
+    /// Parses and checks a 3D scene file given as bytes.
+    pub fn from_json_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        match AnyScene::from_json_bytes(bytes)? {
+            AnyScene::World(world) => Ok(world),
+            AnyScene::Screen(_) => Err(SceneError::new(
+                "",
+                "a screen-space scene, not a 3D one: read it with `AnyScene` or `Scene`",
+            )),
+        }
+    }
+}
+
+/// A checked scene of either kind: a file with any of the 3D keys
+/// (`camera`, `ambient`, `lights`, `viewer`, `materials`, `meshes`) is a
+/// [`World`], any other a screen-space [`Scene`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnyScene {
+    /// Screen-space triangles.
+    Screen(Scene),
+    /// Meshes seen by a camera.
+    World(World),
+}
+
+impl AnyScene {
+    /// Parses and checks a scene file of either kind.
+    pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        Self::from_json_bytes(text.as_bytes())
+    }
+
+    /// Parses and checks a scene file of either kind, given as bytes; text
+    /// that is not UTF-8 is an error with its line and column.
+    pub fn from_json_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
         let mut json = serde_json::Deserializer::from_slice(bytes);
         let file: file::SceneFile = serde_path_to_error::deserialize(&mut json)
             .map_err(|e| SceneError::new(key_path(e.path()), e.into_inner().to_string()))?;
         // Trailing characters after the top-level object.
         json.end().map_err(|e| SceneError::new("", e.to_string()))?;
-        check::scene(file)
+        if file.three_d_keys().is_empty() {
+            check::scene(file).map(Self::Screen)
+        } else {
+            check3d::world(file).map(Self::World)
+        }
+    }
+
+    /// The target's width and height in pixels.
+    pub fn size(&self) -> (u16, u16) {
+        match self {
+            Self::Screen(s) => (s.width, s.height),
+            Self::World(w) => (w.width, w.height),
+        }
     }
 }
 
