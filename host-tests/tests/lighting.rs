@@ -8,13 +8,12 @@
 //! `clamp(I, 0, 1) * 255 * 256` in `f64`, in units of 8.8 (1/256 of an 8-bit
 //! step).
 //!
-//! Bound: 0.5 for the final rounding plus the model's error. The unit
-//! vectors are within 3 LSB of `I2F30` per component, so the cosines are
-//! within about `6 * 2^-30`, `cos(psi)` (three rounded dot products) within
-//! about `2^-26.5`; the specular term moves by its slope `n / cos(psi)`
-//! (at most about 1030 where it is below 1, for `n <= 1024`) times that:
-//! `2^-16.5`, 0.7 units of 8.8; products, `f_att` and the power add below
-//! 0.1. Hence [`BOUND`] = 1.5 units (0.006 of an 8-bit step).
+//! Bound: `0.51 + 2.3 k` units for `k` lights (at least one counted), as
+//! derived in `fixel::light`'s docs: 0.5 for the final rounding; per light
+//! 2.1 for the specular power's slope (at most `n 256^(1/n) <= 1030` where
+//! its term is below 1) times the error of `cos(psi)` (`34 * 2^-30` from
+//! the unit vectors' 3 LSB), 0.09 for the diffuse term and below 0.05 for
+//! the products, the power's rounding and `f_att`.
 
 use fixel::camera::look_at;
 use fixel::fixed::types::{I16F16, I32F32};
@@ -26,8 +25,11 @@ use glam::{DMat4, DVec3, DVec4};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
-/// Max error of the 8.8 result, units of 1/256 of an 8-bit step.
-const BOUND: f64 = 1.5;
+/// Max error of the 8.8 result with `k` lights, units of 1/256 of an 8-bit
+/// step (see the file's docs).
+fn bound(k: usize) -> f64 {
+    0.51 + 2.3 * k.max(1) as f64
+}
 
 /// Light capacity of the tests.
 const L: usize = 4;
@@ -120,6 +122,8 @@ fn to_oracle_material(m: &light::Material) -> oracle::Material {
 /// A scene: fixed-point lights and their oracle.
 struct Scene {
     lights: Lights<L>,
+    /// The error bound for these lights.
+    bound: f64,
     oracle: ViewLights,
     /// View-space positions of the point lights and `V_l` of the
     /// directional ones (`f64`), to aim normals at highlights.
@@ -150,6 +154,7 @@ impl Scene {
             })
             .collect();
         Self {
+            bound: bound(lights.len()),
             lights: fixed,
             oracle: ViewLights::new(f16(ambient), &ol, ov, m),
             to_lights,
@@ -345,7 +350,7 @@ fn random_scenes_match_the_oracle() {
                     if let Some((_, s)) = by_n.iter_mut().find(|(k, _)| *k == m.n) {
                         s.add(e, what);
                     }
-                    assert!(e <= BOUND, "{}: error {e}", what());
+                    assert!(e <= scene.bound, "{}: error {e}", what());
                 }
             }
         }
@@ -387,7 +392,7 @@ fn raw_point(p: [f64; 3]) -> [i64; 3] {
 fn check(scene: &Scene, m: &light::Material, n: [i32; 3], p: [i64; 3]) -> [u16; 3] {
     let (e, got, want) = scene.errors(m, n, p);
     for e in e {
-        assert!(e <= BOUND, "got {got:?}, want {want:?}");
+        assert!(e <= scene.bound, "got {got:?}, want {want:?}");
     }
     got
 }
@@ -452,6 +457,23 @@ fn edge_cases() {
         Lights::<L>::new(zero, &[sun; L + 1], local, &id),
         Err(LightError::TooManyLights)
     );
+    // A direction of one LSB keeps its angle under a rotating view (moved
+    // exactly, then normalized).
+    let view = look_at(
+        [1.0, 2.0, 3.0].map(fx32),
+        [0.0; 3].map(fx32),
+        [0.0, 1.0, 0.0].map(fx32),
+    )
+    .expect("camera");
+    let tiny = light::Light::Directional {
+        direction: [I32F32::DELTA, -I32F32::DELTA, I32F32::ZERO],
+        color: [I16F16::ONE; 3],
+    };
+    let s = Scene::new(zero, &[tiny], light::Viewer::Infinite, view);
+    let m = white(1.0, 0.5, 64);
+    for nd in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(0.3, -0.5, 0.8)] {
+        check(&s, &m, unit_normal(nd), [0; 3]);
+    }
     // Zero direction, also after a view transform.
     let dark = light::Light::Directional {
         direction: [I32F32::ZERO; 3],
@@ -517,7 +539,7 @@ fn exponents_near_the_highlight() {
             let (e, got, want) = s.errors(&m, unit_normal(nd), p);
             for e in e {
                 st.add(e, || format!("n = {n}: got {got:?}, want {want:?}"));
-                assert!(e <= BOUND, "n = {n}: got {got:?}, want {want:?}");
+                assert!(e <= s.bound, "n = {n}: got {got:?}, want {want:?}");
             }
         }
     }

@@ -88,6 +88,27 @@ fn color(c: [I16F16; 3]) -> Result<[u32; 3], LightError> {
     Ok(out)
 }
 
+/// `-(L d)` for the view's linear part `L` and a direction `d`, exact,
+/// with 64 fraction bits (before normalization, so a short direction keeps
+/// its angle).
+///
+/// Each product of two raw `I32F32` values is below 2^126 in magnitude;
+/// the sums and the negation are checked (a view with entries near 2^31
+/// could leave `i128`): [`LightError::OutOfRange`] then.
+fn to_light(view: &Affine, d: [I32F32; 3]) -> Result<[i128; 3], LightError> {
+    let mut out = [0i128; 3];
+    for (o, row) in out.iter_mut().zip(view.rows()) {
+        let mut s: i128 = 0;
+        for (e, c) in row.iter().zip(d) {
+            s = s
+                .checked_add(i128::from(e.to_bits()) * i128::from(c.to_bits()))
+                .ok_or(LightError::OutOfRange)?;
+        }
+        *o = s.checked_neg().ok_or(LightError::OutOfRange)?;
+    }
+    Ok(out)
+}
+
 impl<const L: usize> Lights<L> {
     /// The world-space `lights` moved to view space by `view` (a rigid
     /// transform such as [`crate::camera::look_at`] gives: the model takes
@@ -99,9 +120,14 @@ impl<const L: usize> Lights<L> {
     ///
     /// [`LightError::TooManyLights`] for more than `L` lights,
     /// [`LightError::ZeroDirection`] for a directional light of zero
-    /// direction, [`LightError::OutOfRange`] for a color or attenuation
-    /// coefficient outside its range or a moved direction or position
-    /// outside `I32F32`.
+    /// direction (or one a singular view maps to zero),
+    /// [`LightError::OutOfRange`] for a color or attenuation coefficient
+    /// outside its range or a moved position outside `I32F32`.
+    ///
+    /// Directions are moved exactly (in `i128`) and then normalized (3 LSB
+    /// of `I2F30` per component); positions are moved and rounded to
+    /// `2^-32`, which moves `V_l` by at most `2^-33 sqrt(3) / d` at a
+    /// distance `d` (below 2^-30 for `d >= 1/4`).
     ///
     /// ```
     /// use fixel::fixed::types::{I16F16, I32F32};
@@ -149,9 +175,7 @@ impl<const L: usize> Lights<L> {
                     direction,
                     color: c,
                 } => {
-                    let d = view.vector(direction).ok_or(LightError::OutOfRange)?;
-                    // |raw| <= 2^63: the negation is exact in i128.
-                    let to_light = normalize_wide(d.map(|c| -i128::from(c.to_bits())))
+                    let to_light = normalize_wide(to_light(view, direction)?)
                         .ok_or(LightError::ZeroDirection)?;
                     ViewLight::Directional {
                         to_light,

@@ -39,15 +39,33 @@
 //! # Error bound
 //!
 //! Against the model in `f64` evaluated from the same fixed-point inputs,
-//! the unrounded 8.8 value is off by less than 1 unit (0.004 of an 8-bit
-//! step) before the final rounding for `n <= 1024`, so the returned value
-//! is within 1.5 units: the unit vectors carry at most 3 LSB of `I2F30`
-//! (`3 * 2^-30`) per component, so a cosine is within about `2^-27`, and
-//! the specular power, whose slope is at most `n / cos(psi)` wherever its
-//! term `S cos(psi)^n` is below 1 (else the channel saturates), moves by at
-//! most about `1030 * 2^-27 = 2^-17`, 0.5 units of 8.8; every product is
-//! rounded at 2^-24 or finer. The host tests (`host-tests/tests/lighting.rs`)
-//! measure it over 100,000 and more random evaluations.
+//! for `n <= 1024`, in units of the 8.8 result (1/256 of an 8-bit step):
+//! at most `0.51 + 2.3 k` with `k` lights, of which 0.5 is the final
+//! rounding. Per light:
+//!
+//! - the unit vectors `V_l`, `V_e` are within 3 LSB of `I2F30` per
+//!   component (`normalize_raw` and the shift that brings a wide vector to
+//!   `i32`), `5.2 * 2^-30` in length; so `cos(alpha)` and `n . V_e` are
+//!   within `5.7 * 2^-30` (with their rounding), `V_l . V_e` within
+//!   `10.4 * 2^-30`, and `cos(psi) = 2 (n . V_l)(n . V_e) - V_l . V_e`
+//!   within `34 * 2^-30` (2^-24.9);
+//! - the specular term `S x^n` (`S = I_p k_s O_s < 256`) matters only where
+//!   it is below 1 (beyond, the channel saturates: every term is
+//!   nonnegative); there its slope `n S x^(n-1) <= n / x` is at most
+//!   `n 256^(1/n) <= 1030`, so it moves by at most `1030 * 34 * 2^-30`,
+//!   2.1 units; the power's own rounding adds below 0.02 units there
+//!   (the relative errors of the squarings, weighted by the exponents
+//!   still to come, sum to under `1400 * 2^-33`);
+//! - the diffuse term `D cos(alpha)` (`D < 256`) moves by at most
+//!   `256 * 5.7 * 2^-30`, 0.09 units; the products, `f_att` (relative
+//!   error below 2^-28) and the roundings to `2^-24` add below 0.03.
+//!
+//! Measured over 190,000 random evaluations against the oracle
+//! (`host-tests/tests/lighting.rs`): max 0.64, mean 0.2 units, that is the
+//! rounding plus at most 0.14. The bound assumes a point light at least 1/4
+//! from the point (see [`Lights::new`] for closer ones); where `cos(alpha)`
+//! is within `6 * 2^-30` of 0 the model's own step (the specular term
+//! appears with `cos(alpha) > 0`) may fall on the other side.
 //!
 //! # Cost
 //!
