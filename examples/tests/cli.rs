@@ -483,6 +483,22 @@ fn bad_3d_scenes_are_refused_naming_the_key_and_writing_nothing() {
     ] {
         refuse(name, Some(&design_3d(&[replace])), &OUT, 2, expected);
     }
+    // Valid on its own, but the view transform takes the sphere beyond the
+    // core's I32F32 range (the eye is near 2^31): the pipeline refuses it,
+    // naming the mesh, and nothing is written either.
+    let far = r#"{ "width": 32, "height": 24,
+      "camera": { "eye": [0, 0, 2147480000], "target": [0, 0, 0],
+                  "perspective": { "fov_y_deg": 45, "near": 1, "far": 10 } },
+      "materials": { "m": { "ka": 0.5, "kd": 0.5, "ks": 0, "n": 1 } },
+      "meshes": [ { "sphere": { "center": [0, 0, -31000], "radius": 1000, "stacks": 4, "slices": 6 },
+                    "material": "m" } ] }"#;
+    refuse(
+        "3d-overflow",
+        Some(far),
+        &OUT,
+        2,
+        "meshes[0]: triangle 0 leaves the I32F32 range",
+    );
 }
 
 #[test]

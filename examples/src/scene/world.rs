@@ -228,8 +228,8 @@ impl CameraSpec {
 /// `round(x 2^16)` as `I16F16`, for a value already checked to lie in
 /// `[0, 2^15)` (coefficients, colors, intensities, attenuations).
 fn fixed16(x: f64) -> I16F16 {
-    // 0 <= x < 2^15: x 2^16 < 2^31 rounds to at most 2^31 - 1... or to
-    // 2^31 for x within 2^-17 of 2^15, clipped to the largest I16F16.
+    // 0 <= x < 2^15, so x 2^16 < 2^31; it may round up to 2^31 within
+    // 2^-17 of 2^15, which the min clips to the largest I16F16.
     I16F16::from_bits((x * 65536.0).round().min(f64::from(i32::MAX)) as i32)
 }
 
