@@ -177,3 +177,46 @@ fn the_reference_and_design_scenes_match_the_oracle() {
         }
     }
 }
+
+#[test]
+fn the_vertex_cache_changes_nothing() {
+    use fixel::pipeline::{draw_mesh, draw_mesh_cached, VertexSlot};
+    use fixel::{FrameBuf, Rasterizer, Rgba, RgbaZ};
+    let mut rng = Pcg64::seed_from_u64(7);
+    for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
+        for _ in 0..100 {
+            let s = random_scene(&mut rng, shading);
+            if s.scene.subpixel_bits != 4 {
+                continue;
+            }
+            let (w, h) = (s.scene.width, s.scene.height);
+            let camera = s.camera().unwrap();
+            let lights = s.lights(&camera).unwrap();
+            let raster = Rasterizer::<Exact, 4>::new();
+            let clear = RgbaZ::cleared(Rgba::BLACK);
+            let mut plain = vec![clear; usize::from(w) * usize::from(h)];
+            let mut cached = plain.clone();
+            for k in 0..s.meshes.len() {
+                let storage = s.meshes[k].storage();
+                let draw = s.draw(k, &storage).unwrap();
+                let mut a = FrameBuf::new(&mut plain, w, h).unwrap();
+                let sa = draw_mesh(&raster, &mut a, &camera, &lights, &draw).unwrap();
+                let mut b = FrameBuf::new(&mut cached, w, h).unwrap();
+                let n = storage.positions.len();
+                // A cache too small is refused, one too large is fine.
+                let mut slots = vec![VertexSlot::EMPTY; n - 1];
+                let refused =
+                    draw_mesh_cached(&raster, &mut b, &camera, &lights, &draw, &mut slots);
+                assert_eq!(
+                    refused,
+                    Err(fixel::pipeline::DrawError::CacheTooSmall { needed: n })
+                );
+                slots.resize(n + 3, VertexSlot::EMPTY);
+                let sb =
+                    draw_mesh_cached(&raster, &mut b, &camera, &lights, &draw, &mut slots).unwrap();
+                assert_eq!(sa, sb);
+            }
+            assert!(plain == cached, "cached frame differs");
+        }
+    }
+}

@@ -1,5 +1,6 @@
-//! The primitive stage in clip space: trivial rejection, clipping against
-//! the near plane and the guard band (Sutherland–Hodgman), fanning.
+//! The primitive stage in clip space: clipping against the near plane and
+//! the guard band (Sutherland–Hodgman). Trivial rejection is done on the
+//! vertices' outcodes (see `corner.rs`).
 //!
 //! Every plane is `d(v) = a x + b y + c z + e w >= 0` with small integer
 //! coefficients, so `d` is exact in `i128` for `I32F32` clip coordinates
@@ -24,16 +25,6 @@ pub(crate) type Polygon = Vec<ClipVertex, MAX_POLY>;
 /// The near plane `z + w >= 0` (`z_ndc >= -1`).
 pub(crate) const NEAR: Plane = [0, 0, 1, 1];
 
-/// The six planes of the view volume, `-w <= x, y, z <= w`.
-const VIEW_VOLUME: [Plane; 6] = [
-    [1, 0, 0, 1],
-    [-1, 0, 0, 1],
-    [0, 1, 0, 1],
-    [0, -1, 0, 1],
-    [0, 0, 1, 1],
-    [0, 0, -1, 1],
-];
-
 /// `plane . clip`, exact.
 pub(crate) fn distance(plane: &Plane, clip: &[i64; 4]) -> i128 {
     // Coefficients below 2^19 and coordinates below 2^63: each term is
@@ -41,13 +32,6 @@ pub(crate) fn distance(plane: &Plane, clip: &[i64; 4]) -> i128 {
     (0..4)
         .map(|k| i128::from(plane[k]) * i128::from(clip[k]))
         .sum()
-}
-
-/// Whether all three vertices lie outside one plane of the view volume.
-pub(crate) fn trivially_rejected(clip: [&[i64; 4]; 3]) -> bool {
-    VIEW_VOLUME
-        .iter()
-        .any(|p| clip.iter().all(|c| distance(p, c) < 0))
 }
 
 /// The four guard-band planes of a `width x height` target with `s`
@@ -112,21 +96,14 @@ fn fraction(n: i128, d: i128) -> i64 {
     ((n << 33) + d).div_euclid(2 * d) as i64
 }
 
-/// A triangle through clipping: `None` when trivially rejected, else the
-/// polygon after the near plane and the four guard-band planes (empty when
-/// nothing is left).
-pub(crate) fn clip_triangle(tri: [ClipVertex; 3], planes: &[Plane; 4]) -> Option<Polygon> {
-    if trivially_rejected([&tri[0].clip, &tri[1].clip, &tri[2].clip]) {
-        return None;
-    }
-    let inside = |p: &Plane| tri.iter().all(|v| distance(p, &v.clip) >= 0);
+/// A triangle that crosses the near plane or the guard band, clipped
+/// against the near plane, then the guard band's x min, x max, y min,
+/// y max planes (empty when nothing is left).
+pub(crate) fn clip_polygon_to(tri: [ClipVertex; 3], planes: &[Plane; 4]) -> Polygon {
     let mut poly = Polygon::new();
     for v in tri {
+        // Three vertices fit the capacity of eight.
         let _ = poly.push(v);
-    }
-    // A triangle inside every plane is kept as it is, without copies.
-    if inside(&NEAR) && planes.iter().all(inside) {
-        return Some(poly);
     }
     poly = clip_polygon(&poly, &NEAR);
     for plane in planes {
@@ -135,5 +112,5 @@ pub(crate) fn clip_triangle(tri: [ClipVertex; 3], planes: &[Plane; 4]) -> Option
         }
         poly = clip_polygon(&poly, plane);
     }
-    Some(poly)
+    poly
 }

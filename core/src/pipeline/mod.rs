@@ -53,6 +53,7 @@
 //! ```
 
 mod clip;
+mod corner;
 mod screen;
 mod vertex;
 
@@ -65,7 +66,9 @@ use crate::num::{normalize_wide, recip_u64};
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
 use crate::target::Target;
 
-use clip::{clip_triangle, guard_band_planes};
+use clip::{clip_polygon_to, guard_band_planes};
+pub use corner::VertexSlot;
+use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
 use screen::snap;
 use vertex::{ClipVertex, Needs, Transforms};
 
@@ -120,6 +123,11 @@ pub enum DrawError {
     Raster(RasterError),
     /// Gouraud and Phong shading need vertex normals; the mesh has none.
     MissingNormals,
+    /// The vertex cache has fewer slots than the mesh has vertices.
+    CacheTooSmall {
+        /// The slots needed.
+        needed: usize,
+    },
     /// A transformed coordinate left `I32F32` (the triangles before it
     /// were drawn).
     OutOfRange {
@@ -135,6 +143,9 @@ impl core::fmt::Display for DrawError {
             Self::Light(e) => write!(f, "lighting: {e}"),
             Self::Raster(e) => write!(f, "rasterizer: {e}"),
             Self::MissingNormals => f.write_str("the shading method needs vertex normals"),
+            Self::CacheTooSmall { needed } => {
+                write!(f, "the vertex cache needs {needed} slots")
+            }
             Self::OutOfRange { triangle } => {
                 write!(f, "triangle {triangle} leaves the I32F32 range")
             }
@@ -282,8 +293,14 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         })
     }
 
-    /// Calls `visit` with every primitive of the mesh, in triangle order,
-    /// the pieces of a clipped triangle in fan order.
+    /// Calls `visit` with every primitive of the mesh that can show, in
+    /// triangle order, the pieces of a clipped triangle in fan order;
+    /// `visit` returns whether the primitive was drawn (`false`: culled).
+    ///
+    /// Triangles that need no clipping are culled here, on the snapped
+    /// positions the rasterizer would use, before their vertices are lit.
+    /// Every vertex is transformed for each triangle that uses it; see
+    /// [`MeshPass::for_each_cached`] to do it once.
     ///
     /// # Errors
     ///
@@ -291,42 +308,104 @@ impl<'a, const L: usize> MeshPass<'a, L> {
     /// coordinates leave `I32F32`; the primitives before it were visited.
     pub fn for_each(
         &self,
+        visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
+    ) -> Result<DrawStats, DrawError> {
+        self.run(&mut Uncached([None; 3]), visit)
+    }
+
+    /// [`MeshPass::for_each`], transforming and lighting each vertex once:
+    /// `cache` holds one slot a mesh vertex (its contents on entry do not
+    /// matter; they are cleared).
+    ///
+    /// # Errors
+    ///
+    /// [`DrawError::CacheTooSmall`] when `cache` has fewer slots than the
+    /// mesh has vertices; else as [`MeshPass::for_each`].
+    pub fn for_each_cached(
+        &self,
+        cache: &mut [VertexSlot],
+        visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
+    ) -> Result<DrawStats, DrawError> {
+        let n = self.draw.mesh.positions().len();
+        let cache = cache
+            .get_mut(..n)
+            .ok_or(DrawError::CacheTooSmall { needed: n })?;
+        cache.fill(VertexSlot::EMPTY);
+        self.run(&mut Cached(cache), visit)
+    }
+
+    /// Mesh vertex `i` projected, unlit.
+    fn corner(&self, i: usize) -> Option<Corner> {
+        let p = *self.draw.mesh.positions().get(i)?;
+        let v = self.tf.project(p)?;
+        Some(Corner::new(
+            v,
+            &self.planes,
+            self.width,
+            self.height,
+            self.subpixel_bits,
+        ))
+    }
+
+    /// Lights corner `c` of mesh vertex `i`.
+    fn light(&self, c: &mut Corner, i: usize) {
+        let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
+        self.tf.light(&mut c.v, n, self.needs, &self.shader);
+        c.lit = true;
+    }
+
+    /// The primitive stage over the mesh's triangles, the vertices from
+    /// `corners`.
+    fn run(
+        &self,
+        corners: &mut impl Corners<L>,
         mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
         let mut stats = DrawStats::default();
         if self.width == 0 || self.height == 0 {
             return Ok(stats);
         }
-        let mesh = &self.draw.mesh;
-        let (positions, normals) = (mesh.positions(), mesh.normals());
-        for (k, idx) in mesh.indices().iter().enumerate() {
+        for (k, idx) in self.draw.mesh.indices().iter().enumerate() {
             stats.triangles += 1;
             let out_of_range = DrawError::OutOfRange { triangle: k };
-            let mut tri = [None; 3];
-            for (t, &i) in tri.iter_mut().zip(idx) {
-                // Mesh::new checked every index against the positions and
-                // the normals' count.
-                let i = usize::from(i);
-                let p = *positions.get(i).ok_or(out_of_range)?;
-                let n = normals.and_then(|n| n.get(i).copied());
-                *t = self.tf.vertex(p, n, self.needs, &self.shader);
+            let idx = idx.map(usize::from);
+            let (out, pos) = corners.screen(self, idx).ok_or(out_of_range)?;
+            let [a, b, c] = out;
+            if a & b & c & VIEW_MASK != 0 {
+                stats.rejected += 1;
+                continue;
             }
-            let [Some(a), Some(b), Some(c)] = tri else {
-                return Err(out_of_range);
-            };
+            let clipped = (a | b | c) & CLIP_MASK != 0;
+            if !clipped {
+                let d = area2(&pos, self.subpixel_bits);
+                if d == 0 || self.draw.cull.drops_area(d) {
+                    stats.culled += 1;
+                    continue;
+                }
+            }
+            let v = corners.lit(self, idx).ok_or(out_of_range)?;
             let flat = match self.draw.method {
                 Method::Flat => {
-                    flat_intensity(&self.shader, [a.view, b.view, c.view]).ok_or(out_of_range)?
+                    flat_intensity(&self.shader, v.map(|v| v.view)).ok_or(out_of_range)?
                 }
                 _ => [0; 3],
             };
-            let Some(poly) = clip_triangle([a, b, c], &self.planes) else {
-                stats.rejected += 1;
+            if !clipped {
+                let prim = Primitive {
+                    triangle: k,
+                    positions: pos,
+                    vertices: v,
+                    flat,
+                };
+                if visit(&prim)? {
+                    stats.drawn += 1;
+                } else {
+                    stats.culled += 1;
+                }
                 continue;
-            };
-            if poly[..] != [a, b, c] {
-                stats.clipped += 1;
             }
+            stats.clipped += 1;
+            let poly = clip_polygon_to(v, &self.planes);
             for j in 1..poly.len().saturating_sub(1) {
                 let vertices = [poly[0], poly[j], poly[j + 1]];
                 let snapped =
@@ -379,6 +458,88 @@ impl<'a, const L: usize> MeshPass<'a, L> {
     }
 }
 
+/// Where [`MeshPass::run`] gets a triangle's vertices from.
+trait Corners<const L: usize> {
+    /// The outcodes and snapped positions of mesh vertices `idx`.
+    fn screen(
+        &mut self,
+        pass: &MeshPass<'_, L>,
+        idx: [usize; 3],
+    ) -> Option<([u16; 3], [Position; 3])>;
+    /// The same vertices, lit; called after [`Corners::screen`] with the
+    /// same `idx`.
+    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]>;
+}
+
+/// Every triangle's vertices computed afresh (no storage).
+struct Uncached([Option<Corner>; 3]);
+
+impl<const L: usize> Corners<L> for Uncached {
+    fn screen(
+        &mut self,
+        pass: &MeshPass<'_, L>,
+        idx: [usize; 3],
+    ) -> Option<([u16; 3], [Position; 3])> {
+        self.0 = idx.map(|i| pass.corner(i));
+        let [Some(a), Some(b), Some(c)] = &self.0 else {
+            return None;
+        };
+        Some(([a.out, b.out, c.out], [a.pos, b.pos, c.pos]))
+    }
+
+    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
+        let mut v = [None; 3];
+        for ((v, c), i) in v.iter_mut().zip(&mut self.0).zip(idx) {
+            let c = c.as_mut()?;
+            pass.light(c, i);
+            *v = Some(c.v);
+        }
+        let [Some(a), Some(b), Some(c)] = v else {
+            return None;
+        };
+        Some([a, b, c])
+    }
+}
+
+/// Vertices kept in caller storage, one slot a mesh vertex.
+struct Cached<'c>(&'c mut [VertexSlot]);
+
+impl<const L: usize> Corners<L> for Cached<'_> {
+    fn screen(
+        &mut self,
+        pass: &MeshPass<'_, L>,
+        idx: [usize; 3],
+    ) -> Option<([u16; 3], [Position; 3])> {
+        let mut out = [0; 3];
+        let mut pos = [Position::new(Default::default(), Default::default(), 0); 3];
+        for (k, i) in idx.into_iter().enumerate() {
+            let slot = self.0.get_mut(i)?;
+            if slot.0.is_none() {
+                slot.0 = Some(pass.corner(i)?);
+            }
+            let c = slot.0.as_ref()?;
+            out[k] = c.out;
+            pos[k] = c.pos;
+        }
+        Some((out, pos))
+    }
+
+    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
+        let mut v = [None; 3];
+        for (v, i) in v.iter_mut().zip(idx) {
+            let c = self.0.get_mut(i)?.0.as_mut()?;
+            if !c.lit {
+                pass.light(c, i);
+            }
+            *v = Some(c.v);
+        }
+        let [Some(a), Some(b), Some(c)] = v else {
+            return None;
+        };
+        Some([a, b, c])
+    }
+}
+
 /// Draws one mesh into `target`, with the depth test.
 ///
 /// The mesh goes through the vertex stage (model-view transform, normals
@@ -412,6 +573,36 @@ where
         target.height(),
     )?;
     pass.for_each(|prim| pass.draw(raster, target, prim))
+}
+
+/// [`draw_mesh`] with a vertex cache of one [`VertexSlot`] a mesh vertex,
+/// so that each vertex is transformed and lit once however many triangles
+/// share it (a closed mesh shares each about six times).
+///
+/// # Errors
+///
+/// As [`draw_mesh`], and [`DrawError::CacheTooSmall`].
+pub fn draw_mesh_cached<T, M, const S: u32, const L: usize>(
+    raster: &Rasterizer<M, S>,
+    target: &mut T,
+    camera: &Camera,
+    lights: &Lights<L>,
+    draw: &MeshDraw<'_>,
+    cache: &mut [VertexSlot],
+) -> Result<DrawStats, DrawError>
+where
+    T: Target + ?Sized,
+    M: Interpolation,
+{
+    let pass = MeshPass::new(
+        raster,
+        camera,
+        lights,
+        draw,
+        target.width(),
+        target.height(),
+    )?;
+    pass.for_each_cached(cache, |prim| pass.draw(raster, target, prim))
 }
 
 /// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.

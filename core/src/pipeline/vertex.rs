@@ -92,40 +92,44 @@ impl Transforms {
         }
     }
 
-    /// Mesh vertex `p` (normal `n` when the mesh has normals) through the
-    /// stage, or `None` when a coordinate leaves `I32F32`.
-    pub fn vertex<const L: usize>(
-        &self,
-        p: [I16F16; 3],
-        n: Option<[I2F30; 3]>,
-        needs: Needs,
-        shader: &Shader<'_, L>,
-    ) -> Option<ClipVertex> {
+    /// Mesh position `p` to view and clip space (normal and intensity
+    /// left zero), or `None` when a coordinate leaves `I32F32`.
+    pub fn project(&self, p: [I16F16; 3]) -> Option<ClipVertex> {
         // I16F16 to I32F32 raw: 16 more fraction bits, below 2^47.
         let view = self
             .model_view
             .point_raw(p.map(|c| i64::from(c.to_bits()) << 16))?;
-        let clip = self.clip.clip(view)?;
-        let mut v = ClipVertex {
-            clip,
+        Some(ClipVertex {
+            clip: self.clip.clip(view)?,
             view,
             normal: [0; 3],
             intensity: [0; 3],
-        };
-        if needs != Needs::Position {
-            let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
-            let m = self.normal.map(|row| {
-                // Entries below 2^94, components at most 2^30 in magnitude:
-                // each product below 2^124, the sum below 2^126.
-                (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
-            });
-            // A zero normal (or a singular transform) stays zero: it is lit
-            // by the ambient term only, like the oracle's.
-            v.normal = normalize_wide(m).unwrap_or([0; 3]);
-            if needs == Needs::Intensity {
-                v.intensity = shader.intensity(v.normal, view);
-            }
+        })
+    }
+
+    /// The view-space unit normal of `v` from its mesh normal `n`, and its
+    /// intensity when `needs` says so.
+    pub fn light<const L: usize>(
+        &self,
+        v: &mut ClipVertex,
+        n: Option<[I2F30; 3]>,
+        needs: Needs,
+        shader: &Shader<'_, L>,
+    ) {
+        if needs == Needs::Position {
+            return;
         }
-        Some(v)
+        let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
+        let m = self.normal.map(|row| {
+            // Entries below 2^94, components at most 2^30 in magnitude:
+            // each product below 2^124, the sum below 2^126.
+            (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
+        });
+        // A zero normal (or a singular transform) stays zero: it is lit by
+        // the ambient term only.
+        v.normal = normalize_wide(m).unwrap_or([0; 3]);
+        if needs == Needs::Intensity {
+            v.intensity = shader.intensity(v.normal, v.view);
+        }
     }
 }

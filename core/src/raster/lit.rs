@@ -42,6 +42,11 @@ impl Cull {
     /// Whether a triangle of twice the signed area `area2` (non-zero) is
     /// dropped.
     pub(crate) fn drops(self, area2: i32) -> bool {
+        self.drops_area(i64::from(area2))
+    }
+
+    /// [`Cull::drops`] for an `i64` area.
+    pub(crate) fn drops_area(self, area2: i64) -> bool {
         match self {
             Self::Back => area2 > 0,
             Self::Front => area2 < 0,

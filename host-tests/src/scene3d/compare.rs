@@ -56,11 +56,10 @@ impl MethodErrors {
 pub struct Comparison {
     /// Primitives the core made, over all meshes.
     pub primitives: usize,
-    /// The core's counts, summed over the meshes (primitives are counted
-    /// as drawn here: culling happens when they are rasterized).
+    /// The core's counts, summed over the meshes.
     pub stats: DrawStats,
-    /// Meshes whose primitives differ from the oracle's in number or in
-    /// the triangles they come from.
+    /// Primitives of the oracle that the core lacks (and that the oracle
+    /// draws), or the other way round.
     pub primitive_mismatches: usize,
     /// Largest distance of a core snapped vertex from the f64 projection,
     /// per axis, in subpixel units.
@@ -143,17 +142,33 @@ fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
         out.stats.clipped += stats.clipped;
         let reference = project(scene, &spec.mesh).expect("target fits");
         out.primitives += prims.len();
-        let same = prims.len() == reference.len()
-            && prims
-                .iter()
-                .zip(&reference)
-                .all(|(a, b)| a.triangle == b.triangle);
-        if !same {
-            out.primitive_mismatches += 1;
-            continue;
-        }
+        out.stats.culled += stats.culled;
         let method = method_index(spec.mesh.shading);
-        for (core, mut prim) in prims.iter().zip(reference) {
+        let mut group = vec![0usize; spec.mesh.indices.len()];
+        for r in &reference {
+            group[r.triangle] += 1;
+        }
+        let mut cores = prims.iter().peekable();
+        for mut prim in reference {
+            let shader = Shader {
+                shading: spec.mesh.shading,
+                cull: spec.mesh.cull,
+                material: &spec.mesh.material,
+                lights: &view_lights,
+                flat: prim.flat,
+            };
+            let Some(core) = cores.next_if(|c| c.triangle == prim.triangle) else {
+                // The core culled this triangle before rasterizing it: it
+                // must be unclipped, and the oracle must draw nothing of it
+                // from its own snapped vertices.
+                let shows = !shade(&prim.vertices, &shader, &cfg)
+                    .expect("oracle vertices in the band")
+                    .is_empty();
+                if group[prim.triangle] != 1 || shows {
+                    out.primitive_mismatches += 1;
+                }
+                continue;
+            };
             for (v, p) in prim.vertices.iter_mut().zip(&core.positions) {
                 let snapped = DVec2::new(p.x.to_num(), p.y.to_num());
                 let d = (snapped - v.pos).abs() * unit;
@@ -164,13 +179,6 @@ fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
                 v.snapped = snapped;
                 v.z = p.z;
             }
-            let shader = Shader {
-                shading: spec.mesh.shading,
-                cull: spec.mesh.cull,
-                material: &spec.mesh.material,
-                lights: &view_lights,
-                flat: prim.flat,
-            };
             for f in shade(&prim.vertices, &shader, &cfg).expect("core vertices in the band") {
                 let i = usize::from(f.y) * usize::from(w) + usize::from(f.x);
                 let z = f.rounded_z();
@@ -190,6 +198,9 @@ fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
             } else {
                 out.stats.culled += 1;
             }
+        }
+        if cores.next().is_some() {
+            out.primitive_mismatches += 1;
         }
     }
     for y in 0..h {
