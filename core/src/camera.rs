@@ -50,7 +50,9 @@ fn unit_to_raw(u: [i32; 3]) -> [i64; 3] {
 /// then the eye moved to the origin.
 ///
 /// The axes are unit vectors good to 3 LSB of `I2F30` (about `3 * 2^-30`)
-/// per component; `u` is the cross product of two of them, renormalized.
+/// per component, `s` computed from the exact `target - eye` so that an
+/// `up` nearly parallel to the view does not magnify the rounding of `f`;
+/// `u` is the cross product of `s` and `f`, renormalized (about 8 LSB).
 ///
 /// ```
 /// use fixel::camera::look_at;
@@ -76,7 +78,17 @@ pub fn look_at(eye: Vec3, target: Vec3, up: Vec3) -> Result<Affine, CameraError>
     }
     let f = normalize_wide(d).ok_or(CameraError::EyeAtTarget)?;
     let f_raw = unit_to_raw(f);
-    let s = normalize_wide(cross_raw(f_raw, raw(up))).ok_or(CameraError::UpParallel)?;
+    // s from the exact difference, not from the rounded f: when up is
+    // nearly parallel to the view direction, f x up is small and would
+    // magnify f's rounding. d is brought to 62 bits first (a relative
+    // change below 2^-61) so the cross product's terms stay below 2^125.
+    let bits = d
+        .iter()
+        .map(|c| 128 - c.unsigned_abs().leading_zeros())
+        .max()
+        .unwrap_or(0);
+    let d62 = d.map(|c| (c >> bits.saturating_sub(62)) as i64);
+    let s = normalize_wide(cross_raw(d62, raw(up))).ok_or(CameraError::UpParallel)?;
     let u = normalize_wide(cross_raw(unit_to_raw(s), f_raw)).ok_or(CameraError::UpParallel)?;
     let axes = [s, u, f.map(|c| -c)];
     let mut rows = [[I32F32::ZERO; 4]; 3];
@@ -227,5 +239,119 @@ impl ClipMap {
             1 << 32
         };
         Some([x, y, z, w])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: i32, y: i32, z: i32) -> Vec3 {
+        [x, y, z].map(I32F32::from_num)
+    }
+
+    fn raw(x: i32) -> i64 {
+        i64::from(x) << 32
+    }
+
+    #[test]
+    fn look_at_down_the_axes() {
+        // From +z towards the origin: the identity rotation, moved by -4.
+        let view = look_at(v(0, 0, 4), v(0, 0, 0), v(0, 1, 0)).unwrap();
+        let o = (I32F32::ONE, I32F32::ZERO);
+        assert_eq!(
+            view.rows(),
+            [
+                [o.0, o.1, o.1, o.1],
+                [o.1, o.0, o.1, o.1],
+                [o.1, o.1, o.0, -I32F32::from_num(4)]
+            ]
+        );
+        // From +x: f = -x and up = y give s = f x up = -z, so world -z is
+        // the view's +x; the eye goes to the origin.
+        let view = look_at(v(3, 0, 0), v(0, 0, 0), v(0, 1, 0)).unwrap();
+        assert_eq!(view.point(v(3, 0, 0)), Some(v(0, 0, 0)));
+        assert_eq!(view.point(v(0, 0, -1)), Some(v(1, 0, -3)));
+        assert_eq!(view.point(v(0, 2, 0)), Some(v(0, 2, -3)));
+    }
+
+    #[test]
+    fn look_at_refuses_degenerate_input() {
+        assert_eq!(
+            look_at(v(1, 2, 3), v(1, 2, 3), v(0, 1, 0)),
+            Err(CameraError::EyeAtTarget)
+        );
+        assert_eq!(
+            look_at(v(0, 0, 4), v(0, 0, 0), v(0, 0, 1)),
+            Err(CameraError::UpParallel)
+        );
+        assert_eq!(
+            look_at(v(0, 0, 4), v(0, 0, 0), v(0, 0, 0)),
+            Err(CameraError::UpParallel)
+        );
+    }
+
+    #[test]
+    fn perspective_entries_are_the_rationals_rounded() {
+        // focal 1 (90 degrees), near 1, far 3, a 2 x 1 target:
+        // sx = 1 / 2, sy = 1, a = -(3 + 1) / (3 - 1) = -2, b = -2 * 3 / 2 = -3.
+        let p = Projection::Perspective {
+            focal: I32F32::ONE,
+            near: I32F32::ONE,
+            far: I32F32::from_num(3),
+        };
+        let m = p.clip_map(2, 1).unwrap();
+        assert_eq!((m.sx, m.sy, m.a, m.b), (1 << 31, raw(1), raw(-2), raw(-3)));
+        assert!(m.perspective);
+        // A point on the near plane maps to z = -w, one on the far plane to
+        // z = w.
+        assert_eq!(m.clip([0, 0, raw(-1)]), Some([0, 0, raw(-1), raw(1)]));
+        assert_eq!(
+            m.clip([raw(2), 0, raw(-3)]),
+            Some([raw(1), 0, raw(3), raw(3)])
+        );
+    }
+
+    #[test]
+    fn orthographic_entries() {
+        // Height 2 between 0 and 2 on a square target: the identity in x
+        // and y, z from [0, -2] to [-1, 1], w = 1.
+        let p = Projection::Orthographic {
+            height: I32F32::from_num(2),
+            near: I32F32::ZERO,
+            far: I32F32::from_num(2),
+        };
+        let m = p.clip_map(8, 8).unwrap();
+        assert_eq!((m.sx, m.sy, m.a, m.b), (raw(1), raw(1), raw(-1), raw(-1)));
+        assert_eq!(
+            m.clip([raw(1), raw(-1), raw(-2)]),
+            Some([raw(1), raw(-1), raw(1), raw(1)])
+        );
+    }
+
+    #[test]
+    fn bad_projections_are_errors() {
+        let persp = |focal: i32, near: i32, far: i32| Projection::Perspective {
+            focal: I32F32::from_num(focal),
+            near: I32F32::from_num(near),
+            far: I32F32::from_num(far),
+        };
+        assert_eq!(persp(0, 1, 2).clip_map(4, 4), Err(CameraError::NotPositive));
+        assert_eq!(persp(1, 0, 2).clip_map(4, 4), Err(CameraError::DepthRange));
+        assert_eq!(persp(1, 2, 2).clip_map(4, 4), Err(CameraError::DepthRange));
+        assert_eq!(persp(1, 1, 2).clip_map(0, 4), Err(CameraError::NotPositive));
+        let ortho = Projection::Orthographic {
+            height: I32F32::ZERO,
+            near: I32F32::ZERO,
+            far: I32F32::ONE,
+        };
+        assert_eq!(ortho.clip_map(4, 4), Err(CameraError::NotPositive));
+        // b = -2 f n / (f - n) is about -2^32 here: beyond I32F32.
+        let deep = Projection::Perspective {
+            focal: I32F32::ONE,
+            near: I32F32::from_num(1 << 30),
+            far: I32F32::MAX,
+        };
+        assert_eq!(deep.clip_map(1, 1), Err(CameraError::OutOfRange));
     }
 }

@@ -204,3 +204,60 @@ impl Affine {
         c.map(|row| row.map(|e| e * det_sign))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: i32, y: i32, z: i32) -> Vec3 {
+        [x, y, z].map(I32F32::from_num)
+    }
+
+    #[test]
+    fn composition_applies_self_first() {
+        let t = Affine::translation(v(1, 2, 3));
+        let s = Affine::scale(v(2, 3, 4));
+        // Scale then move, and move then scale.
+        assert_eq!(s.then(&t).unwrap().point(v(1, 1, 1)), Some(v(3, 5, 7)));
+        assert_eq!(t.then(&s).unwrap().point(v(1, 1, 1)), Some(v(4, 9, 16)));
+        assert_eq!(Affine::IDENTITY.then(&t), Some(t));
+        assert_eq!(Affine::default(), Affine::IDENTITY);
+    }
+
+    #[test]
+    fn results_outside_the_range_are_none() {
+        let big = Affine::scale(v(1 << 20, 1, 1));
+        assert_eq!(big.point(v(1 << 12, 0, 0)), None);
+        assert_eq!(big.then(&big), None);
+        let far = Affine::translation([I32F32::MAX, I32F32::ZERO, I32F32::ZERO]);
+        assert_eq!(far.point(v(1, 0, 0)), None);
+        assert_eq!(
+            far.point(v(-1, 0, 0)).map(|p| p[0]),
+            Some(I32F32::MAX - I32F32::ONE)
+        );
+    }
+
+    #[test]
+    fn rounding_of_products_is_to_nearest() {
+        // 0.5 * 2^-32 rounds up to 2^-32 (ties towards +infinity), -0.5 *
+        // 2^-32 rounds to 0.
+        let half = Affine::scale([I32F32::from_num(0.5); 3]);
+        let d = I32F32::DELTA;
+        assert_eq!(half.vector([d, -d, d * 3]), Some([d, I32F32::ZERO, d * 2]));
+    }
+
+    #[test]
+    fn the_normal_matrix_is_the_inverse_transpose_up_to_a_positive_scale() {
+        let one = 1i128 << 64;
+        // diag(2, 3, 4): cofactors diag(12, 8, 6), det 24 > 0.
+        let c = Affine::scale(v(2, 3, 4)).normal_matrix();
+        assert_eq!(c, [[12 * one, 0, 0], [0, 8 * one, 0], [0, 0, 6 * one]]);
+        // A mirror: diag(-1, 1, 1) is its own inverse transpose; the
+        // cofactors are diag(1, -1, -1) and det = -1 flips them back.
+        let c = Affine::scale(v(-1, 1, 1)).normal_matrix();
+        assert_eq!(c, [[-one, 0, 0], [0, one, 0], [0, 0, one]]);
+        // A translation does not move normals.
+        let c = Affine::translation(v(5, -7, 9)).normal_matrix();
+        assert_eq!(c, [[one, 0, 0], [0, one, 0], [0, 0, one]]);
+    }
+}
