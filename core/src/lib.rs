@@ -1,12 +1,16 @@
 //! fixel: a `no_std` 3D rasterizer for microcontrollers that draws with
 //! integer and fixed-point arithmetic only.
 //!
-//! This release holds the foundation: the screen-space triangle
-//! [`Rasterizer`] (subpixel snapping, the top-left fill rule, incremental
-//! integer edge functions, 16-bit depth with a strict-less test, flat and
-//! Gouraud color, exact or fast interpolation) and the 48-bit-a-pixel
-//! [`Frame`] it draws into, which [`flush`] sends to any embedded-graphics
-//! display.
+//! - [`pipeline`]: meshes ([`mesh`]) drawn through the 3D pipeline:
+//!   transforms ([`geom`]) and the camera ([`camera`]) in fixed point,
+//!   trivial rejection, near-plane and guard-band clipping, culling, and
+//!   flat, Gouraud or Phong shading with the Phong illumination model
+//!   ([`light`]).
+//! - The screen-space triangle [`Rasterizer`] underneath (subpixel snapping,
+//!   the top-left fill rule, incremental integer edge functions, 16-bit
+//!   depth with a strict-less test, exact or fast interpolation) and the
+//!   48-bit-a-pixel [`Frame`] it draws into, which [`flush`] sends to any
+//!   embedded-graphics display.
 //!
 //! The [`num`] module holds the fixed-point functions of lighting and
 //! projection, each with a stated error bound: normalization by reciprocal
