@@ -27,6 +27,8 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
     let stdout = String::from_utf8_lossy(&run.stdout);
     let mut names = Vec::new();
     for scene in [
+        "design-flat",
+        "design-gouraud",
         "design",
         "fan",
         "overlap",
@@ -53,6 +55,8 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
     }
     // The 3D scenes, in exact mode, as the library renders them.
     for name in [
+        "design-flat",
+        "design-gouraud",
         "design",
         "reference-flat",
         "reference-gouraud",

@@ -157,6 +157,8 @@ fn every_shipped_scene_renders_in_both_modes() {
     assert_eq!(
         world,
         [
+            "design-flat.json",
+            "design-gouraud.json",
             "design.json",
             "reference-flat.json",
             "reference-gouraud.json",
