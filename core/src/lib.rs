@@ -53,6 +53,7 @@ pub mod mesh;
 pub mod num;
 pub mod pipeline;
 pub mod raster;
+pub mod surface;
 pub mod target;
 
 pub use fixed;
