@@ -263,12 +263,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let (cols, rows) = setup.cols_rows();
         let narrow = M::fits::<i32, 16>(&z, cols, rows)
             && colors.iter().all(|c| M::fits::<i32, CB>(c, cols, rows));
+        // The closures take the shader by value: its state (a flat color, an
+        // alpha) then lies in the closure the span loop borrows, loaded once
+        // per span instead of through a second reference at every pixel.
         if narrow {
             let attrs = (
                 M::stepper::<i32, 16>(&z),
                 colors.map(|c| M::stepper::<i32, CB>(&c)),
             );
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+            traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
             });
         } else {
@@ -276,7 +279,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
                 M::stepper::<i64, 16>(&z),
                 colors.map(|c| M::stepper::<i64, CB>(&c)),
             );
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+            traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
             });
         }
