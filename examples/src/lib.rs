@@ -7,6 +7,7 @@
 //!   default;
 //! - [`mesh`]: meshes built on the host in `f64` (the UV sphere, averaged
 //!   normals) and converted to the core's formats;
+//! - [`obj`]: Wavefront OBJ files loaded with tobj into [`mesh::MeshData`];
 //! - [`render`]: draws a checked scene into memory with the core, 3D scenes
 //!   through its pipeline;
 //! - [`png_out`]: encodes a target's color (8-bit RGBA) and depth (16-bit grey);
@@ -17,6 +18,7 @@
 
 pub mod cli;
 pub mod mesh;
+pub mod obj;
 pub mod png_out;
 pub mod render;
 pub mod scene;

@@ -432,7 +432,7 @@ fn mesh_errors_name_their_key() {
     refused(
         &with("/meshes/0/sphere", None),
         "meshes[0]",
-        "missing field `sphere` or `triangles`",
+        "missing field: one of `sphere`, `triangles`, `obj`",
     );
     refused(
         &with("/meshes/0/shading", Some(json!("toon"))),

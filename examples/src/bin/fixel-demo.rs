@@ -67,8 +67,8 @@ fn run(out: &Path) -> Result<(), Box<dyn Error>> {
     files.sort();
     for file in &files {
         let bytes = fs::read(file).map_err(|e| format!("cannot read `{}`: {e}", file.display()))?;
-        let scene =
-            AnyScene::from_json_bytes(&bytes).map_err(|e| format!("{}: {e}", file.display()))?;
+        let scene = AnyScene::from_json_bytes_in(&bytes, &scenes)
+            .map_err(|e| format!("{}: {e}", file.display()))?;
         let frame = render_any(&scene, Mode::Exact)?;
         let stem = file.file_stem().unwrap_or_default().to_string_lossy();
         save(out, &stem, &frame)?;

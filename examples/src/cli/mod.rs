@@ -38,8 +38,10 @@ The scene format is described in DESIGN.md, section \"Scene files\": screen-spac
 `materials` and `meshes`. 3D defaults: no ambient light, no lights, viewer
 \"local\", camera up [0, 1, 0], material colors [1, 1, 1] and alpha 1, shading
 \"gouraud\", normals \"analytic\" for spheres and averaged for triangle meshes
-without normals, cull \"back\" for spheres and \"none\" for triangle meshes;
-at most 8 lights. The fixel_examples::scene docs list every key and range.
+and OBJ files without normals, cull \"back\" for spheres and \"none\" for
+triangle meshes and OBJ files; at most 8 lights. A mesh is one of `sphere`,
+`triangles` or `obj` { \"path\": FILE.obj } (relative to the scene file).
+The fixel_examples::scene docs list every key and range.
 
 Exit status: 0 on success; 2 on bad input (arguments or scene), with nothing
 written; 1 on any other failure (a file that cannot be read or written).
@@ -110,7 +112,9 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), Failure> {
     let scene_path = options.scene.display();
     let bytes = fs::read(&options.scene)
         .map_err(|e| Failure::other(format!("cannot read `{scene_path}`: {e}")))?;
-    let scene = AnyScene::from_json_bytes(&bytes)
+    // Paths in the scene (OBJ files) are relative to its directory.
+    let dir = options.scene.parent().unwrap_or(Path::new(""));
+    let scene = AnyScene::from_json_bytes_in(&bytes, dir)
         .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
     let frame = render_any(&scene, options.mode)
         .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;

@@ -3,6 +3,8 @@
 //! Every range the core would refuse is checked here, against the key
 //! path that holds the value, before anything is drawn.
 
+use std::path::Path;
+
 use fixel::camera::CameraError;
 use fixel::fixed::types::I16F16;
 use fixel::light::{Lights, MAX_EXPONENT};
@@ -12,8 +14,8 @@ use fixel::{Cull, Rgba};
 use super::check::side;
 use super::file::SceneFile;
 use super::file3d::{
-    CameraFile, CullFile, LightFile, MaterialFile, MeshFile, MethodFile, NormalsFile, SphereFile,
-    TrianglesFile, ViewerFile,
+    CameraFile, CullFile, LightFile, MaterialFile, MeshFile, MethodFile, NormalsFile, ObjFile,
+    SphereFile, TrianglesFile, ViewerFile,
 };
 use super::world::{
     wide, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ProjectionSpec, ViewerSpec,
@@ -47,7 +49,10 @@ const LIGHT: Range = Range::Open(LIGHT_MAX);
 const ATTENUATION: Range = Range::Open(ATTENUATION_MAX);
 
 /// Checks a parsed file with 3D keys and converts it to a [`World`].
-pub(super) fn world(file: SceneFile) -> Result<World, SceneError> {
+///
+/// Relative paths in the file (`meshes[i].obj.path`) are resolved against
+/// `base`, the directory of the scene file.
+pub(super) fn world(file: SceneFile, base: &Path) -> Result<World, SceneError> {
     let width = side("width", file.width)?;
     let height = side("height", file.height)?;
     if file.triangles.is_some() {
@@ -93,7 +98,7 @@ pub(super) fn world(file: SceneFile) -> Result<World, SceneError> {
         .ok_or_else(|| SceneError::new("", "missing field `meshes` (a 3D scene needs them)"))?
         .into_iter()
         .enumerate()
-        .map(|(i, m)| mesh(&format!("meshes[{i}]"), m, &materials))
+        .map(|(i, m)| mesh(&format!("meshes[{i}]"), m, &materials, base))
         .collect::<Result<_, _>>()?;
     Ok(World {
         width,
@@ -379,29 +384,57 @@ fn material(path: &str, m: MaterialFile) -> Result<MaterialSpec, SceneError> {
     })
 }
 
+/// The keys that give a mesh's surface, exactly one a mesh.
+const KINDS: &[&str] = &["sphere", "triangles", "obj"];
+
+/// The surface of a mesh, as its key gives it.
+enum Kind {
+    Sphere(SphereFile),
+    Triangles(TrianglesFile),
+    Obj(ObjFile),
+}
+
 fn mesh(
     path: &str,
     m: MeshFile,
     materials: &[(String, MaterialSpec)],
+    base: &Path,
 ) -> Result<MeshSpec, SceneError> {
-    let (data, closed) = match (m.sphere, m.triangles) {
-        (Some(_), Some(_)) => {
-            return Err(SceneError::new(
-                format!("{path}.triangles"),
-                "give `sphere` or `triangles`, not both",
-            ))
-        }
-        (None, None) => {
+    let mut kinds: Vec<(&str, Kind)> = Vec::new();
+    if let Some(s) = m.sphere {
+        kinds.push(("sphere", Kind::Sphere(s)));
+    }
+    if let Some(t) = m.triangles {
+        kinds.push(("triangles", Kind::Triangles(t)));
+    }
+    if let Some(o) = m.obj {
+        kinds.push(("obj", Kind::Obj(o)));
+    }
+    let kind = match kinds.len() {
+        0 => {
             return Err(SceneError::new(
                 path,
-                "missing field `sphere` or `triangles`",
+                format!("missing field: one of {}", quoted(KINDS)),
             ))
         }
-        (Some(s), None) => (sphere(&format!("{path}.sphere"), s, path, m.normals)?, true),
-        (None, Some(t)) => (
-            triangles(&format!("{path}.triangles"), t, path, m.normals)?,
+        1 => kinds.pop(),
+        _ => {
+            return Err(SceneError::new(
+                format!("{path}.{}", kinds[1].0),
+                format!("give `{}` or `{}`, not both", kinds[0].0, kinds[1].0),
+            ))
+        }
+    };
+    let (data, closed) = match kind {
+        Some((key, Kind::Sphere(s))) => {
+            (sphere(&format!("{path}.{key}"), s, path, m.normals)?, true)
+        }
+        Some((key, Kind::Triangles(t))) => (
+            triangles(&format!("{path}.{key}"), t, path, m.normals)?,
             false,
         ),
+        Some((key, Kind::Obj(o))) => (obj(&format!("{path}.{key}"), o, m.normals, base)?, false),
+        None => return Err(SceneError::new(path, "no mesh")),
     };
     let material = materials
         .iter()
@@ -606,6 +639,22 @@ fn triangles(
         indices: t.indices,
     };
     convert(path, mesh_path, &mesh)
+}
+
+/// `obj`: the file at `path`, relative to the scene file's directory.
+fn obj(
+    path: &str,
+    o: ObjFile,
+    normals: Option<NormalsFile>,
+    base: &Path,
+) -> Result<MeshData, SceneError> {
+    let choice = match normals {
+        None => crate::obj::Normals::FileOrAveraged,
+        Some(NormalsFile::Analytic) => crate::obj::Normals::File,
+        Some(NormalsFile::Averaged) => crate::obj::Normals::Averaged,
+    };
+    crate::obj::load_with(base.join(&o.path), choice)
+        .map_err(|e| SceneError::new(format!("{path}.path"), e.to_string()))
 }
 
 /// The conversion to the core's formats; everything it refuses was

@@ -147,6 +147,7 @@ fn opaque() -> f64 {
 pub(super) struct MeshFile {
     pub sphere: Option<SphereFile>,
     pub triangles: Option<TrianglesFile>,
+    pub obj: Option<ObjFile>,
     pub normals: Option<NormalsFile>,
     pub material: String,
     pub shading: Option<MethodFile>,
@@ -170,6 +171,13 @@ pub(super) struct TrianglesFile {
     pub positions: Vec<[f64; 3]>,
     pub normals: Option<Vec<[f64; 3]>>,
     pub indices: Vec<[u32; 3]>,
+}
+
+/// `meshes[i].obj`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ObjFile {
+    pub path: String,
 }
 
 /// `meshes[i].normals`.

@@ -33,12 +33,13 @@
 //! | `viewer` | `"local"` or `"infinite"` | `"local"` |
 //! | `materials.NAME` | `{ "ka", "kd", "ks": [0, 1], "n": 0..=1024, "ambient_color", "diffuse_color", "specular_color": [0, 1] each, "alpha": [0, 1] }` | colors `[1, 1, 1]`, `alpha` 1; the others required |
 //! | `meshes` | a list of the meshes below, drawn in order | required |
-//! | `meshes[i].sphere` | `{ "center", "radius": > 0, "stacks": >= 2, "slices": >= 3 }` | one of the two is required |
+//! | `meshes[i].sphere` | `{ "center", "radius": > 0, "stacks": >= 2, "slices": >= 3 }` | exactly one of the kinds is required |
 //! | `meshes[i].triangles` | `{ "positions": [[x, y, z], ...], "normals": one per position (optional), "indices": [[a, b, c], ...] }` | |
-//! | `meshes[i].normals` | `"analytic"` or `"averaged"` | sphere: `"analytic"`; triangles: the given normals, else `"averaged"` |
+//! | `meshes[i].obj` | `{ "path": a Wavefront OBJ file, relative to the scene file }` ([`crate::obj`]) | |
+//! | `meshes[i].normals` | `"analytic"` or `"averaged"` | sphere: `"analytic"`; triangles, obj: the given normals, else `"averaged"` |
 //! | `meshes[i].material` | the name of a material | required |
 //! | `meshes[i].shading` | `"flat"`, `"gouraud"` or `"phong"` | `"gouraud"` |
-//! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | sphere (closed): `"back"`; triangles (maybe open): `"none"` |
+//! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | sphere (closed): `"back"`; triangles, obj (maybe open): `"none"` |
 //!
 //! World points and vectors (camera, lights) must fit `I32F32`
 //! (`|x| < 2^31`); mesh positions (a sphere's whole extent) `I16F16`
@@ -48,7 +49,9 @@
 //! counter-clockwise as seen by the camera. For `triangles`, `"analytic"`
 //! means the given `normals` (normalized), and `"averaged"` the
 //! area-weighted average of the face normals around each vertex, computed
-//! on the host in `f64` ([`crate::mesh::averaged_normals`]). Positions are
+//! on the host in `f64` ([`crate::mesh::averaged_normals`]); for `obj`,
+//! `"analytic"` means the file's normals (an error unless every face corner
+//! names one) and the default takes them when every corner does. Positions are
 //! world coordinates: the model transform is the identity.
 //!
 //! # Checks
@@ -74,6 +77,7 @@ pub use world::{
 };
 
 use std::fmt;
+use std::path::Path;
 
 use fixel::{Rgba, ScreenVertex, Shading};
 
@@ -177,7 +181,18 @@ impl AnyScene {
 
     /// Parses and checks a scene file of either kind, given as bytes; text
     /// that is not UTF-8 is an error with its line and column.
+    ///
+    /// Relative paths in the file (`meshes[i].obj.path`) are resolved
+    /// against the current directory; [`AnyScene::from_json_bytes_in`]
+    /// resolves them against the scene file's.
     pub fn from_json_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        Self::from_json_bytes_in(bytes, Path::new(""))
+    }
+
+    /// Parses and checks a scene file of either kind, given as bytes, with
+    /// relative paths resolved against `dir` (the directory of the scene
+    /// file).
+    pub fn from_json_bytes_in(bytes: &[u8], dir: &Path) -> Result<Self, SceneError> {
         let mut json = serde_json::Deserializer::from_slice(bytes);
         let file: file::SceneFile = serde_path_to_error::deserialize(&mut json)
             .map_err(|e| SceneError::new(key_path(e.path()), e.into_inner().to_string()))?;
@@ -186,7 +201,7 @@ impl AnyScene {
         if file.three_d_keys().is_empty() {
             check::scene(file).map(Self::Screen)
         } else {
-            check3d::world(file).map(Self::World)
+            check3d::world(file, dir).map(Self::World)
         }
     }
 
