@@ -7,7 +7,9 @@
 //! a few 2^-53, far below every bound (`EPS` covers it).
 
 use fixel::fixed::types::{I16F16, I2F30};
-use fixel::num::{normalize, normalize_raw, powi_unit, recip, rsqrt};
+use fixel::num::{
+    normalize, normalize_i64, normalize_raw, normalize_wide, powi_unit, recip, rsqrt,
+};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
@@ -181,6 +183,71 @@ fn normalize_component_error() {
         normalize(v),
         normalize_raw(v.map(I16F16::to_bits)).map(|u| u.map(I2F30::from_bits))
     );
+}
+
+#[test]
+fn normalize_wide_and_i64_component_error() {
+    // The wide forms shift to 31 bits first: 1 more LSB than normalize_raw.
+    let bound = 3.0;
+    let mut st = Stats::default();
+    let mut check = |v: [i128; 3]| {
+        let n = normalize_wide(v).expect("nonzero vector");
+        if let Ok(narrow) = v
+            .map(i64::try_from)
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()
+        {
+            let narrow = [narrow[0], narrow[1], narrow[2]];
+            assert_eq!(
+                normalize_i64(narrow),
+                Some(n),
+                "{v:?}: i64 and i128 forms differ"
+            );
+        }
+        let f = v.map(|c| c as f64);
+        let norm = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        for (c, fc) in n.iter().zip(f) {
+            let err = (f64::from(*c) - fc / norm * pow2(30)).abs();
+            st.add(err, || format!("{v:?}"));
+            assert!(err <= bound + EPS, "{v:?}: error {err} LSB");
+        }
+    };
+    let mut rng = Pcg64Mcg::seed_from_u64(0x5eed_0005);
+    for i in 0..300_000 {
+        // Components of a shared random bit length up to 126 (or mixed), so
+        // every shift from 0 to 95 is taken.
+        let bits = rng.random_range(1..=126u32);
+        let v = [(); 3].map(|_| {
+            let b = if i % 2 == 0 {
+                bits
+            } else {
+                rng.random_range(1..=bits)
+            };
+            let m = (rng.random::<u128>() >> (128 - b)) as i128;
+            if rng.random::<bool>() {
+                -m
+            } else {
+                m
+            }
+        });
+        if v != [0; 3] {
+            check(v);
+        }
+    }
+    for m in [
+        1i128,
+        -1,
+        i64::MAX.into(),
+        i64::MIN.into(),
+        i128::MAX,
+        -i128::MAX,
+    ] {
+        check([m, 0, 0]);
+        check([m, m, -m]);
+    }
+    st.print("normalize_wide component error", "LSB of I2F30 (2^-30)");
+    assert_eq!(normalize_wide([0; 3]), None);
+    assert_eq!(normalize_i64([0; 3]), None);
 }
 
 /// Stated bound of `powi_unit`, in LSB of I2F30: `(n - 1) / 8 + 1/2`.

@@ -8,10 +8,11 @@
 //! |---|---|---|---|
 //! | [`rsqrt`] | `u64` integer `s > 0` | [`Rsqrt`]: `U1F31` mantissa in [1/2, 1] x 2^exp | relative 3 x 2^-31 |
 //! | [`normalize`] / [`normalize_raw`] | three `I16F16` (or any common scale, raw `i32`) | unit vector, `I2F30` | 2 LSB (2^-29) per component |
-//! | [`normalize_wide`] | three `i128` (any common scale) | unit vector, `I2F30` | 3 LSB (3 x 2^-30) per component |
+//! | [`normalize_wide`] / [`normalize_i64`] | three `i128` / `i64` (any common scale) | unit vector, `I2F30` | 3 LSB (3 x 2^-30) per component |
 //! | [`powi_unit`] | `I2F30` clipped to [0, 1], `n: u32` | `I2F30` in [0, 1] | `(n - 1) 2^-33 + 2^-31` |
 //! | [`recip_u64`] | integer `w >= 1` | [`Recip`] | relative 2^-30 |
 //! | [`recip`] | `I16F16` `w > 0` | [`Recip`]: `U1F31` mantissa in (1/2, 1] x 2^exp | mantissa correctly rounded (relative 2^-31) |
+//! | [`sin_cos`] / [`sin_cos_frac`] | `u32` angle, `turns / 2^32` of a turn (or `num / den` of a turn, [`turn_fraction`]) | sine and cosine, `I2F30` in [-1, 1] | 2 LSB (2^-29); exact at quarter turns and under mirroring |
 //!
 //! Why these formats: a unit vector's components lie in [-1, 1], which
 //! `I2F30` holds with 30 fraction bits, so a dot product of two of them is
@@ -32,8 +33,10 @@
 mod pow;
 mod recip;
 mod rsqrt;
+mod trig;
 mod wide;
 
 pub use pow::powi_unit;
 pub use recip::{recip, recip_u64, Recip};
-pub use rsqrt::{normalize, normalize_raw, normalize_wide, rsqrt, Rsqrt};
+pub use rsqrt::{normalize, normalize_i64, normalize_raw, normalize_wide, rsqrt, Rsqrt};
+pub use trig::{sin_cos, sin_cos_frac, turn_fraction, HALF_TURN, QUARTER_TURN};

@@ -146,6 +146,20 @@ pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
     normalize_raw(v.map(|c| (c >> k) as i32))
 }
 
+/// [`normalize_wide`] for `i64` triples, without `i128` arithmetic: the
+/// per-sample normals of Phong shading. Same bound, 3 LSB per component.
+pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
+    // The magnitude's bit length; |c| < 2^31 for every c after the shift.
+    let bits = v
+        .iter()
+        .map(|c| 64 - c.unsigned_abs().leading_zeros())
+        .max()
+        .unwrap_or(0);
+    let k = bits.saturating_sub(31);
+    // After the shift every component lies in [-2^31, 2^31): fits an i32.
+    normalize_raw(v.map(|c| (c >> k) as i32))
+}
+
 /// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,
 /// `i` in 16..64: the value at the interval's midpoint,
 /// `2^31 sqrt(32 / (2 i + 1)) = 4 sqrt(2^63 / (2 i + 1))` (the last two bits

@@ -62,7 +62,7 @@ use crate::color::Rgba;
 use crate::geom::{cross_raw, Affine};
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
-use crate::num::{normalize_wide, recip_u64};
+use crate::num::{normalize_i64, normalize_wide, recip_u64};
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
 use crate::target::Target;
 
@@ -629,7 +629,7 @@ where
             let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
             raster.draw_linear(target, pos, cull, values, |_| {
                 move |l: &[i64; 3]| {
-                    let n = normalize_wide(l.map(i128::from)).unwrap_or([0; 3]);
+                    let n = normalize_i64(*l).unwrap_or([0; 3]);
                     color(shader.intensity(n, [0; 3]), alpha)
                 }
             })
@@ -639,7 +639,7 @@ where
             raster.draw_linear(target, pos, cull, values, |d| {
                 let r = recip_u64(d.unsigned_abs());
                 move |l: &[i64; 6]| {
-                    let n = normalize_wide([l[0], l[1], l[2]].map(i128::from)).unwrap_or([0; 3]);
+                    let n = normalize_i64([l[0], l[1], l[2]]).unwrap_or([0; 3]);
                     let p = match r {
                         Some(r) => position(origin, [l[3], l[4], l[5]], r, shift),
                         None => origin,
