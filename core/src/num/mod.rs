@@ -33,8 +33,10 @@
 mod pow;
 mod recip;
 mod rsqrt;
+mod trig;
 mod wide;
 
 pub use pow::powi_unit;
 pub use recip::{recip, recip_u64, Recip};
 pub use rsqrt::{normalize, normalize_i64, normalize_raw, normalize_wide, rsqrt, Rsqrt};
+pub use trig::{sin_cos, sin_cos_frac, turn_fraction, HALF_TURN, QUARTER_TURN};
