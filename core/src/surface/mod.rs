@@ -88,3 +88,6 @@ impl MeshBuf<'_> {
         Ok(())
     }
 }
+
+mod average;
+pub use average::{average_normals, average_normals_scratch};
