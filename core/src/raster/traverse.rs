@@ -22,102 +22,117 @@ pub(crate) struct Rect {
     pub y1: u16,
 }
 
-/// One edge's boundary on the current row.
+/// One sloped edge's boundary on the current row.
 ///
-/// `col` is the first covered column for a rising edge (in `x0..=x1 + 1`,
-/// `x1 + 1` meaning none), the last for a falling one (in `x0 - 1..=x1`,
-/// `x0 - 1` meaning none); for a horizontal edge it stays put and only the
-/// sign of `e` matters. `e` is the biased edge function at `(col, row)`;
-/// those columns lie at most one pixel outside the rectangle, where `|e|`
-/// stays below 2^31 (see [`Edge`]).
+/// `col` is the first covered column for a rising edge (`step_x > 0`, in
+/// `x0..=x1 + 1`, `x1 + 1` meaning none), the last for a falling one (in
+/// `x0 - 1..=x1`, `x0 - 1` meaning none).
+///
+/// The edge's vertical step fixes the direction the boundary moves in from
+/// row to row: a rising function grows down a row when `step_y > 0`, moving
+/// its first column left; a falling one grows too, moving its last column
+/// right; and the other way round for `step_y < 0`. So each row needs one
+/// walk, in a direction `dir` known at setup, and all four cases take one
+/// form: `while v < 0 && col != limit { col += dir; v += vx }`, with `v`
+/// the quantity whose sign says "step once more":
+///
+/// - when the boundary moves into the half-plane's inside (`step_y <= 0`),
+///   `v = e`, the biased edge function at `(col, row)`: step while the
+///   current column is outside;
+/// - when it moves outwards (`step_y > 0`), `v = -e(col + dir) - 1`, minus
+///   one less the function at the next column: step while the next column
+///   is inside (`e(col + dir) >= 0`, i.e. `v < 0`).
+///
+/// Every column involved lies at most one pixel outside the rectangle, where
+/// `|e| < 2^31` (see [`Edge`]), so `v` (`e` or `-e - 1`) fits an `i32`; so
+/// do `vx = ±step_x` and `vy = ±step_y` (below `2^23`).
 #[derive(Clone, Copy, Debug)]
 struct Walker {
     col: i32,
-    e: i32,
-    step_x: i32,
-    step_y: i32,
+    v: i32,
+    /// Change of `v` per step of `col` by `dir`.
+    vx: i32,
+    /// Change of `v` per row.
+    vy: i32,
+    /// `+1` or `-1`.
+    dir: i32,
+    /// The column the walk stops at.
+    limit: i32,
+    /// Whether the edge bounds the span on the left (`step_x > 0`).
+    left: bool,
 }
 
 impl Walker {
+    /// The walker of a sloped edge (`step_x != 0`), settled on the first row.
+    #[inline(always)]
     fn new(edge: &Edge, rect: &Rect) -> Self {
-        let mut w = Self {
-            col: i32::from(rect.x0),
-            e: edge.value,
-            step_x: edge.step_x,
-            step_y: edge.step_y,
-        };
-        if w.step_x < 0 {
-            w.col = i32::from(rect.x1);
+        let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
+        let (step_x, step_y) = (edge.step_x, edge.step_y);
+        let mut col = lo;
+        let mut e = edge.value;
+        if step_x < 0 {
+            col = hi;
             // |step_x| (x1 - x0) = |dy| * (x1 - x0) * 2^S < 2^15 * 2^15.
-            w.e += (i32::from(rect.x1) - i32::from(rect.x0)) * w.step_x;
+            e += (hi - lo) * step_x;
         }
-        w.settle(rect);
-        w
+        // Settle on the first row. The half-plane meets the row in a
+        // half-line, so walking towards it while the test says so is exact.
+        if step_x > 0 {
+            while col > lo && e - step_x >= 0 {
+                col -= 1;
+                e -= step_x;
+            }
+            while col <= hi && e < 0 {
+                col += 1;
+                e += step_x;
+            }
+        } else {
+            while col < hi && e + step_x >= 0 {
+                col += 1;
+                e += step_x;
+            }
+            while col >= lo && e < 0 {
+                col -= 1;
+                e -= step_x;
+            }
+        }
+        let left = step_x > 0;
+        // Rows move a rising edge's first column left and a falling edge's
+        // last column right when step_y > 0, the other way otherwise.
+        let dir = if left == (step_y > 0) { -1 } else { 1 };
+        let dsx = dir * step_x;
+        if step_y > 0 {
+            let limit = if left { lo } else { hi };
+            Self {
+                col,
+                v: -(e + dsx) - 1,
+                vx: -dsx,
+                vy: -step_y,
+                dir,
+                limit,
+                left,
+            }
+        } else {
+            let limit = if left { hi + 1 } else { lo - 1 };
+            Self {
+                col,
+                v: e,
+                vx: dsx,
+                vy: step_y,
+                dir,
+                limit,
+                left,
+            }
+        }
     }
 
-    /// Moves `col` to this row's boundary. The half-plane meets the row in a
-    /// half-line, so walking towards it while the test says so is exact.
+    /// Moves to the next row.
     #[inline(always)]
-    fn settle(&mut self, rect: &Rect) {
-        let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
-        if self.step_x > 0 {
-            while self.col > lo && self.e - self.step_x >= 0 {
-                self.col -= 1;
-                self.e -= self.step_x;
-            }
-            while self.col <= hi && self.e < 0 {
-                self.col += 1;
-                self.e += self.step_x;
-            }
-        } else if self.step_x < 0 {
-            while self.col < hi && self.e + self.step_x >= 0 {
-                self.col += 1;
-                self.e += self.step_x;
-            }
-            while self.col >= lo && self.e < 0 {
-                self.col -= 1;
-                self.e -= self.step_x;
-            }
-        }
-    }
-
-    /// Moves to the next row. The edge's vertical step fixes the direction
-    /// the boundary moves in, so one of `settle`'s two walks suffices: a rising
-    /// function grows down a row when `step_y > 0`, moving its first column
-    /// left; a falling one grows too, moving its last column right; and the
-    /// other way round for `step_y < 0`.
-    #[inline(always)]
-    fn next_row(&mut self, rect: &Rect) {
-        let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
-        self.e += self.step_y;
-        if self.step_x == 0 || self.step_y == 0 {
-            return;
-        }
-        match (self.step_x > 0, self.step_y > 0) {
-            (true, true) => {
-                while self.col > lo && self.e - self.step_x >= 0 {
-                    self.col -= 1;
-                    self.e -= self.step_x;
-                }
-            }
-            (true, false) => {
-                while self.col <= hi && self.e < 0 {
-                    self.col += 1;
-                    self.e += self.step_x;
-                }
-            }
-            (false, true) => {
-                while self.col < hi && self.e + self.step_x >= 0 {
-                    self.col += 1;
-                    self.e += self.step_x;
-                }
-            }
-            (false, false) => {
-                while self.col >= lo && self.e < 0 {
-                    self.col -= 1;
-                    self.e -= self.step_x;
-                }
-            }
+    fn next_row(&mut self) {
+        self.v += self.vy;
+        while self.v < 0 && self.col != self.limit {
+            self.col += self.dir;
+            self.v += self.vx;
         }
     }
 }
@@ -140,38 +155,64 @@ pub(crate) fn traverse<T, A>(
     T: Target + ?Sized,
     A: Attributes,
 {
-    let mut walkers = edges.map(|e| Walker::new(&e, &rect));
-    let (mut cursor_x, mut cursor_y) = (i32::from(rect.x0), rect.y0);
-    for y in rect.y0..=rect.y1 {
-        if y > rect.y0 {
-            for w in &mut walkers {
-                w.next_row(&rect);
+    // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
+    // closes whole rows, by the sign of its function. A triangle of positive
+    // area has at most one horizontal edge and at least two sloped ones.
+    let mut walkers = [Walker {
+        col: 0,
+        v: 0,
+        vx: 0,
+        vy: 0,
+        dir: 1,
+        limit: 0,
+        left: true,
+    }; 3];
+    let mut sloped = 0;
+    let mut flat = (0, 0, false);
+    for e in &edges {
+        if e.step_x == 0 {
+            flat = (e.value, e.step_y, true);
+        } else if let Some(w) = walkers.get_mut(sloped) {
+            *w = Walker::new(e, &rect);
+            sloped += 1;
+        }
+    }
+    let walkers = &mut walkers[..sloped.min(3)];
+    let (mut flat_e, flat_dy, has_flat) = flat;
+    let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
+    let (mut cursor_x, mut cursor_y) = (x0, rect.y0);
+    let mut y = rect.y0;
+    loop {
+        let (mut first, mut last) = (x0, x1);
+        for w in walkers.iter() {
+            if w.left {
+                first = first.max(w.col);
+            } else {
+                last = last.min(w.col);
             }
         }
-        let (mut first, mut last) = (i32::from(rect.x0), i32::from(rect.x1));
-        let mut open = true;
-        for w in &walkers {
-            match w.step_x {
-                0 => open &= w.e >= 0,
-                s if s > 0 => first = first.max(w.col),
-                _ => last = last.min(w.col),
+        if (!has_flat || flat_e >= 0) && first <= last {
+            while cursor_y < y {
+                cursor.step_y();
+                cursor_y += 1;
             }
+            cursor.advance(first - cursor_x);
+            cursor_x = first;
+            // first..=last lies in x0..=x1, inside the row.
+            span(
+                &mut target.row_mut(y)[first as usize..=last as usize],
+                &cursor,
+                &mut shade,
+            );
         }
-        if !open || first > last {
-            continue;
+        if y >= rect.y1 {
+            break;
         }
-        while cursor_y < y {
-            cursor.step_y();
-            cursor_y += 1;
+        y += 1;
+        flat_e += flat_dy;
+        for w in walkers.iter_mut() {
+            w.next_row();
         }
-        cursor.advance(first - cursor_x);
-        cursor_x = first;
-        // first..=last lies in x0..=x1, inside the row.
-        span(
-            &mut target.row_mut(y)[first as usize..=last as usize],
-            &cursor,
-            &mut shade,
-        );
     }
 }
 
