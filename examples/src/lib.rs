@@ -12,11 +12,14 @@
 //!   through its pipeline;
 //! - [`png_out`]: encodes a target's color (8-bit RGBA) and depth (16-bit grey);
 //! - [`cli`]: the `fixel-render` command line;
-//! - [`showcase`]: the demo picture built in code.
+//! - [`showcase`]: the demo picture built in code;
+//! - [`gallery`]: the figures comparing the shading methods, composed from
+//!   the scene files of `examples/scenes/gallery/`.
 #![forbid(unsafe_code)]
 #![deny(missing_docs, missing_debug_implementations)]
 
 pub mod cli;
+pub mod gallery;
 pub mod mesh;
 pub mod obj;
 pub mod png_out;

@@ -1,10 +1,12 @@
-//! `fixel-demo` writes every picture it announces, as the renderer draws it.
+//! `fixel-demo` writes every picture it announces, as the renderer draws it,
+//! and the gallery's figures.
 
 use std::fs;
 use std::path::Path;
 use std::process::Command;
 
 use fixel::Target;
+use fixel_examples::gallery::{render_figure, FIGURES};
 use fixel_examples::png_out::{color_png, depth_png};
 use fixel_examples::render::{render, render_world, Mode};
 use fixel_examples::scene::World;
@@ -42,6 +44,9 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
     ] {
         names.push(format!("{scene}.png"));
         names.push(format!("{scene}-depth.png"));
+    }
+    for figure in FIGURES {
+        names.push(format!("gallery/{}.png", figure.name));
     }
     let written: Vec<&str> = stdout.lines().filter(|l| l.starts_with("wrote ")).collect();
     assert_eq!(written.len(), names.len(), "{stdout}");
@@ -87,6 +92,20 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
     }
     assert!(
         stdout.contains("fast and exact modes differ in"),
+        "{stdout}"
+    );
+    // The gallery's figures, as the library composes them.
+    for figure in FIGURES {
+        let frame = render_figure(figure, Mode::Exact).unwrap();
+        let png = fs::read(out.join(format!("gallery/{}.png", figure.name))).unwrap();
+        assert!(
+            png == color_png(&frame).unwrap(),
+            "{}.png differs",
+            figure.name
+        );
+    }
+    assert!(
+        stdout.contains("highlight: peak specular (red, 0..=255): highlight-gouraud-208 0,"),
         "{stdout}"
     );
     let _ = fs::remove_dir_all(Path::new(&out));

@@ -4,8 +4,10 @@
 //! Every scene in `examples/scenes`, screen-space or 3D, is rendered in
 //! exact mode to `NAME.png` (color) and `NAME-depth.png` (depth); the
 //! showcase picture of
-//! [`fixel_examples::showcase`] is rendered in both modes. Each file written
-//! is printed.
+//! [`fixel_examples::showcase`] is rendered in both modes, and every figure
+//! of [`fixel_examples::gallery`] in exact mode to `gallery/NAME.png`
+//! (color only), with the peak specular brightness of the highlight
+//! figure's panels. Each file written is printed.
 
 use std::error::Error;
 use std::fs;
@@ -13,6 +15,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use fixel::Target;
+use fixel_examples::gallery::{
+    peak_red, render_figure, render_panel, GalleryError, FIGURES, HIGHLIGHT,
+};
 use fixel_examples::png_out::{color_png, depth_png};
 use fixel_examples::render::{render, render_any, Mode, Rendered};
 use fixel_examples::scene::AnyScene;
@@ -79,6 +84,33 @@ fn run(out: &Path) -> Result<(), Box<dyn Error>> {
     save(out, "showcase-exact", &exact)?;
     save(out, "showcase-fast", &fast)?;
     report_difference(&exact, &fast);
+    let dir = out.join("gallery");
+    fs::create_dir_all(&dir).map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+    for figure in FIGURES {
+        let frame = render_figure(figure, Mode::Exact)?;
+        let path = dir.join(format!("{}.png", figure.name));
+        fs::write(&path, color_png(&frame)?)
+            .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+        println!(
+            "wrote {} ({}x{})",
+            path.display(),
+            frame.width(),
+            frame.height()
+        );
+    }
+    let peaks = HIGHLIGHT
+        .iter()
+        .map(|name| {
+            Ok(format!(
+                "{name} {}",
+                peak_red(&render_panel(name, Mode::Exact)?)
+            ))
+        })
+        .collect::<Result<Vec<_>, GalleryError>>()?;
+    println!(
+        "highlight: peak specular (red, 0..=255): {}",
+        peaks.join(", ")
+    );
     Ok(())
 }
 

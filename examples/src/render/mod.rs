@@ -70,6 +70,16 @@ pub struct Rendered {
 }
 
 impl Rendered {
+    /// A frame of `width x height` pixels given row after row, or `None`
+    /// when their number is not `width * height`.
+    pub fn from_pixels(width: u16, height: u16, pixels: Vec<RgbaZ>) -> Option<Self> {
+        (pixels.len() == usize::from(width) * usize::from(height)).then_some(Self {
+            width,
+            height,
+            pixels,
+        })
+    }
+
     /// All pixels, row after row.
     pub fn pixels(&self) -> &[RgbaZ] {
         &self.pixels
