@@ -4,9 +4,10 @@
 //! corner, as tobj does), merges vertices at the same position, and takes
 //! the normals from the file when every face corner names one (`v//vn` or
 //! `v/vt/vn`); otherwise every vertex gets the area-weighted average of the
-//! normals of the faces around it ([`crate::mesh::averaged_normals`], in
-//! `f64`), so a file with no or only some normals is smooth-shaded across
-//! every shared position. Texture coordinates, materials, groups and objects
+//! normals of the faces around it, computed by the core from the `I16F16`
+//! positions ([`fixel::surface::average_normals_scratch`]: exact sums,
+//! within 3 LSB of `I2F30` of the normalized sum), so a file with no or
+//! only some normals is smooth-shaded across every shared position. Texture coordinates, materials, groups and objects
 //! are ignored (all objects of a file make one mesh).
 //!
 //! # Vertices
@@ -33,9 +34,11 @@ use std::fmt;
 use std::io::{self, BufReader};
 use std::path::{Path, PathBuf};
 
+use fixel::fixed::types::{I16F16, I2F30};
 use fixel::mesh::MAX_VERTICES;
+use fixel::surface::average_normals_scratch;
 
-use crate::mesh::{averaged_normals, normalize, position, F64Mesh, MeshData, AXES};
+use crate::mesh::{normalize, position, F64Mesh, MeshData, AXES};
 
 /// Why an OBJ file could not be loaded.
 #[derive(Clone, Debug, PartialEq)]
@@ -265,17 +268,25 @@ fn scan(text: &str, path: &Path) -> Result<bool, ObjError> {
     for (line, words) in statements(text) {
         match words.first() {
             Some(&"v") => {
-                for (axis, word) in words.iter().skip(1).take(3).enumerate() {
-                    // Words that are not numbers are tobj's to report.
-                    if let Ok(value) = word.parse::<f64>() {
-                        if position(value).is_none() {
-                            return Err(ObjError::Coordinate {
-                                path: path.into(),
-                                line,
-                                axis,
-                                value,
-                            });
-                        }
+                // `v x y z [w]`: tobj divides by w when it is given alone
+                // (with three more numbers they are a color).
+                let numbers: Option<Vec<f64>> =
+                    words.iter().skip(1).map(|w| w.parse().ok()).collect();
+                // Words that are not numbers are tobj's to report.
+                let Some(numbers) = numbers else { continue };
+                let w = match numbers.len() {
+                    4 if numbers[3] != 0.0 => numbers[3],
+                    _ => 1.0,
+                };
+                for (axis, &c) in numbers.iter().take(3).enumerate() {
+                    let value = c / w;
+                    if position(value).is_none() {
+                        return Err(ObjError::Coordinate {
+                            path: path.into(),
+                            line,
+                            axis,
+                            value,
+                        });
                     }
                 }
             }
@@ -350,41 +361,71 @@ fn parse(text: &str, path: &Path, normals: Normals) -> Result<MeshData, ObjError
             count: positions.len(),
         });
     }
-    let normals = if file_normals {
-        given
-    } else {
-        averaged_normals(&positions, &indices)
-            .into_iter()
-            .zip(&positions)
-            .map(|(n, &p)| {
-                n.ok_or(ObjError::ZeroNormal {
-                    path: path.into(),
-                    position: p,
-                    from_file: false,
-                })
-            })
-            .collect::<Result<_, _>>()?
-    };
-    if let Some((&p, _)) = positions
-        .iter()
-        .zip(&normals)
-        .find(|(_, n)| normalize(**n).is_none())
-    {
-        return Err(ObjError::ZeroNormal {
+    if file_normals {
+        if let Some((&p, _)) = positions
+            .iter()
+            .zip(&given)
+            .find(|(_, n)| normalize(**n).is_none())
+        {
+            return Err(ObjError::ZeroNormal {
+                path: path.into(),
+                position: p,
+                from_file: true,
+            });
+        }
+        let mesh = F64Mesh {
+            positions,
+            normals: given,
+            indices,
+        };
+        // Positions were checked line by line, normals and the count above,
+        // and every index is below the count: the conversion cannot fail.
+        return MeshData::from_f64(&mesh).map_err(|e| ObjError::Read {
             path: path.into(),
-            position: p,
-            from_file: true,
+            message: e.to_string(),
         });
     }
-    let mesh = F64Mesh {
-        positions,
+    averaged(path, &positions, &indices)
+}
+
+/// The mesh with the core's area-weighted normals
+/// ([`fixel::surface::average_normals_scratch`]: exact sums of the
+/// fixed-point face normals, normalized within 3 LSB of `I2F30`).
+fn averaged(
+    path: &Path,
+    positions: &[[f64; 3]],
+    indices: &[[u32; 3]],
+) -> Result<MeshData, ObjError> {
+    // Every coordinate was checked by `scan`, and there are at most
+    // MAX_VERTICES positions, so every index fits u16.
+    let fixed: Vec<[I16F16; 3]> = positions
+        .iter()
+        .map(|p| p.map(|c| position(c).unwrap_or(I16F16::ZERO)))
+        .collect();
+    let narrow: Vec<[u16; 3]> = indices
+        .iter()
+        .map(|t| t.map(|i| u16::try_from(i).unwrap_or(u16::MAX)))
+        .collect();
+    let mut scratch = vec![[0i128; 3]; fixed.len()];
+    let mut normals = vec![[I2F30::ZERO; 3]; fixed.len()];
+    average_normals_scratch(&fixed, &narrow, &mut scratch, &mut normals).map_err(|e| {
+        ObjError::Read {
+            path: path.into(),
+            message: e.to_string(),
+        }
+    })?;
+    // Every vertex is in a triangle: a zero normal is one whose faces have
+    // no area or cancel.
+    if let Some(k) = normals.iter().position(|n| *n == [I2F30::ZERO; 3]) {
+        return Err(ObjError::ZeroNormal {
+            path: path.into(),
+            position: positions[k],
+            from_file: false,
+        });
+    }
+    Ok(MeshData {
+        positions: fixed,
         normals,
-        indices,
-    };
-    // Positions were checked line by line, normals and the count above, and
-    // every index is below the count: the conversion cannot fail.
-    MeshData::from_f64(&mesh).map_err(|e| ObjError::Read {
-        path: path.into(),
-        message: e.to_string(),
+        indices: narrow,
     })
 }

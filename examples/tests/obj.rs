@@ -14,6 +14,10 @@ fn data(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// 3 LSB of `I2F30` and the rounding of the f64 reference: the core's
+/// bound for averaged normals (exact sums, normalized within 3 LSB).
+const TOL: f64 = 3.0 / 1_073_741_824.0 + 1e-15;
+
 fn f(x: I2F30) -> f64 {
     x.to_num::<f64>()
 }
@@ -25,8 +29,9 @@ fn unit_normals(mesh: &MeshData) -> Vec<[f64; 3]> {
         .map(|n| {
             let n = n.map(f);
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-            // Three components each within 2^-31 of the unit vector's.
-            assert!((len - 1.0).abs() < 4e-9, "|n| = {len}");
+            // Three components each within 3 LSB of I2F30 (the core's bound
+            // for averaged normals; the file's are rounded, within 2^-31).
+            assert!((len - 1.0).abs() < 3.0 * 3.0 * TOL, "|n| = {len}");
             n
         })
         .collect()
@@ -142,7 +147,7 @@ fn a_cube_with_a_normal_a_face_keeps_hard_edges() {
     {
         for k in 0..3 {
             assert!(n[k] * p[k] > 0.0, "{p:?} {n:?}");
-            assert!((n[k] - r[k]).abs() < 2e-9, "{n:?} vs {r:?}");
+            assert!((n[k] - r[k]).abs() < TOL, "{n:?} vs {r:?}");
         }
     }
     assert_eq!(load_with(data("cube.obj"), Normals::File).unwrap(), mesh);
@@ -167,12 +172,12 @@ fn a_file_with_some_normals_gets_averaged_ones_across_its_groups() {
     let expected = [3.0 / s34, -4.0 / s34, 3.0 / s34];
     for (n, r) in normals.iter().zip(reference_normals(&mesh)) {
         for k in 0..3 {
-            assert!((n[k] - r[k]).abs() < 2e-9, "{n:?} vs {r:?}");
+            assert!((n[k] - r[k]).abs() < TOL, "{n:?} vs {r:?}");
         }
     }
     for k in 0..3 {
         assert!(
-            (normals[corner][k] - expected[k]).abs() < 2e-9,
+            (normals[corner][k] - expected[k]).abs() < TOL,
             "{:?} vs {expected:?}",
             normals[corner]
         );
@@ -250,6 +255,20 @@ fn a_coordinate_outside_i16f16_names_its_line() {
         "v -32768 0 0\nv 32767.9999923 0 0\nv 0 1 0\nf 1 2 3\n",
     );
     load(&file.0).unwrap();
+    // A w divides: 1 / 2^-16 is out of range.
+    let file = Temp::new(
+        "w",
+        "v 0 0 0\nv 1 0 0 0.0000152587890625\nv 0 1 0\nf 1 2 3\n",
+    );
+    assert!(matches!(
+        load(&file.0),
+        Err(ObjError::Coordinate {
+            line: 2,
+            axis: 0,
+            value: 65536.0,
+            ..
+        })
+    ));
     let file = Temp::new("end", "v 0 0 0\nv 0 0 32768\nv 0 1 0\nf 1 2 3\n");
     assert!(matches!(
         load(&file.0),
