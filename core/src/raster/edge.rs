@@ -31,10 +31,12 @@ impl Edge {
     /// elsewhere. With y down and positive area, a top edge runs exactly
     /// horizontally to the right (the third vertex lies below it) and a left
     /// edge runs upwards.
-    pub fn new(a: SubPoint, b: SubPoint, p0: SubPoint, s: u32) -> Self {
+    ///
+    /// `e` is the unbiased `E(p0)`, [`eval`]`(a, b, p0)`, which setup needs
+    /// too and so computes once.
+    pub fn new(a: SubPoint, b: SubPoint, e: i32, s: u32) -> Self {
         let dx = b.x - a.x;
         let dy = b.y - a.y;
-        let e = eval(a, b, p0);
         let top_left = (dy == 0 && dx > 0) || dy < 0;
         Self {
             value: e - i32::from(!top_left),

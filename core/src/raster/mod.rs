@@ -183,13 +183,25 @@ enum Prepared {
 impl Setup {
     /// The plane of an attribute with values `a` at the vertices in the
     /// caller's order.
+    #[inline(always)]
     fn plane(&self, a: [u16; 3]) -> Plane {
-        let a = self.order.map(|k| i64::from(a[k]));
-        let sum = |f: &dyn Fn(usize) -> i64| (0..3).map(|k| f(k) * a[k]).sum::<i64>();
+        // Winding position k holds the caller's vertex order[k]; the order
+        // is [0, 1, 2] or [0, 2, 1].
+        let [a0, mut a1, mut a2] = a.map(i64::from);
+        if self.order[1] == 2 {
+            core::mem::swap(&mut a1, &mut a2);
+        }
+        let [e0, e1, e2] = self.e0;
+        let [f0, f1, f2] = self.edges;
+        let (x0, x1, x2) = (f0.step_x, f1.step_x, f2.step_x);
+        let (y0, y1, y2) = (f0.step_y, f1.step_y, f2.step_y);
+        let [x0, x1, x2, y0, y1, y2] = [x0, x1, x2, y0, y1, y2].map(i64::from);
+        // |E| < 2^31 and steps below 2^24, times values below 2^16: each
+        // product below 2^47, sums below 2^49 (module bounds of interp).
         Plane {
-            n0: sum(&|k| self.e0[k]),
-            nx: sum(&|k| i64::from(self.edges[k].step_x)),
-            ny: sum(&|k| i64::from(self.edges[k].step_y)),
+            n0: e0 * a0 + e1 * a1 + e2 * a2,
+            nx: x0 * a0 + x1 * a1 + x2 * a2,
+            ny: y0 * a0 + y1 * a1 + y2 * a2,
             d: self.d,
         }
     }
@@ -346,9 +358,15 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             x: (x0 << S) + half - cx,
             y: (y0 << S) + half - cy,
         };
-        let opposite = [(1, 2), (2, 0), (0, 1)];
-        let edges = opposite.map(|(a, b)| Edge::new(v[a], v[b], p0, S));
-        let e0 = opposite.map(|(a, b)| i64::from(eval(v[a], v[b], p0)));
+        // Edge k runs between the two vertices other than k, opposite it.
+        let [a, b, c] = v;
+        let e0 = [eval(b, c, p0), eval(c, a, p0), eval(a, b, p0)];
+        let edges = [
+            Edge::new(b, c, e0[0], S),
+            Edge::new(c, a, e0[1], S),
+            Edge::new(a, b, e0[2], S),
+        ];
+        let e0 = [i64::from(e0[0]), i64::from(e0[1]), i64::from(e0[2])];
         // x0..=x1 and y0..=y1 lie in 0..w and 0..h, both at most 65535.
         let rect = Rect {
             x0: x0 as u16,

@@ -48,7 +48,11 @@ impl core::fmt::Display for SurfaceError {
                 needed.vertices, needed.triangles
             ),
             Self::TooManyVertices { needed } => {
-                write!(f, "{} vertices are more than a mesh indexes", needed.vertices)
+                write!(
+                    f,
+                    "{} vertices are more than a mesh indexes",
+                    needed.vertices
+                )
             }
             Self::Parameter(name) => write!(f, "{name} is out of range"),
         }
@@ -91,3 +95,12 @@ impl MeshBuf<'_> {
 
 mod average;
 pub use average::{average_normals, average_normals_scratch};
+
+mod cone;
+mod cylinder;
+mod sphere;
+mod torus;
+pub use cone::{cone, cone_counts};
+pub use cylinder::{cylinder, cylinder_counts};
+pub use sphere::{uv_sphere, uv_sphere_counts, MAX_LENGTH};
+pub use torus::{torus, torus_counts};
