@@ -1,6 +1,5 @@
 //! Rendering a checked [`World`] with the core's 3D pipeline.
 
-use fixel::geom::Affine;
 use fixel::pipeline::{draw_mesh, MeshDraw};
 use fixel::{FrameBuf, Interpolation, Rasterizer, RgbaZ};
 
@@ -30,9 +29,10 @@ pub(super) fn render_world_with<M: Interpolation>(world: &World) -> Result<Rende
             .map_err(|e| SceneError::new(path(), e.to_string()))?;
         let draw = MeshDraw {
             mesh,
-            // Positions are in world space already (a sphere's center and
-            // radius are applied on the host).
-            model: Affine::IDENTITY,
+            model: m
+                .model
+                .core()
+                .ok_or_else(|| SceneError::new(path(), "the model transform is outside I32F32"))?,
             material: m.material.core(),
             method: m.method.core(),
             cull: m.cull,

@@ -18,8 +18,8 @@ use super::file3d::{
     SphereFile, TrianglesFile, ViewerFile,
 };
 use super::world::{
-    wide, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ProjectionSpec, ViewerSpec,
-    World, MAX_LIGHTS,
+    wide, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ModelSpec, ProjectionSpec,
+    ViewerSpec, World, MAX_LIGHTS,
 };
 use super::SceneError;
 use crate::mesh::{
@@ -465,8 +465,10 @@ fn mesh(
         Some(CullFile::Front) => Cull::Front,
         Some(CullFile::None) => Cull::None,
     };
+    let model = model(path, m.translate, m.scale, m.rotate_deg)?;
     Ok(MeshSpec {
         data,
+        model,
         material_name: m.material,
         material,
         method,
@@ -639,6 +641,55 @@ fn triangles(
         indices: t.indices,
     };
     convert(path, mesh_path, &mesh)
+}
+
+/// `translate`, `scale` and `rotate_deg` of the mesh at `path`.
+fn model(
+    path: &str,
+    translate: Option<[f64; 3]>,
+    scale: Option<f64>,
+    rotate: Option<[f64; 4]>,
+) -> Result<ModelSpec, SceneError> {
+    let translate = point(&format!("{path}.translate"), translate.unwrap_or([0.0; 3]))?;
+    let scale = match scale {
+        None => 1.0,
+        Some(s) => {
+            let key = format!("{path}.scale");
+            positive(&key, s, "the scale")?;
+            if wide(s).is_none() {
+                return Err(SceneError::new(key, format!("{s} is outside I32F32")));
+            }
+            s
+        }
+    };
+    let rotate_deg = match rotate {
+        None => None,
+        Some([x, y, z, degrees]) => {
+            let key = format!("{path}.rotate_deg");
+            let axis = point(&key, [x, y, z])?;
+            if normalize(axis).is_none() {
+                return Err(SceneError::new(
+                    key,
+                    "the axis [x, y, z] of [x, y, z, degrees] must not be zero",
+                ));
+            }
+            if !degrees.is_finite() {
+                return Err(SceneError::new(
+                    format!("{key}[3]"),
+                    format!("the angle {degrees} is not finite"),
+                ));
+            }
+            Some((axis, degrees))
+        }
+    };
+    // Every entry of a rotation is within [-1, 1], so `scale R` is within
+    // the scale's range: `ModelSpec::core` exists. (What the transform does
+    // to the positions is checked when drawing, naming the mesh.)
+    Ok(ModelSpec {
+        translate,
+        scale,
+        rotate_deg,
+    })
 }
 
 /// `obj`: the file at `path`, relative to the scene file's directory.

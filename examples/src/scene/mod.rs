@@ -37,6 +37,9 @@
 //! | `meshes[i].triangles` | `{ "positions": [[x, y, z], ...], "normals": one per position (optional), "indices": [[a, b, c], ...] }` | |
 //! | `meshes[i].obj` | `{ "path": a Wavefront OBJ file, relative to the scene file }` ([`crate::obj`]) | |
 //! | `meshes[i].normals` | `"analytic"` or `"averaged"` | sphere: `"analytic"`; triangles, obj: the given normals, else `"averaged"` |
+//! | `meshes[i].translate` | world vector (`I32F32`) | `[0, 0, 0]` |
+//! | `meshes[i].scale` | uniform, `> 0` (`I32F32`) | `1` |
+//! | `meshes[i].rotate_deg` | `[x, y, z, degrees]`: about the non-zero axis `(x, y, z)` through the origin, right-handed | none |
 //! | `meshes[i].material` | the name of a material | required |
 //! | `meshes[i].shading` | `"flat"`, `"gouraud"` or `"phong"` | `"gouraud"` |
 //! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | sphere (closed): `"back"`; triangles, obj (maybe open): `"none"` |
@@ -52,7 +55,9 @@
 //! on the host in `f64` ([`crate::mesh::averaged_normals`]); for `obj`,
 //! `"analytic"` means the file's normals (an error unless every face corner
 //! names one) and the default takes them when every corner does. Positions are
-//! world coordinates: the model transform is the identity.
+//! model coordinates; the model transform ([`ModelSpec`]) scales them,
+//! rotates them and then translates them into world space, computed on the
+//! host in `f64` and rounded to `I32F32`.
 //!
 //! # Checks
 //!
@@ -72,8 +77,8 @@ mod world;
 
 pub use check3d::{ATTENUATION_MAX, LIGHT_MAX};
 pub use world::{
-    wide, wide3, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ProjectionSpec,
-    ViewerSpec, World, MAX_LIGHTS,
+    wide, wide3, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ModelSpec,
+    ProjectionSpec, ViewerSpec, World, MAX_LIGHTS,
 };
 
 use std::fmt;

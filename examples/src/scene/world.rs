@@ -156,9 +156,10 @@ pub enum MethodSpec {
 /// One mesh of a scene, ready for the core.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshSpec {
-    /// Positions (in world space: the model transform is the identity),
-    /// unit normals and triangles.
+    /// Positions (in model space), unit normals and triangles.
     pub data: MeshData,
+    /// Model to world space: `translate`, `rotate_deg` and `scale`.
+    pub model: ModelSpec,
     /// The name of its material in the file.
     pub material_name: String,
     /// Its material.
@@ -167,6 +168,73 @@ pub struct MeshSpec {
     pub method: MethodSpec,
     /// Which faces are dropped.
     pub cull: Cull,
+}
+
+/// A mesh's model transform, `p -> translate + R (scale p)`: a uniform
+/// scale, then a rotation about an axis through the origin, then a
+/// translation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelSpec {
+    /// The translation, each component in `I32F32`.
+    pub translate: [f64; 3],
+    /// The uniform scale, positive, in `I32F32`.
+    pub scale: f64,
+    /// The rotation: a non-zero axis and an angle in degrees,
+    /// counter-clockwise looking down the axis (the right-hand rule).
+    pub rotate_deg: Option<([f64; 3], f64)>,
+}
+
+impl Default for ModelSpec {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl ModelSpec {
+    /// No transform: model space is world space.
+    pub const IDENTITY: Self = Self {
+        translate: [0.0; 3],
+        scale: 1.0,
+        rotate_deg: None,
+    };
+
+    /// The 3 x 4 rows `[s R | t]` in `f64`: `R` by Rodrigues' formula from
+    /// the unit axis `(x, y, z)` and the angle `a`,
+    /// `R = cos a I + sin a [k]x + (1 - cos a) k k^T`.
+    pub fn rows(&self) -> [[f64; 4]; 3] {
+        let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        if let Some((axis, degrees)) = self.rotate_deg {
+            let len = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+            let [x, y, z] = axis.map(|c| c / len);
+            let (sin, cos) = degrees.to_radians().sin_cos();
+            let t = 1.0 - cos;
+            r = [
+                [cos + x * x * t, x * y * t - z * sin, x * z * t + y * sin],
+                [y * x * t + z * sin, cos + y * y * t, y * z * t - x * sin],
+                [z * x * t - y * sin, z * y * t + x * sin, cos + z * z * t],
+            ];
+        }
+        let row = |i: usize| {
+            [
+                self.scale * r[i][0],
+                self.scale * r[i][1],
+                self.scale * r[i][2],
+                self.translate[i],
+            ]
+        };
+        [row(0), row(1), row(2)]
+    }
+
+    /// The transform in the core's format, each entry rounded to the
+    /// nearest `I32F32`; `None` when one is outside it.
+    pub fn core(&self) -> Option<Affine> {
+        let rows = self.rows();
+        let row = |i: usize| -> Option<[I32F32; 4]> {
+            let r: [f64; 4] = rows[i];
+            Some([wide(r[0])?, wide(r[1])?, wide(r[2])?, wide(r[3])?])
+        };
+        Some(Affine::from_rows([row(0)?, row(1)?, row(2)?]))
+    }
 }
 
 /// `round(x 2^32)` as `I32F32` (range `-2^31 ..< 2^31`, resolution
