@@ -104,3 +104,10 @@ pub use cone::{cone, cone_counts};
 pub use cylinder::{cylinder, cylinder_counts};
 pub use sphere::{uv_sphere, uv_sphere_counts, MAX_LENGTH};
 pub use torus::{torus, torus_counts};
+
+mod bezier;
+mod teapot;
+pub use bezier::{bezier_counts, bezier_mesh, bezier_point, MAX_DENOMINATOR};
+pub use teapot::{
+    teapot, teapot_counts, TEAPOT_MAX_SEGMENTS, TEAPOT_PARTS, TEAPOT_PATCHES, TEAPOT_POINTS,
+};
