@@ -404,12 +404,21 @@ fn mesh_errors_name_their_key() {
     refused(
         &with("/meshes/0/sphere/radius", Some(json!(0))),
         "meshes[0].sphere.radius",
-        "the radius must be positive, found 0",
+        "the radius must be positive and at most 16384 (2^14), found 0",
+    );
+    // The core's generators take lengths up to 2^14.
+    refused(
+        &with("/meshes/0/sphere/radius", Some(json!(20000))),
+        "meshes[0].sphere.radius",
+        "the radius must be positive and at most 16384 (2^14), found 20000",
     );
     refused(
-        &with("/meshes/0/sphere/radius", Some(json!(40000))),
+        &with(
+            "/meshes/0/sphere",
+            Some(json!({ "center": [0, 20000, 0], "radius": 16000, "stacks": 4, "slices": 6 })),
+        ),
         "meshes[0].sphere.radius",
-        "outside the range of positions (I16F16)",
+        "16000 reaches y = 4000 .. 36000, outside the range of positions (I16F16)",
     );
     refused(
         &with("/meshes/0/sphere/center/1", Some(json!(32768))),

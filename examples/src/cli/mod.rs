@@ -37,10 +37,12 @@ The scene format is described in DESIGN.md, section \"Scene files\": screen-spac
 `triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
 `materials` and `meshes`. 3D defaults: no ambient light, no lights, viewer
 \"local\", camera up [0, 1, 0], material colors [1, 1, 1] and alpha 1, shading
-\"gouraud\", normals \"analytic\" for spheres and averaged for triangle meshes
-and OBJ files without normals, cull \"back\" for spheres and \"none\" for
-triangle meshes and OBJ files; at most 8 lights. A mesh is one of `sphere`,
-`triangles` or `obj` { \"path\": FILE.obj } (relative to the scene file).
+\"gouraud\", normals \"analytic\" for generated surfaces and averaged for
+triangle meshes and OBJ files without normals, cull \"back\" for closed
+surfaces and \"none\" for the others; at most 8 lights. A mesh is one of
+`sphere`, `triangles`, `obj` { \"path\": FILE.obj } (relative to the scene
+file), `cylinder`, `cone`, `torus` or `teapot`, moved by `translate`,
+`scale` and `rotate_deg` [x, y, z, degrees].
 The fixel_examples::scene docs list every key and range.
 
 Exit status: 0 on success; 2 on bad input (arguments or scene), with nothing

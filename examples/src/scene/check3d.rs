@@ -14,18 +14,15 @@ use fixel::{Cull, Rgba};
 use super::check::side;
 use super::file::SceneFile;
 use super::file3d::{
-    CameraFile, CullFile, LightFile, MaterialFile, MeshFile, MethodFile, NormalsFile, ObjFile,
-    SphereFile, TrianglesFile, ViewerFile,
+    CameraFile, ConeFile, CullFile, CylinderFile, LightFile, MaterialFile, MeshFile, MethodFile,
+    NormalsFile, ObjFile, SphereFile, TeapotFile, TorusFile, TrianglesFile, ViewerFile,
 };
 use super::world::{
     wide, CameraSpec, LightSpec, MaterialSpec, MeshSpec, MethodSpec, ModelSpec, ProjectionSpec,
     ViewerSpec, World, MAX_LIGHTS,
 };
-use super::SceneError;
-use crate::mesh::{
-    averaged_normals, normalize, position, uv_sphere, uv_sphere_vertices, ConvertError, F64Mesh,
-    MeshData, AXES,
-};
+use super::{surface, SceneError};
+use crate::mesh::{averaged_normals, normalize, position, ConvertError, F64Mesh, MeshData, AXES};
 
 /// The ranges the core's lighting accepts (`fixel::light`, "Formats"):
 /// coefficients `ka`, `kd`, `ks` and material colors in `[0, 1]`;
@@ -385,13 +382,25 @@ fn material(path: &str, m: MaterialFile) -> Result<MaterialSpec, SceneError> {
 }
 
 /// The keys that give a mesh's surface, exactly one a mesh.
-const KINDS: &[&str] = &["sphere", "triangles", "obj"];
+const KINDS: &[&str] = &[
+    "sphere",
+    "triangles",
+    "obj",
+    "cylinder",
+    "cone",
+    "torus",
+    "teapot",
+];
 
 /// The surface of a mesh, as its key gives it.
 enum Kind {
     Sphere(SphereFile),
     Triangles(TrianglesFile),
     Obj(ObjFile),
+    Cylinder(CylinderFile),
+    Cone(ConeFile),
+    Torus(TorusFile),
+    Teapot(TeapotFile),
 }
 
 fn mesh(
@@ -410,6 +419,18 @@ fn mesh(
     if let Some(o) = m.obj {
         kinds.push(("obj", Kind::Obj(o)));
     }
+    if let Some(c) = m.cylinder {
+        kinds.push(("cylinder", Kind::Cylinder(c)));
+    }
+    if let Some(c) = m.cone {
+        kinds.push(("cone", Kind::Cone(c)));
+    }
+    if let Some(t) = m.torus {
+        kinds.push(("torus", Kind::Torus(t)));
+    }
+    if let Some(t) = m.teapot {
+        kinds.push(("teapot", Kind::Teapot(t)));
+    }
     let kind = match kinds.len() {
         0 => {
             return Err(SceneError::new(
@@ -426,14 +447,37 @@ fn mesh(
         }
     };
     let (data, closed) = match kind {
-        Some((key, Kind::Sphere(s))) => {
-            (sphere(&format!("{path}.{key}"), s, path, m.normals)?, true)
-        }
+        Some((key, Kind::Sphere(s))) => (
+            surface::sphere(&format!("{path}.{key}"), s, m.normals)?,
+            true,
+        ),
         Some((key, Kind::Triangles(t))) => (
             triangles(&format!("{path}.{key}"), t, path, m.normals)?,
             false,
         ),
         Some((key, Kind::Obj(o))) => (obj(&format!("{path}.{key}"), o, m.normals, base)?, false),
+        Some((key, Kind::Cylinder(c))) => {
+            let closed = c.caps;
+            let data = surface::cylinder_mesh(&format!("{path}.{key}"), c, m.normals)?;
+            (data, closed)
+        }
+        Some((key, Kind::Cone(c))) => {
+            let closed = c.caps;
+            (
+                surface::cone_mesh(&format!("{path}.{key}"), c, m.normals)?,
+                closed,
+            )
+        }
+        Some((key, Kind::Torus(t))) => (
+            surface::torus_mesh(&format!("{path}.{key}"), t, m.normals)?,
+            true,
+        ),
+        // Not closed: the lid sits inside the rim, the spout and handle are
+        // open at their ends.
+        Some((key, Kind::Teapot(t))) => (
+            surface::teapot_mesh(&format!("{path}.{key}"), t, m.normals)?,
+            false,
+        ),
         None => return Err(SceneError::new(path, "no mesh")),
     };
     let material = materials
@@ -474,75 +518,6 @@ fn mesh(
         method,
         cull,
     })
-}
-
-fn sphere(
-    path: &str,
-    s: SphereFile,
-    mesh_path: &str,
-    normals: Option<NormalsFile>,
-) -> Result<MeshData, SceneError> {
-    for (k, &c) in s.center.iter().enumerate() {
-        if position(c).is_none() {
-            return Err(SceneError::new(
-                format!("{path}.center[{k}]"),
-                format!(
-                    "{c} is outside the range of positions (I16F16): -32768 <= {} < 32768",
-                    AXES[k]
-                ),
-            ));
-        }
-    }
-    positive(&format!("{path}.radius"), s.radius, "the radius")?;
-    for (k, &c) in s.center.iter().enumerate() {
-        if position(c - s.radius).is_none() || position(c + s.radius).is_none() {
-            return Err(SceneError::new(
-                format!("{path}.radius"),
-                format!(
-                    "{} reaches {} = {} .. {}, outside the range of positions (I16F16): \
-                     -32768 <= {} < 32768",
-                    s.radius,
-                    AXES[k],
-                    c - s.radius,
-                    c + s.radius,
-                    AXES[k]
-                ),
-            ));
-        }
-    }
-    if s.stacks < 2 {
-        return Err(SceneError::new(
-            format!("{path}.stacks"),
-            format!("must be at least 2, found {}", s.stacks),
-        ));
-    }
-    if s.slices < 3 {
-        return Err(SceneError::new(
-            format!("{path}.slices"),
-            format!("must be at least 3, found {}", s.slices),
-        ));
-    }
-    let vertices = uv_sphere_vertices(s.stacks, s.slices);
-    if vertices > MAX_VERTICES as u64 {
-        return Err(SceneError::new(
-            path,
-            format!(
-                "{} stacks x {} slices make 2 + (stacks - 1) slices = {vertices} vertices, \
-                 at most {MAX_VERTICES} allowed",
-                s.stacks, s.slices
-            ),
-        ));
-    }
-    let mut mesh = uv_sphere(s.center, s.radius, s.stacks, s.slices);
-    if let Some(NormalsFile::Averaged) = normals {
-        // Every vertex of a closed sphere lies in a triangle of positive
-        // area, and its faces all face outwards: the sum is never zero.
-        mesh.normals = averaged_normals(&mesh.positions, &mesh.indices)
-            .into_iter()
-            .map(|n| n.unwrap_or([0.0, 0.0, 1.0]))
-            .collect();
-    }
-    convert(path, mesh_path, &mesh)
 }
 
 fn triangles(

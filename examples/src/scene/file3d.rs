@@ -148,6 +148,10 @@ pub(super) struct MeshFile {
     pub sphere: Option<SphereFile>,
     pub triangles: Option<TrianglesFile>,
     pub obj: Option<ObjFile>,
+    pub cylinder: Option<CylinderFile>,
+    pub cone: Option<ConeFile>,
+    pub torus: Option<TorusFile>,
+    pub teapot: Option<TeapotFile>,
     pub translate: Option<[f64; 3]>,
     pub scale: Option<f64>,
     pub rotate_deg: Option<[f64; 4]>,
@@ -174,6 +178,55 @@ pub(super) struct TrianglesFile {
     pub positions: Vec<[f64; 3]>,
     pub normals: Option<Vec<[f64; 3]>>,
     pub indices: Vec<[u32; 3]>,
+}
+
+/// `meshes[i].cylinder`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct CylinderFile {
+    pub radius: f64,
+    pub height: f64,
+    pub slices: u32,
+    #[serde(default = "one")]
+    pub stacks: u32,
+    #[serde(default = "yes")]
+    pub caps: bool,
+}
+
+/// `meshes[i].cone`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct ConeFile {
+    pub radius: f64,
+    pub height: f64,
+    pub slices: u32,
+    #[serde(default = "yes")]
+    pub caps: bool,
+}
+
+/// `meshes[i].torus`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct TorusFile {
+    pub major: f64,
+    pub minor: f64,
+    pub rings: u32,
+    pub sides: u32,
+}
+
+/// `meshes[i].teapot`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct TeapotFile {
+    pub segments: u32,
+}
+
+fn one() -> u32 {
+    1
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// `meshes[i].obj`.

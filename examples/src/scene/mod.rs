@@ -33,22 +33,30 @@
 //! | `viewer` | `"local"` or `"infinite"` | `"local"` |
 //! | `materials.NAME` | `{ "ka", "kd", "ks": [0, 1], "n": 0..=1024, "ambient_color", "diffuse_color", "specular_color": [0, 1] each, "alpha": [0, 1] }` | colors `[1, 1, 1]`, `alpha` 1; the others required |
 //! | `meshes` | a list of the meshes below, drawn in order | required |
-//! | `meshes[i].sphere` | `{ "center", "radius": > 0, "stacks": >= 2, "slices": >= 3 }` | exactly one of the kinds is required |
+//! | `meshes[i].sphere` | `{ "center", "radius": (0, 16384], "stacks": >= 2, "slices": >= 3 }` | exactly one of the kinds is required |
 //! | `meshes[i].triangles` | `{ "positions": [[x, y, z], ...], "normals": one per position (optional), "indices": [[a, b, c], ...] }` | |
 //! | `meshes[i].obj` | `{ "path": a Wavefront OBJ file, relative to the scene file }` ([`crate::obj`]) | |
-//! | `meshes[i].normals` | `"analytic"` or `"averaged"` | sphere: `"analytic"`; triangles, obj: the given normals, else `"averaged"` |
+//! | `meshes[i].cylinder` | `{ "radius", "height": (0, 16384], "slices": >= 3, "stacks": >= 1, "caps": bool }` about the y axis, `y` in `[-height/2, height/2]` | `stacks` 1, `caps` true |
+//! | `meshes[i].cone` | `{ "radius", "height": (0, 16384], "slices": >= 3, "caps": bool }` about the y axis, apex at `y = height/2` | `caps` true |
+//! | `meshes[i].torus` | `{ "major", "minor": 0 < minor < major, major + minor <= 16384, "rings", "sides": >= 3 }` about the y axis | |
+//! | `meshes[i].teapot` | `{ "segments": 1..=44 }` a patch side: the Utah teapot, y-up, bottom at `y = 0`, knob at 3.15, spout towards +x | |
+//! | `meshes[i].normals` | `"analytic"` or `"averaged"` | generated surfaces: `"analytic"`; triangles, obj: the given normals, else `"averaged"` |
 //! | `meshes[i].translate` | world vector (`I32F32`) | `[0, 0, 0]` |
 //! | `meshes[i].scale` | uniform, `> 0` (`I32F32`) | `1` |
 //! | `meshes[i].rotate_deg` | `[x, y, z, degrees]`: about the non-zero axis `(x, y, z)` through the origin, right-handed | none |
 //! | `meshes[i].material` | the name of a material | required |
 //! | `meshes[i].shading` | `"flat"`, `"gouraud"` or `"phong"` | `"gouraud"` |
-//! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | sphere (closed): `"back"`; triangles, obj (maybe open): `"none"` |
+//! | `meshes[i].cull` | `"back"`, `"front"` or `"none"` | closed surfaces (sphere, torus, cylinder and cone with caps): `"back"`; the others (triangles, obj, teapot, no caps): `"none"` |
 //!
 //! World points and vectors (camera, lights) must fit `I32F32`
 //! (`|x| < 2^31`); mesh positions (a sphere's whole extent) `I16F16`
 //! (`-32768 <= x < 32768`); a mesh has at most 65536 vertices (a sphere
-//! `2 + (stacks - 1) slices`, see [`crate::mesh::uv_sphere`] for its layout
-//! and its `2 stacks slices - 2 slices` triangles). Front faces are
+//! `2 + (stacks - 1) slices` and `2 (stacks - 1) slices` triangles).
+//! Spheres, cylinders, cones, tori and the teapot are made by the core's
+//! generators in fixed point ([`fixel::surface`], whose docs give their
+//! layouts, normals and error bounds); `"analytic"` takes the generator's
+//! normals, `"averaged"` replaces them by the core's area-weighted averages
+//! ([`fixel::surface::average_normals_scratch`]). Front faces are
 //! counter-clockwise as seen by the camera. For `triangles`, `"analytic"`
 //! means the given `normals` (normalized), and `"averaged"` the
 //! area-weighted average of the face normals around each vertex, computed
@@ -73,6 +81,7 @@ mod check;
 mod check3d;
 mod file;
 mod file3d;
+mod surface;
 mod world;
 
 pub use check3d::{ATTENUATION_MAX, LIGHT_MAX};
