@@ -16,6 +16,7 @@ mod private {
 
 /// `floor(n / d + 1/2)` for `d > 0`: division rounded to nearest, ties towards
 /// positive infinity. `n + d / 2` cannot overflow for the `|n| < 2^62` used here.
+#[inline(always)]
 pub(crate) fn div_round(n: i64, d: i64) -> i64 {
     (n + d / 2).div_euclid(d)
 }
@@ -163,6 +164,7 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
 /// The largest `|N|` over the corners of the `cols x rows` rectangle, widened
 /// by the one step taken past a span's last sample. An affine function takes
 /// its extremes over a rectangle at the corners.
+#[inline(always)]
 fn corner_max(plane: &Plane, cols: i64, rows: i64) -> i64 {
     [(0, 0), (cols, 0), (0, rows), (cols, rows)]
         .iter()

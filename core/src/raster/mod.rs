@@ -281,7 +281,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         if narrow {
             let attrs = (
                 M::stepper::<i32, 16>(&z),
-                colors.map(|c| M::stepper::<i32, CB>(&c)),
+                steppers::<M, i32, CB, N>(&colors),
             );
             traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
@@ -289,7 +289,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         } else {
             let attrs = (
                 M::stepper::<i64, 16>(&z),
-                colors.map(|c| M::stepper::<i64, CB>(&c)),
+                steppers::<M, i64, CB, N>(&colors),
             );
             traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
@@ -382,6 +382,16 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             d: i64::from(d),
         }))
     }
+}
+
+/// The steppers of `N` color planes, built in place (an array `map` is an
+/// out-of-line call per triangle).
+#[inline(always)]
+fn steppers<M: Interpolation, Q: interp::Word, const BITS: u32, const N: usize>(
+    planes: &[Plane; N],
+) -> [M::Step<Q, BITS>; N] {
+    // from_fn's index runs over 0..N: the indexing cannot fail.
+    core::array::from_fn(|k| M::stepper::<Q, BITS>(&planes[k]))
 }
 
 /// The pixel stage of a shading mode, given depth and `N` colors at a

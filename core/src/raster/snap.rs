@@ -29,6 +29,7 @@ pub(crate) struct SubPoint {
 /// `s` is in `4..=8`. Widening to i64 keeps the half-unit addition from
 /// overflowing at the top of the `I16F16` range; the result is below `2^23`
 /// in magnitude.
+#[inline(always)]
 pub(crate) fn snap(v: I16F16, s: u32) -> i32 {
     let shift = 16 - s;
     let bits = i64::from(v.to_bits());
@@ -38,6 +39,7 @@ pub(crate) fn snap(v: I16F16, s: u32) -> i32 {
 
 /// Snaps `(x, y)` and moves it relative to the center `(cx, cy)` (subpixel
 /// units), or `None` if the result lies outside the guard band.
+#[inline(always)]
 pub(crate) fn snap_point(x: I16F16, y: I16F16, s: u32, cx: i32, cy: i32) -> Option<SubPoint> {
     let x = snap(x, s) - cx;
     let y = snap(y, s) - cy;
