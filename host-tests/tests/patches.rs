@@ -6,8 +6,8 @@ use std::collections::HashMap;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::surface::{
-    bezier_counts, bezier_mesh, bezier_point, teapot, teapot_counts, Counts, MeshBuf, SurfaceError,
-    TEAPOT_PARTS, TEAPOT_PATCHES, TEAPOT_POINTS,
+    bezier_counts, bezier_mesh, bezier_point, bspline_counts, bspline_mesh, teapot, teapot_counts,
+    BsplineWrap, Counts, MeshBuf, SurfaceError, TEAPOT_PARTS, TEAPOT_PATCHES, TEAPOT_POINTS,
 };
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
@@ -504,4 +504,274 @@ fn counts_and_storage() {
             needed: teapot_counts(45)
         })
     );
+}
+
+/// One direction of a B-spline net in f64: `k` points, periodic or not.
+#[derive(Clone, Copy)]
+struct Dir {
+    k: usize,
+    periodic: bool,
+    s: usize,
+}
+
+impl Dir {
+    fn lines(self) -> usize {
+        if self.periodic {
+            self.k * self.s
+        } else {
+            (self.k - 3) * self.s + 1
+        }
+    }
+    /// The four control indices and the local parameter of grid line `g`.
+    fn at(self, g: usize) -> ([usize; 4], f64) {
+        let last = if self.periodic {
+            self.k - 1
+        } else {
+            self.k - 4
+        };
+        let span = (g / self.s).min(last);
+        let t = (g - span * self.s) as f64 / self.s as f64;
+        (std::array::from_fn(|m| (span + m) % self.k), t)
+    }
+}
+
+/// Uniform cubic B-spline basis and derivative at `t`.
+fn bspline_basis(t: f64) -> ([f64; 4], [f64; 4]) {
+    let s = 1.0 - t;
+    (
+        [
+            s * s * s / 6.0,
+            (3.0 * t * t * t - 6.0 * t * t + 4.0) / 6.0,
+            (-3.0 * t * t * t + 3.0 * t * t + 3.0 * t + 1.0) / 6.0,
+            t * t * t / 6.0,
+        ],
+        [
+            -s * s / 2.0,
+            (3.0 * t * t - 4.0 * t) / 2.0,
+            (-3.0 * t * t + 2.0 * t + 1.0) / 2.0,
+            t * t / 2.0,
+        ],
+    )
+}
+
+fn dirs(rows: usize, cols: usize, wrap: BsplineWrap, s: u16) -> (Dir, Dir) {
+    let s = usize::from(s);
+    (
+        Dir {
+            k: cols,
+            periodic: wrap == BsplineWrap::U,
+            s,
+        },
+        Dir {
+            k: rows,
+            periodic: wrap == BsplineWrap::V,
+            s,
+        },
+    )
+}
+
+/// Position, S_u, S_v, S_uv of grid point (gu, gv) in f64.
+fn bspline_f64(net: &[DVec3], cols: usize, u: Dir, v: Dir, gu: usize, gv: usize) -> [DVec3; 4] {
+    let ((cu, tu), (cv, tv)) = (u.at(gu), v.at(gv));
+    let ((bu, du), (bv, dv)) = (bspline_basis(tu), bspline_basis(tv));
+    let mut out = [DVec3::ZERO; 4];
+    for r in 0..4 {
+        for c in 0..4 {
+            let p = net[cv[r] * cols + cu[c]];
+            out[0] += bu[c] * bv[r] * p;
+            out[1] += du[c] * bv[r] * p;
+            out[2] += bu[c] * dv[r] * p;
+            out[3] += du[c] * dv[r] * p;
+        }
+    }
+    out
+}
+
+fn bspline(
+    points: &[[I16F16; 3]],
+    rows: usize,
+    cols: usize,
+    wrap: BsplineWrap,
+    s: u16,
+) -> Generated {
+    generate(bspline_counts(rows, cols, wrap, s), |out| {
+        bspline_mesh(points, rows, cols, wrap, s, out)
+    })
+}
+
+/// Random nets (4 to 9 rows and columns, open or periodic in u or v, 1 to
+/// 12 segments a span, coordinates up to 1, 100 or 20,000): positions
+/// within 1/2 LSB of `I16F16` of f64, normals within `3 + 3.5 / sin`
+/// LSB of `I2F30` (as for Bezier patches).
+#[test]
+fn bspline_matches_f64() {
+    let mut rng = Pcg64::seed_from_u64(0xb5b1);
+    let (mut pos, mut nor) = (Stats::default(), Stats::default());
+    let (mut skipped, mut constant) = (0, 0f64);
+    for round in 0..90 {
+        let scale = [1.0, 100.0, 20_000.0][round % 3];
+        let wrap = [BsplineWrap::Open, BsplineWrap::U, BsplineWrap::V][(round / 3) % 3];
+        let (rows, cols) = (rng.random_range(4..10usize), rng.random_range(4..10usize));
+        let s = rng.random_range(1..=12u16);
+        let points: Vec<[I16F16; 3]> = (0..rows * cols)
+            .map(|_| [0; 3].map(|_| I16F16::from_num(rng.random_range(-scale..scale))))
+            .collect();
+        let mesh = bspline(&points, rows, cols, wrap, s);
+        let net: Vec<DVec3> = points.iter().map(v3).collect();
+        let slack = 64.0 * f64::EPSILON * scale;
+        let (u, v) = dirs(rows, cols, wrap, s);
+        for gv in 0..v.lines() {
+            for gu in 0..u.lines() {
+                let at = gv * u.lines() + gu;
+                let d = bspline_f64(&net, cols, u, v, gu, gv);
+                let e = (v3(&mesh.positions[at]) - d[0]).abs().max_element();
+                assert!(e <= 0.5 * POS_LSB + slack, "({gu}, {gv}): {e}");
+                pos.add(e / POS_LSB);
+                // Rule 1 only: random nets have no collapsed rows.
+                let c = d[1].cross(d[2]);
+                let sin = c.length() / (d[1].length() * d[2].length());
+                if sin < 1e-9 {
+                    skipped += 1;
+                    continue;
+                }
+                let e = (n3(&mesh.normals[at]) - c.normalize()).abs().max_element() / LSB;
+                assert!(
+                    e <= 3.0 + 3.5 / sin + 1e-3,
+                    "({gu}, {gv}): {e} LSB, sin {sin}"
+                );
+                nor.add(e);
+                constant = constant.max((e - 3.0) * sin);
+            }
+        }
+    }
+    println!(
+        "B-spline nets: positions max {:.3} mean {:.3} LSB of I16F16, normals max {:.2} \
+         mean {:.2} LSB of I2F30 over {} vertices ({skipped} skipped); largest \
+         (error - 3) sin(theta) {constant:.2} (bound 3.5)",
+        pos.max,
+        pos.mean(),
+        nor.max,
+        nor.mean(),
+        nor.count
+    );
+}
+
+/// Halving the step keeps every old grid point bit-identical (the same
+/// exact rational, rounded once), across span boundaries and the periodic
+/// seam.
+#[test]
+fn bspline_refinement_keeps_grid_points() {
+    let mut rng = Pcg64::seed_from_u64(5);
+    for wrap in [BsplineWrap::Open, BsplineWrap::U, BsplineWrap::V] {
+        let (rows, cols) = (6, 7);
+        let points: Vec<[I16F16; 3]> = (0..rows * cols)
+            .map(|_| [0; 3].map(|_| I16F16::from_bits(rng.random_range(-1 << 20..1 << 20))))
+            .collect();
+        let (a, b) = (
+            bspline(&points, rows, cols, wrap, 3),
+            bspline(&points, rows, cols, wrap, 6),
+        );
+        let ((ua, va), (ub, _)) = (dirs(rows, cols, wrap, 3), dirs(rows, cols, wrap, 6));
+        for gv in 0..va.lines() {
+            for gu in 0..ua.lines() {
+                assert_eq!(
+                    a.positions[gv * ua.lines() + gu],
+                    b.positions[2 * gv * ub.lines() + 2 * gu],
+                    "{wrap:?} ({gu}, {gv})"
+                );
+            }
+        }
+    }
+}
+
+/// A closed surface of revolution: rings of 8 control points (periodic in
+/// u), three equal rows at each pole. The poles are grid lines collapsed to
+/// a point; their normals come from the whole fan and point along the axis.
+/// Welded by position, every edge is used once in each direction (closed
+/// and consistently oriented), and every normal points outwards.
+#[test]
+fn bspline_surface_of_revolution_is_closed() {
+    let profile = [
+        (0.0, 1.0),
+        (0.0, 1.0),
+        (0.0, 1.0),
+        (0.7, 0.7),
+        (1.0, 0.0),
+        (0.7, -0.7),
+        (0.0, -1.0),
+        (0.0, -1.0),
+        (0.0, -1.0),
+    ];
+    let k = 8;
+    let mut points = Vec::new();
+    for (r, y) in profile {
+        for m in 0..k {
+            let a = 2.0 * std::f64::consts::PI * m as f64 / k as f64;
+            points.push([r * a.cos(), y, r * a.sin()].map(|c: f64| I16F16::from_num(c * 4.0)));
+        }
+    }
+    for s in [1u16, 4, 9] {
+        let mesh = bspline(&points, profile.len(), k, BsplineWrap::U, s);
+        let lines = k * usize::from(s);
+        let last = mesh.positions.len() - lines;
+        let mut worst = 0f64;
+        for (at, (p, n)) in mesh.positions.iter().zip(&mesh.normals).enumerate() {
+            let (p, n) = (v3(p), n3(n));
+            if at < lines || at >= last {
+                let axis = if at < lines { DVec3::Y } else { -DVec3::Y };
+                worst = worst.max((n - axis).length());
+            } else {
+                assert!(n.dot(p) > 0.0, "vertex {at} faces inwards");
+            }
+        }
+        println!("revolution s = {s}: pole normals within {worst:.2e} of the axis");
+        assert!(worst <= 4.0 * LSB, "{worst}");
+        let key = |i: u16| mesh.positions[usize::from(i)].map(I16F16::to_bits);
+        let mut directed = HashMap::new();
+        for t in &mesh.indices {
+            let p = t.map(key);
+            if p[0] == p[1] || p[1] == p[2] || p[0] == p[2] {
+                continue;
+            }
+            for e in 0..3 {
+                *directed.entry((p[e], p[(e + 1) % 3])).or_insert(0) += 1;
+            }
+        }
+        for (&(a, b), &count) in &directed {
+            assert_eq!(count, 1);
+            assert!(directed.contains_key(&(b, a)), "open edge {a:?} -> {b:?}");
+        }
+    }
+}
+
+#[test]
+fn bspline_storage() {
+    let points = vec![[I16F16::ZERO; 3]; 30];
+    let c = bspline_counts(5, 6, BsplineWrap::V, 3);
+    assert_eq!(
+        c,
+        Counts {
+            vertices: 10 * 15,
+            triangles: 2 * 9 * 15
+        }
+    );
+    let mut positions = vec![[I16F16::MAX; 3]; c.vertices - 1];
+    let mut normals = vec![[I2F30::MAX; 3]; c.vertices];
+    let mut indices = vec![[7u16; 3]; c.triangles];
+    let r = bspline_mesh(
+        &points,
+        5,
+        6,
+        BsplineWrap::V,
+        3,
+        MeshBuf {
+            positions: &mut positions,
+            normals: &mut normals,
+            indices: &mut indices,
+        },
+    );
+    assert_eq!(r, Err(SurfaceError::TooSmall { needed: c }));
+    assert!(positions.iter().all(|p| *p == [I16F16::MAX; 3]));
+    assert!(normals.iter().all(|p| *p == [I2F30::MAX; 3]));
+    assert!(indices.iter().all(|p| *p == [7; 3]));
 }

@@ -111,3 +111,6 @@ pub use bezier::{bezier_counts, bezier_mesh, bezier_point, MAX_DENOMINATOR};
 pub use teapot::{
     teapot, teapot_counts, TEAPOT_MAX_SEGMENTS, TEAPOT_PARTS, TEAPOT_PATCHES, TEAPOT_POINTS,
 };
+
+mod bspline;
+pub use bspline::{bspline_counts, bspline_mesh, BsplineWrap};
