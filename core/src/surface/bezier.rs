@@ -65,11 +65,16 @@
 //!    `(P[r][c + 1] - P[r + 1][c]) x (P[r + 1][c + 1] - P[r][c])` over its
 //!    nine quads), which [`bezier_mesh`] checks is non-zero before writing.
 //!
-//! So no vertex gets a zero normal. Error against the exact normal of the
-//! fixed-point patch, where rule 1 or 2 applies: 3 LSB of `I2F30` from the
-//! normalization plus `2^-30 (|S_u| / |S_u x S_v| ...)`, about `2^-29 /
-//! sin(angle between the partials)`: a few LSB on the teapot (measured in
-//! `host-tests/tests/patches.rs`).
+//! So no vertex gets a zero normal. Error bound against the exact normal
+//! of the fixed-point patch, where rule 1 or 2 applies, per component:
+//! `3 + 3.5 / sin(theta)` LSB of `I2F30`, `theta` the angle between the two
+//! vectors crossed. The partials are exact; cutting each to 31 bits changes
+//! it by less than `sqrt(3) 2^-30` relative, which turns the cross product
+//! by at most `2 sqrt(3) 2^-30 / sin(theta)`; the normalization adds 3 LSB.
+//! Measured in `host-tests/tests/patches.rs`: the teapot at 1 to 44
+//! segments, max 2.97 LSB, mean 0.15 to 0.69 LSB; random patches max
+//! 43.5 LSB where `sin(theta)` is small, `(error - 3) sin(theta)` at most
+//! 1.16 against the 3.5 of the bound. Positions: max 0.500 LSB of `I16F16`.
 
 use fixed::types::{I16F16, I2F30};
 
