@@ -43,6 +43,23 @@ pub const FIGURES: &[Figure] = &[
                   triangles, then Phong on the 208.",
         rows: &[HIGHLIGHT],
     },
+    Figure {
+        name: "cylinder",
+        caption: "A cylinder of 10 slices lit from the side: flat facets, Gouraud's \
+                  creases where the interpolated intensity changes slope at every \
+                  edge, and Phong.",
+        rows: &[&[
+            "cylinder-10-flat",
+            "cylinder-10-gouraud",
+            "cylinder-10-phong",
+        ]],
+    },
+    Figure {
+        name: "teapot",
+        caption: "The Utah teapot, 32 Bezier patches of 6 x 6 segments (2,304 \
+                  triangles), Gouraud and Phong.",
+        rows: &[&["teapot-gouraud", "teapot-phong"]],
+    },
 ];
 
 /// The panels of the highlight figure: Gouraud on ever finer spheres, and

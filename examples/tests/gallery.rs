@@ -9,6 +9,7 @@ use fixel_examples::gallery::{
     GAP_COLOR, HIGHLIGHT,
 };
 use fixel_examples::render::{render_world, Mode, Rendered};
+use fixel_examples::scene::World;
 
 #[test]
 fn every_gallery_scene_parses_and_renders_in_both_modes() {
@@ -165,4 +166,91 @@ fn gouraud_loses_the_highlight_that_subdivision_and_phong_restore() {
         // visible sphere).
         assert!((227..=230).contains(&p208), "{peaks:?}");
     }
+}
+
+/// The facets of the middle row of the flat cylinder: runs of covered
+/// pixels of one color, as `(first, last)` columns, at least 4 wide.
+fn facets(flat: &Rendered, y: u16) -> Vec<(usize, usize)> {
+    let row = flat.row(y);
+    let mut runs = Vec::new();
+    let mut start = None;
+    for x in 0..row.len() {
+        let covered = row[x].z < Z_FAR;
+        let same = x > 0 && covered && row[x - 1].z < Z_FAR && row[x].color == row[x - 1].color;
+        match (start, covered, same) {
+            (None, true, _) => start = Some(x),
+            (Some(s), true, false) => {
+                runs.push((s, x - 1));
+                start = Some(x);
+            }
+            (Some(s), false, _) => {
+                runs.push((s, x - 1));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    runs.retain(|(a, b)| b - a >= 3);
+    runs
+}
+
+/// The largest distance of the green channel from the line through its
+/// values at the ends of `span`, and the line's slope.
+fn bend(frame: &Rendered, y: u16, (a, b): (usize, usize)) -> (f64, f64) {
+    let g = |x: usize| f64::from(frame.row(y)[x].color.g);
+    let slope = (g(b) - g(a)) / (b - a) as f64;
+    let worst = (a..=b)
+        .map(|x| (g(x) - (g(a) + slope * (x - a) as f64)).abs())
+        .fold(0.0, f64::max);
+    (worst, slope)
+}
+
+/// A gallery panel seen through an orthographic camera of the same eye:
+/// each facet of the cylinder then projects to a parallelogram, so the two
+/// triangles of its quad share one linear interpolant. (In perspective the
+/// quad is a trapezoid and the shared diagonal bends the interpolant too.)
+fn orthographic(name: &str) -> Rendered {
+    let path = scenes_dir().join(format!("{name}.json"));
+    let mut json: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(path).unwrap()).unwrap();
+    let camera = json["camera"].as_object_mut().unwrap();
+    camera.remove("perspective");
+    camera.insert(
+        "orthographic".into(),
+        serde_json::json!({ "height": 3.2, "near": 1, "far": 12 }),
+    );
+    render_world(&World::from_json(&json.to_string()).unwrap(), Mode::Exact).unwrap()
+}
+
+/// Gouraud interpolates intensities linearly across each facet, so along a
+/// row of the 10-slice cylinder its brightness is piecewise linear: straight
+/// within each facet (the flat panel shows where they are), with a change
+/// of slope at every edge, which the eye exaggerates into creases (Mach
+/// bands). Phong's brightness bends within the facets.
+#[test]
+fn gouraud_on_the_cylinder_is_piecewise_linear_with_creases_at_the_edges() {
+    let y = 90;
+    let flat = orthographic("cylinder-10-flat");
+    let gouraud = orthographic("cylinder-10-gouraud");
+    let phong = orthographic("cylinder-10-phong");
+    let spans = facets(&flat, y);
+    // Of the 10 facets, those facing the camera widely enough.
+    assert!(spans.len() >= 4, "{spans:?}");
+    let g: Vec<(f64, f64)> = spans.iter().map(|&s| bend(&gouraud, y, s)).collect();
+    let p: Vec<(f64, f64)> = spans.iter().map(|&s| bend(&phong, y, s)).collect();
+    println!("facets on row {y}: {spans:?}");
+    println!("Gouraud (bend, slope): {g:.2?}");
+    println!("Phong   (bend, slope): {p:.2?}");
+    for (span, (bend, _)) in spans.iter().zip(&g) {
+        // Straight within a facet, up to the rounding of 8-bit channels.
+        assert!(*bend <= 1.0, "Gouraud bends by {bend} in {span:?}");
+    }
+    // The slope changes at every edge between neighbouring facets.
+    for (pair, w) in g.windows(2).zip(spans.windows(2)) {
+        if w[0].1 + 1 == w[1].0 {
+            assert!((pair[0].1 - pair[1].1).abs() > 0.1, "{pair:?} at {w:?}");
+        }
+    }
+    // Phong bends by more than rounding in some facet.
+    assert!(p.iter().any(|(bend, _)| *bend >= 2.0), "{p:?}");
 }
