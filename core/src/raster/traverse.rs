@@ -156,35 +156,37 @@ pub(crate) fn traverse<T, A>(
     A: Attributes,
 {
     // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
-    // closes whole rows, by the sign of its function. A triangle of positive
-    // area has at most one horizontal edge and at least two sloped ones.
-    let mut walkers = [Walker {
-        col: 0,
+    // closes whole rows, by the sign of its function, and gets a walker that
+    // never moves nor bounds the span (column x0 on the left, v = 0), so the
+    // row loop always handles three. A triangle of positive area has at most
+    // one horizontal edge.
+    let idle = Walker {
+        col: i32::from(rect.x0),
         v: 0,
         vx: 0,
         vy: 0,
         dir: 1,
         limit: 0,
         left: true,
-    }; 3];
-    let mut sloped = 0;
+    };
     let mut flat = (0, 0, false);
-    for e in &edges {
+    let mut walker = |e: Edge| {
         if e.step_x == 0 {
             flat = (e.value, e.step_y, true);
-        } else if let Some(w) = walkers.get_mut(sloped) {
-            *w = Walker::new(e, &rect);
-            sloped += 1;
+            idle
+        } else {
+            Walker::new(&e, &rect)
         }
-    }
-    let walkers = &mut walkers[..sloped.min(3)];
+    };
+    let [ea, eb, ec] = edges;
+    let mut walkers = [walker(ea), walker(eb), walker(ec)];
     let (mut flat_e, flat_dy, has_flat) = flat;
     let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
     let (mut cursor_x, mut cursor_y) = (x0, rect.y0);
     let mut y = rect.y0;
     loop {
         let (mut first, mut last) = (x0, x1);
-        for w in walkers.iter() {
+        for w in &walkers {
             if w.left {
                 first = first.max(w.col);
             } else {
@@ -210,7 +212,7 @@ pub(crate) fn traverse<T, A>(
         }
         y += 1;
         flat_e += flat_dy;
-        for w in walkers.iter_mut() {
+        for w in &mut walkers {
             w.next_row();
         }
     }
