@@ -33,6 +33,7 @@ fn the_demo_writes_the_scenes_and_the_showcase() {
         "design-gouraud",
         "design",
         "fan",
+        "obj",
         "overlap",
         "reference-flat",
         "reference-gouraud",

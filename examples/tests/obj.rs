@@ -422,3 +422,44 @@ fn fixel_render_finds_the_obj_next_to_the_scene() {
     assert!(!dir.join("bad.png").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_shipped_obj_scene_renders_both_models_in_both_modes() {
+    use fixel::Z_FAR;
+    use fixel_examples::render::{render_world, Mode};
+    use fixel_examples::scene::AnyScene;
+
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let text = std::fs::read(dir.join("obj.json")).unwrap();
+    let Ok(AnyScene::World(world)) = AnyScene::from_json_bytes_in(&text, &dir) else {
+        panic!("obj.json is a 3D scene");
+    };
+    // The icosahedron without normals: 12 merged positions, averaged
+    // normals along the vertex directions (the 5 faces around a vertex are
+    // congruent), up to the core's 3 LSB.
+    let ico = &world.meshes[0].data;
+    assert_eq!((ico.positions.len(), ico.indices.len()), (12, 20));
+    for (p, n) in positions(ico).iter().zip(unit_normals(ico)) {
+        let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        for k in 0..3 {
+            // Positions are rounded to I16F16 (2^-17): the direction to
+            // them is within about 2e-5 of the exact vertex's.
+            assert!((n[k] - p[k] / len).abs() < 3e-5, "{p:?} {n:?}");
+        }
+    }
+    // The cube with a normal a face: 24 vertices.
+    assert_eq!(world.meshes[1].data.positions.len(), 24);
+    for mode in [Mode::Exact, Mode::Fast] {
+        let frame = render_world(&world, mode).unwrap();
+        // Left half the icosahedron, right half the cube.
+        let covered = |xs: std::ops::Range<usize>| {
+            frame
+                .pixels()
+                .chunks(320)
+                .flat_map(|row| &row[xs.clone()])
+                .filter(|p| p.z < Z_FAR)
+                .count()
+        };
+        assert!(covered(0..160) > 5000 && covered(160..320) > 5000);
+    }
+}

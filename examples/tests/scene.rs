@@ -144,8 +144,8 @@ fn every_shipped_scene_renders_in_both_modes() {
         .filter(|n| n.ends_with(".json"))
         .collect();
     names.sort();
-    // The screen-space scenes; the 3D ones are checked in `scene3d.rs` and
-    // `render3d.rs`.
+    // The screen-space scenes; the 3D ones are checked in `scene3d.rs`,
+    // `render3d.rs` and (`obj.json`) `obj.rs`.
     let (screen, world): (Vec<String>, Vec<String>) = names.into_iter().partition(|name| {
         let text = fs::read_to_string(scenes_dir().join(name)).unwrap();
         matches!(AnyScene::from_json(&text), Ok(AnyScene::Screen(_)))
@@ -160,6 +160,7 @@ fn every_shipped_scene_renders_in_both_modes() {
             "design-flat.json",
             "design-gouraud.json",
             "design.json",
+            "obj.json",
             "reference-flat.json",
             "reference-gouraud.json",
             "reference-phong.json"
