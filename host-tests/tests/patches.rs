@@ -775,3 +775,96 @@ fn bspline_storage() {
     assert!(normals.iter().all(|p| *p == [I2F30::MAX; 3]));
     assert!(indices.iter().all(|p| *p == [7; 3]));
 }
+
+// ------------------------------------------------------------- drawing
+
+// Shared with the quadric tests, which use all of it.
+#[path = "common/drawn.rs"]
+#[allow(dead_code)]
+mod drawn;
+
+/// The B-spline surface of revolution above, closed: drawn from random
+/// cameras, its front and back faces cover every pixel equally often (no
+/// hole, no overlap), and the frames match the oracle's.
+#[test]
+fn a_closed_bspline_surface_is_watertight_when_drawn() {
+    let profile = [
+        (0.0, 1.0),
+        (0.0, 1.0),
+        (0.0, 1.0),
+        (0.7, 0.7),
+        (1.0, 0.0),
+        (0.7, -0.7),
+        (0.0, -1.0),
+        (0.0, -1.0),
+        (0.0, -1.0),
+    ];
+    let k = 8;
+    let mut points = Vec::new();
+    for (r, y) in profile {
+        for m in 0..k {
+            let a = 2.0 * std::f64::consts::PI * m as f64 / k as f64;
+            points
+                .push([r * a.cos(), 1.2 * y, r * a.sin()].map(|c: f64| I16F16::from_num(c * 1.3)));
+        }
+    }
+    for s in [2u16, 5] {
+        let mesh = bspline(&points, profile.len(), k, BsplineWrap::U, s);
+        let g = drawn::Gen {
+            positions: mesh.positions,
+            normals: mesh.normals,
+            indices: mesh.indices,
+        };
+        drawn::render(
+            &format!("bspline revolution s = {s}"),
+            &g,
+            false,
+            9,
+            40 + u64::from(s),
+        );
+    }
+}
+
+/// The teapot (scaled to fit the cameras' reach) drawn by the core and by
+/// the oracle: the same pixels, the same Z, colors within the bounds.
+#[test]
+fn the_teapot_is_drawn_as_the_oracle_draws_it() {
+    use fixel::Exact;
+    use fixel_host_tests::oracle3d::Shading;
+    use fixel_host_tests::scene3d::{compare, Scene3d};
+    let mesh = generate(teapot_counts(4), |out| teapot(4, out));
+    let g = drawn::Gen {
+        positions: mesh.positions,
+        normals: mesh.normals,
+        indices: mesh.indices,
+    };
+    let mut rng = Pcg64::seed_from_u64(0x7ea);
+    let mut covered = 0;
+    for (c, shading) in [Shading::Flat, Shading::Gouraud, Shading::Phong]
+        .into_iter()
+        .cycle()
+        .take(9)
+        .enumerate()
+    {
+        let mut m = g.oracle(shading);
+        // z-up data, about 6.4 units wide: a third of it, centred.
+        m.model = glam::DMat4::from_scale(DVec3::splat(0.3))
+            * glam::DMat4::from_translation(DVec3::new(-0.2, 0.0, -1.5));
+        m.cull = [
+            fixel_host_tests::oracle3d::Cull::None,
+            fixel_host_tests::oracle3d::Cull::Back,
+        ][c % 2];
+        let s = Scene3d::new(drawn::scene(&mut rng), vec![m]);
+        let cmp = compare::<Exact>(&s);
+        assert_eq!(cmp.primitive_mismatches, 0, "camera {c}");
+        assert_eq!(cmp.coverage_mismatches, 0, "camera {c}");
+        assert_eq!(cmp.z_mismatches, 0, "camera {c}");
+        let bound = if shading == Shading::Phong { 2.0 } else { 1.0 };
+        for e in &cmp.colors {
+            assert!(e.max <= bound, "camera {c}: color error {}", e.max);
+        }
+        covered += cmp.covered;
+    }
+    println!("teapot: {covered} pixels as the oracle draws them");
+    assert!(covered > 9 * 200, "too few pixels to judge: {covered}");
+}
