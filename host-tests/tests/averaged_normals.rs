@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::surface::{average_normals, average_normals_scratch};
-use fixel_host_tests::oracle3d::averaged_normals;
+use fixel_host_tests::oracle3d::{averaged_normals, Shading};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -89,47 +89,19 @@ fn random_meshes_match_the_oracle() {
     );
 }
 
-/// A UV sphere of radius `r` in f64 with the layout of
-/// `fixel_host_tests::scene3d::uv_sphere` (north pole, rings from north to
-/// south, south pole; triangles counter-clockwise from outside), quantized
-/// to `I16F16`. Returns the positions, indices and the analytic normals.
+/// The host's f64 UV sphere of radius `r`
+/// (`fixel_host_tests::scene3d::uv_sphere`), positions quantized to
+/// `I16F16`. Returns the positions, indices and the analytic normals.
 fn sphere(r: f64, stacks: u32, slices: u32) -> (Vec<[I16F16; 3]>, Vec<[u16; 3]>, Vec<DVec3>) {
-    let mut normals = vec![DVec3::Y];
-    for i in 1..stacks {
-        let theta = f64::from(i) * PI / f64::from(stacks);
-        for j in 0..slices {
-            let phi = 2.0 * PI * f64::from(j) / f64::from(slices);
-            normals.push(DVec3::new(
-                theta.sin() * phi.sin(),
-                theta.cos(),
-                theta.sin() * phi.cos(),
-            ));
-        }
-    }
-    normals.push(-DVec3::Y);
-    let south = normals.len() as u32 - 1;
-    let ring = |i: u32, j: u32| 1 + (i - 1) * slices + j % slices;
-    let mut indices = Vec::new();
-    for j in 0..slices {
-        indices.push([0, ring(1, j), ring(1, j + 1)]);
-    }
-    for i in 1..stacks - 1 {
-        for j in 0..slices {
-            let (a, b) = (ring(i, j), ring(i, j + 1));
-            let (c, d) = (ring(i + 1, j), ring(i + 1, j + 1));
-            indices.push([a, c, d]);
-            indices.push([a, d, b]);
-        }
-    }
-    for j in 0..slices {
-        indices.push([south, ring(stacks - 1, j + 1), ring(stacks - 1, j)]);
-    }
-    let positions = normals
+    let m = fixel_host_tests::scene3d::material(0.1, 0.5, 0.5, 8, DVec3::ONE);
+    let s = fixel_host_tests::scene3d::uv_sphere(r, stacks, slices, m, Shading::Gouraud);
+    let positions = s
+        .positions
         .iter()
-        .map(|n| (*n * r).to_array().map(I16F16::from_num))
+        .map(|p| p.to_array().map(I16F16::from_num))
         .collect();
-    let indices = indices.iter().map(|t| t.map(|i| i as u16)).collect();
-    (positions, indices, normals)
+    let indices = s.indices.iter().map(|t| t.map(|i| i as u16)).collect();
+    (positions, indices, s.normals)
 }
 
 /// Averaged normals of UV spheres (radius 64, `stacks = slices / 2`)

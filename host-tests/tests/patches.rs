@@ -689,8 +689,11 @@ fn bspline_refinement_keeps_grid_points() {
 /// a point; their normals come from the whole fan and point along the axis.
 /// Welded by position, every edge is used once in each direction (closed
 /// and consistently oriented), and every normal points outwards.
-#[test]
-fn bspline_surface_of_revolution_is_closed() {
+/// The control net of a surface of revolution about y: a profile from the
+/// north pole (three equal rows, so the surface reaches the axis) to the
+/// south pole, `height` tall per unit radius, revolved through 8 columns,
+/// scaled by `scale`. Returns the points, the rows and the columns.
+fn revolution_net(height: f64, scale: f64) -> (Vec<[I16F16; 3]>, usize, usize) {
     let profile = [
         (0.0, 1.0),
         (0.0, 1.0),
@@ -707,11 +710,19 @@ fn bspline_surface_of_revolution_is_closed() {
     for (r, y) in profile {
         for m in 0..k {
             let a = 2.0 * std::f64::consts::PI * m as f64 / k as f64;
-            points.push([r * a.cos(), y, r * a.sin()].map(|c: f64| I16F16::from_num(c * 4.0)));
+            points.push(
+                [r * a.cos(), height * y, r * a.sin()].map(|c: f64| I16F16::from_num(c * scale)),
+            );
         }
     }
+    (points, profile.len(), k)
+}
+
+#[test]
+fn bspline_surface_of_revolution_is_closed() {
+    let (points, rows, k) = revolution_net(1.0, 4.0);
     for s in [1u16, 4, 9] {
-        let mesh = bspline(&points, profile.len(), k, BsplineWrap::U, s);
+        let mesh = bspline(&points, rows, k, BsplineWrap::U, s);
         let lines = k * usize::from(s);
         let last = mesh.positions.len() - lines;
         let mut worst = 0f64;
@@ -788,28 +799,9 @@ mod drawn;
 /// hole, no overlap), and the frames match the oracle's.
 #[test]
 fn a_closed_bspline_surface_is_watertight_when_drawn() {
-    let profile = [
-        (0.0, 1.0),
-        (0.0, 1.0),
-        (0.0, 1.0),
-        (0.7, 0.7),
-        (1.0, 0.0),
-        (0.7, -0.7),
-        (0.0, -1.0),
-        (0.0, -1.0),
-        (0.0, -1.0),
-    ];
-    let k = 8;
-    let mut points = Vec::new();
-    for (r, y) in profile {
-        for m in 0..k {
-            let a = 2.0 * std::f64::consts::PI * m as f64 / k as f64;
-            points
-                .push([r * a.cos(), 1.2 * y, r * a.sin()].map(|c: f64| I16F16::from_num(c * 1.3)));
-        }
-    }
+    let (points, rows, k) = revolution_net(1.2, 1.3);
     for s in [2u16, 5] {
-        let mesh = bspline(&points, profile.len(), k, BsplineWrap::U, s);
+        let mesh = bspline(&points, rows, k, BsplineWrap::U, s);
         let g = drawn::Gen {
             positions: mesh.positions,
             normals: mesh.normals,

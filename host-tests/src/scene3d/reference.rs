@@ -7,6 +7,21 @@ use super::sphere::uv_sphere;
 use super::{material, Scene3d};
 use crate::oracle3d::{Camera, Cull, Light, Material, Mesh, Projection, Scene, Shading, Viewer};
 
+/// The camera both scenes share: from `(0, 0, 4)` towards the origin, y
+/// up, `gluPerspective(45, 4 / 3, 1, 10)`.
+fn camera() -> Camera {
+    Camera {
+        eye: DVec3::new(0.0, 0.0, 4.0),
+        target: DVec3::ZERO,
+        up: DVec3::Y,
+        projection: Projection::Perspective {
+            fov_y_deg: 45.0,
+            near: 1.0,
+            far: 10.0,
+        },
+    }
+}
+
 /// The reference scene: a UV sphere of 32 slices and 16 stacks (960
 /// triangles, radius 1, at the origin), 320 x 240, seen from `(0, 0, 4)`
 /// with a 45-degree field of view, one white directional light travelling
@@ -18,16 +33,7 @@ pub fn reference_scene(shading: Shading) -> Scene3d {
         width: 320,
         height: 240,
         subpixel_bits: 4,
-        camera: Camera {
-            eye: DVec3::new(0.0, 0.0, 4.0),
-            target: DVec3::ZERO,
-            up: DVec3::Y,
-            projection: Projection::Perspective {
-                fov_y_deg: 45.0,
-                near: 1.0,
-                far: 10.0,
-            },
-        },
+        camera: camera(),
         ambient: DVec3::ONE,
         lights: vec![Light::Directional {
             direction: DVec3::new(-1.0, -1.0, -1.0),
@@ -47,16 +53,7 @@ pub fn design_scene() -> Scene3d {
         width: 320,
         height: 240,
         subpixel_bits: 4,
-        camera: Camera {
-            eye: DVec3::new(0.0, 0.0, 4.0),
-            target: DVec3::ZERO,
-            up: DVec3::Y,
-            projection: Projection::Perspective {
-                fov_y_deg: 45.0,
-                near: 1.0,
-                far: 10.0,
-            },
-        },
+        camera: camera(),
         ambient: DVec3::ONE,
         lights: vec![
             Light::Directional {
