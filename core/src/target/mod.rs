@@ -6,6 +6,8 @@
 //! buffer on a microcontroller, a `Vec` on the host). [`flush`] sends either to
 //! an embedded-graphics display.
 
+pub mod band;
+pub mod convert;
 mod flush;
 mod frame;
 mod frame_buf;

@@ -1,0 +1,1 @@
+//! Strip (band) rendering: a target holding a few rows of a taller frame.

@@ -1,0 +1,1 @@
+//! Conversion of the frame's colors to display formats.
