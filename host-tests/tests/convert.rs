@@ -63,8 +63,7 @@ fn dithered_is_the_floor_with_the_bayer_threshold() {
                 let q = quantize_dithered(v, bits, t);
                 assert_eq!(q, ref_dithered(v, m, t), "bits {bits}, value {v}, t {t}");
                 assert!(u32::from(q) <= m);
-                // Within one step below and 1/2 + 1/32 above... in fact
-                // q - x lies in ((t + 1/2) / 16 - 1, (t + 1/2) / 16].
+                // The floor of x + th: q - x lies in (th - 1, th].
                 let x = f64::from(v) * f64::from(m) / 255.0;
                 let d = f64::from(q) - x;
                 let th = (f64::from(t) + 0.5) / 16.0;

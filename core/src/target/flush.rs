@@ -19,7 +19,10 @@ use super::Target;
 ///
 /// The display's color type only needs a conversion from `Rgb888`, so the same
 /// call serves `Rgb888`, `Rgb565` and the other embedded-graphics colors.
-/// Alpha and Z stay in the frame; a display shows only R, G, B.
+/// Alpha and Z stay in the frame; a display shows only R, G, B. For the
+/// integer conversions, ordered dither, grey displays or a band at its offset,
+/// see [`flush_as`](crate::target::convert::flush_as) and
+/// [`flush_at`](crate::target::convert::flush_at).
 ///
 /// ```
 /// use embedded_graphics_core::{pixelcolor::Rgb565, prelude::*, draw_target::DrawTarget};
