@@ -55,6 +55,7 @@
 mod clip;
 mod corner;
 mod screen;
+mod strip;
 mod vertex;
 
 use crate::camera::{CameraError, Projection};
@@ -64,12 +65,14 @@ use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
 use crate::num::{normalize_i64, normalize_wide, recip_u64};
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
+use crate::target::band::RowWindow;
 use crate::target::Target;
 
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
 use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
 use screen::snap;
+pub use strip::{draw_band, sample_rows, BandStats};
 use vertex::{ClipVertex, Needs, Transforms};
 
 /// The camera: the view transform (world to view space, e.g. from
@@ -445,7 +448,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         prim: &Primitive,
     ) -> Result<bool, DrawError>
     where
-        T: Target + ?Sized,
+        T: RowWindow + ?Sized,
         M: Interpolation,
     {
         Ok(shade_primitive(
@@ -614,7 +617,7 @@ fn shade_primitive<T, M, const S: u32, const L: usize>(
     shader: &Shader<'_, L>,
 ) -> Result<bool, RasterError>
 where
-    T: Target + ?Sized,
+    T: RowWindow + ?Sized,
     M: Interpolation,
 {
     let alpha = shader.alpha();

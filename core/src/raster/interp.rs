@@ -159,6 +159,11 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
     /// so for `i64`).
     #[doc(hidden)]
     fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> Self::Step<Q, BITS>;
+    /// The stepper for `plane` moved `rows` samples down from its origin,
+    /// in exactly the state `rows` calls of [`Stepper::step_y`] reach.
+    /// `rows` lies in `0..` the rows `fits` was asked about.
+    #[doc(hidden)]
+    fn stepper_down<Q: Word, const BITS: u32>(plane: &Plane, rows: i64) -> Self::Step<Q, BITS>;
 }
 
 /// The largest `|N|` over the corners of the `cols x rows` rectangle, widened
@@ -297,6 +302,18 @@ impl Interpolation for Exact {
             d: d as i32,
         }
     }
+
+    /// The state is `floor((N + D/2) / D)` and the remainder, a function of
+    /// the sample alone (each step keeps the remainder in `0..D`), so the
+    /// stepper set up directly at `N + rows * dN` is the one `rows` steps
+    /// reach. `rows * dN` is the difference of two numerators inside the
+    /// rectangle, below `2^50`.
+    fn stepper_down<Q: Word, const BITS: u32>(plane: &Plane, rows: i64) -> ExactStep<Q> {
+        Self::stepper::<Q, BITS>(&Plane {
+            n0: plane.n0 + rows * plane.ny,
+            ..*plane
+        })
+    }
 }
 
 /// Stepper of [`Fast`].
@@ -368,6 +385,68 @@ impl Interpolation for Fast {
             acc: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.n0) + half),
             dx: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.nx)),
             dy: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.ny)),
+        }
+    }
+
+    /// Set up at the plane's origin and moved by `rows` whole steps: the
+    /// accumulator `rows` additions of the rounded step reach, not the
+    /// rounding of the value there (which may differ in the last bit).
+    fn stepper_down<Q: Word, const BITS: u32>(plane: &Plane, rows: i64) -> FastStep<Q, BITS> {
+        let half = 1i64 << (FastStep::<Q, BITS>::FRAC - 1);
+        let dy = fast_fixed::<Q, BITS>(plane, plane.ny);
+        // `rows * dy` is the difference of two accumulators the traversal
+        // of the rectangle forms, each within Q's LIMIT (`fits`), so the
+        // product is below 2^63 and the sum inside Q.
+        FastStep {
+            acc: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.n0) + half + rows * dy),
+            dx: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.nx)),
+            dy: Q::from_i64(dy),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Planes of assorted signs and sizes, from a small integer generator.
+    fn planes() -> impl Iterator<Item = Plane> {
+        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+        core::iter::repeat_with(move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        })
+        .take(200)
+        .map(|r| {
+            let d = (r % (1 << 20)) as i64 + 1;
+            let ny = ((r >> 20) % (1 << 16)) as i64 - (1 << 15);
+            let n0 = ((r >> 36) % (1 << 24)) as i64 * 3;
+            Plane {
+                n0,
+                nx: ny / 3,
+                ny: ny * 5,
+                d,
+            }
+        })
+    }
+
+    /// A stepper set up `k` rows down is the one `k` row steps reach: the
+    /// claim that lets a band start the traversal at its own first row.
+    #[test]
+    fn stepping_down_equals_setting_up_down() {
+        for plane in planes() {
+            let mut exact = Exact::stepper::<i64, 16>(&plane);
+            let mut fast = Fast::stepper::<i64, 16>(&plane);
+            for k in 0..64 {
+                let e = Exact::stepper_down::<i64, 16>(&plane, k);
+                assert_eq!((e.q, e.s), (exact.q, exact.s), "exact, {plane:?}, row {k}");
+                let f = Fast::stepper_down::<i64, 16>(&plane, k);
+                assert_eq!(f.acc, fast.acc, "fast, {plane:?}, row {k}");
+                exact.step_y();
+                fast.step_y();
+            }
         }
     }
 }

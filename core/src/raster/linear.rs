@@ -48,8 +48,12 @@ impl<const N: usize> Linear<N> {
         // 3 * 2^61 < 2^63 (and below 2^62 by the module's bounds). Steps are
         // below 2^23 * 2^30 each.
         let combine = |e: [i64; 3], i: usize| e[0] * a[0][i] + e[1] * a[1][i] + e[2] * a[2][i];
+        // Moved down to the first visited row: `skip * dy` is the difference
+        // of two numerators inside the rectangle, below 2^63 (module docs),
+        // and exact, so the numerators are the full frame's.
+        let skip = setup.skip;
         Self {
-            v: core::array::from_fn(|i| combine(e0, i)),
+            v: core::array::from_fn(|i| combine(e0, i) + skip * combine(ey, i)),
             dx: core::array::from_fn(|i| combine(ex, i)),
             dy: core::array::from_fn(|i| combine(ey, i)),
         }

@@ -11,7 +11,8 @@ use super::linear::Linear;
 use super::traverse::traverse;
 use super::{PixelShader, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
-use crate::target::{RgbaZ, Target};
+use crate::target::band::RowWindow;
+use crate::target::RgbaZ;
 
 /// The largest 8.8 intensity: 255.0, i.e. `255 * 256`. Inputs above it are
 /// clipped to it.
@@ -82,7 +83,7 @@ impl Position {
 impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     /// Snaps and culls; `Err` for `draw`'s errors, `Ok(Err(kept))` when
     /// there is nothing to draw.
-    fn prepare<T: Target + ?Sized>(
+    fn prepare<T: RowWindow + ?Sized>(
         target: &T,
         pos: &[Position; 3],
         cull: Cull,
@@ -115,7 +116,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     /// assert_eq!(raster.draw_flat(&mut frame, &front, Cull::Back, red), Ok(true));
     /// assert_eq!(frame.pixel(0, 0).unwrap().color, red);
     /// ```
-    pub fn draw_flat<T: Target + ?Sized>(
+    pub fn draw_flat<T: RowWindow + ?Sized>(
         &self,
         target: &mut T,
         pos: &[Position; 3],
@@ -137,7 +138,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     /// `intensity[k]` holds vertex `k`'s R, G, B in the 8.8 format of the
     /// [module docs](crate::raster) (clipped to [`INTENSITY_MAX`]); `alpha` is written
     /// unchanged. Returns as [`draw_flat`](Self::draw_flat).
-    pub fn draw_intensity<T: Target + ?Sized>(
+    pub fn draw_intensity<T: RowWindow + ?Sized>(
         &self,
         target: &mut T,
         pos: &[Position; 3],
@@ -195,7 +196,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         shader: impl FnOnce(i64) -> F,
     ) -> Result<bool, RasterError>
     where
-        T: Target + ?Sized,
+        T: RowWindow + ?Sized,
         F: FnMut(&[i64; N]) -> Rgba,
     {
         let setup = match Self::prepare(target, pos, cull)? {
@@ -207,12 +208,12 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let mut shade = shader(setup.d);
         let (cols, rows) = setup.cols_rows();
         if M::fits::<i32, 16>(&z, cols, rows) {
-            let attrs = (M::stepper::<i32, 16>(&z), lin);
+            let attrs = (M::stepper_down::<i32, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 write_lit(px, &a.0, &a.1, &mut shade)
             });
         } else {
-            let attrs = (M::stepper::<i64, 16>(&z), lin);
+            let attrs = (M::stepper_down::<i64, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 write_lit(px, &a.0, &a.1, &mut shade)
             });

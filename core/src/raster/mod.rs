@@ -70,7 +70,8 @@ pub use interp::{Exact, Fast, Interpolation};
 pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 
 use crate::color::Rgba;
-use crate::target::{RgbaZ, Target};
+use crate::target::band::RowWindow;
+use crate::target::RgbaZ;
 use edge::{eval, Edge};
 use interp::{Plane, Stepper};
 use snap::{snap_point, SubPoint};
@@ -134,7 +135,8 @@ impl core::fmt::Display for RasterError {
 
 impl core::error::Error for RasterError {}
 
-/// Draws screen-space triangles into a [`Target`] with a depth test.
+/// Draws screen-space triangles into a [`Target`](crate::Target) (or a
+/// [`Band`](crate::target::band::Band) of one) with a depth test.
 ///
 /// `M` is the interpolation mode ([`Exact`] or [`Fast`]) and `S` the number of
 /// subpixel bits, `4..=8`; both are fixed at compile time, so a program pays
@@ -163,9 +165,18 @@ pub struct Rasterizer<M: Interpolation = Exact, const S: u32 = 4> {
 struct Setup {
     /// The vertices' indices into the caller's array, in winding order.
     order: [usize; 3],
+    /// The samples to visit: the bounding box clipped to the frame and to
+    /// the target's rows.
     rect: Rect,
+    /// The bounding box clipped to the frame alone, as a full frame would
+    /// visit it: the steppers' range checks and the planes' origin.
+    full: Rect,
+    /// `rect.y0 - full.y0`: the rows of `full` above the target's rows.
+    skip: i64,
+    /// The edges at `rect`'s first sample.
     edges: [Edge; 3],
-    /// Unbiased edge functions at the first sample, opposite each vertex.
+    /// Unbiased edge functions at `full`'s first sample, opposite each
+    /// vertex: the origin of the attribute planes.
     e0: [i64; 3],
     d: i64,
 }
@@ -206,10 +217,13 @@ impl Setup {
         }
     }
 
+    /// The size of the full-frame rectangle, which the range checks of the
+    /// steppers cover (so the choice of word, and with it every value, is
+    /// the full frame's whatever the target's rows).
     fn cols_rows(&self) -> (i64, i64) {
         (
-            i64::from(self.rect.x1 - self.rect.x0) + 1,
-            i64::from(self.rect.y1 - self.rect.y0) + 1,
+            i64::from(self.full.x1 - self.full.x0) + 1,
+            i64::from(self.full.y1 - self.full.y0) + 1,
         )
     }
 }
@@ -230,7 +244,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     ///
     /// A zero-area triangle, or one whose samples all lie outside the target,
     /// draws nothing and is not an error.
-    pub fn draw<T: Target + ?Sized>(
+    pub fn draw<T: RowWindow + ?Sized>(
         &self,
         target: &mut T,
         vertices: &[ScreenVertex; 3],
@@ -269,7 +283,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         colors: [Plane; N],
         shader: P,
     ) where
-        T: Target + ?Sized,
+        T: RowWindow + ?Sized,
         P: PixelShader<N>,
     {
         let (cols, rows) = setup.cols_rows();
@@ -280,16 +294,16 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         // per span instead of through a second reference at every pixel.
         if narrow {
             let attrs = (
-                M::stepper::<i32, 16>(&z),
-                steppers::<M, i32, CB, N>(&colors),
+                M::stepper_down::<i32, 16>(&z, setup.skip),
+                steppers::<M, i32, CB, N>(&colors, setup.skip),
             );
             traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
             });
         } else {
             let attrs = (
-                M::stepper::<i64, 16>(&z),
-                steppers::<M, i64, CB, N>(&colors),
+                M::stepper_down::<i64, 16>(&z, setup.skip),
+                steppers::<M, i64, CB, N>(&colors, setup.skip),
             );
             traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
                 shader.shade(px, a)
@@ -299,12 +313,13 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
 
     /// Snaps the vertices, applies the cull rule to the snapped triangle,
     /// orders it clockwise and finds the samples to visit.
-    fn setup<T: Target + ?Sized>(
+    fn setup<T: RowWindow + ?Sized>(
         target: &T,
         xy: [(I16F16, I16F16); 3],
         cull: Cull,
     ) -> Result<Prepared, RasterError> {
-        let (w, h) = (i32::from(target.width()), i32::from(target.height()));
+        let (w, h) = target.frame_size();
+        let (w, h) = (i32::from(w), i32::from(h));
         // Every sample center must lie in the guard band around the center.
         if (w + 1) / 2 > Self::GUARD_BAND || (h + 1) / 2 > Self::GUARD_BAND {
             return Err(RasterError::TargetTooLarge);
@@ -354,29 +369,48 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         if x0 > x1 || y0 > y1 {
             return Ok(Prepared::Empty);
         }
-        let p0 = SubPoint {
+        // The target's rows clip the rows once per triangle; a triangle
+        // outside them costs no traversal.
+        let (r0, r1) = target.row_range();
+        let (ry0, ry1) = (y0.max(i32::from(r0)), y1.min(i32::from(r1) - 1));
+        if ry0 > ry1 {
+            return Ok(Prepared::Empty);
+        }
+        let at = |y: i32| SubPoint {
             x: (x0 << S) + half - cx,
-            y: (y0 << S) + half - cy,
+            y: (y << S) + half - cy,
         };
         // Edge k runs between the two vertices other than k, opposite it.
         let [a, b, c] = v;
-        let e0 = [eval(b, c, p0), eval(c, a, p0), eval(a, b, p0)];
+        let edge_values = |p: SubPoint| [eval(b, c, p), eval(c, a, p), eval(a, b, p)];
+        let e0 = edge_values(at(y0));
+        // Edge functions are exact integers: set up at the first visited
+        // row, the walkers settle exactly where the full frame's walk gets.
+        let e = if ry0 == y0 { e0 } else { edge_values(at(ry0)) };
         let edges = [
-            Edge::new(b, c, e0[0], S),
-            Edge::new(c, a, e0[1], S),
-            Edge::new(a, b, e0[2], S),
+            Edge::new(b, c, e[0], S),
+            Edge::new(c, a, e[1], S),
+            Edge::new(a, b, e[2], S),
         ];
         let e0 = [i64::from(e0[0]), i64::from(e0[1]), i64::from(e0[2])];
-        // x0..=x1 and y0..=y1 lie in 0..w and 0..h, both at most 65535.
-        let rect = Rect {
+        // x0..=x1 and y0..=y1 lie in 0..w and 0..h, both at most 65535, and
+        // ry0..=ry1 inside y0..=y1.
+        let full = Rect {
             x0: x0 as u16,
             y0: y0 as u16,
             x1: x1 as u16,
             y1: y1 as u16,
         };
+        let rect = Rect {
+            y0: ry0 as u16,
+            y1: ry1 as u16,
+            ..full
+        };
         Ok(Prepared::Ready(Setup {
             order,
             rect,
+            full,
+            skip: i64::from(ry0 - y0),
             edges,
             e0,
             d: i64::from(d),
@@ -389,9 +423,10 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
 #[inline(always)]
 fn steppers<M: Interpolation, Q: interp::Word, const BITS: u32, const N: usize>(
     planes: &[Plane; N],
+    skip: i64,
 ) -> [M::Step<Q, BITS>; N] {
     // from_fn's index runs over 0..N: the indexing cannot fail.
-    core::array::from_fn(|k| M::stepper::<Q, BITS>(&planes[k]))
+    core::array::from_fn(|k| M::stepper_down::<Q, BITS>(&planes[k], skip))
 }
 
 /// The pixel stage of a shading mode, given depth and `N` colors at a

@@ -11,7 +11,8 @@
 
 use super::edge::Edge;
 use super::interp::Attributes;
-use crate::target::{RgbaZ, Target};
+use crate::target::band::RowWindow;
+use crate::target::RgbaZ;
 
 /// The rectangle of samples to visit, in pixels of the target, inclusive.
 #[derive(Clone, Copy, Debug)]
@@ -152,7 +153,7 @@ pub(crate) fn traverse<T, A>(
     mut cursor: A,
     mut shade: impl FnMut(&mut RgbaZ, &A),
 ) where
-    T: Target + ?Sized,
+    T: RowWindow + ?Sized,
     A: Attributes,
 {
     // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
@@ -202,7 +203,7 @@ pub(crate) fn traverse<T, A>(
             cursor_x = first;
             // first..=last lies in x0..=x1, inside the row.
             span(
-                &mut target.row_mut(y)[first as usize..=last as usize],
+                &mut target.frame_row_mut(y)[first as usize..=last as usize],
                 &cursor,
                 &mut shade,
             );

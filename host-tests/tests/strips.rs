@@ -1,0 +1,378 @@
+//! Strip rendering: a frame drawn band by band is the full frame, bit for bit
+//! (R, G, B, A and Z), and each band sets up only the primitives whose rows
+//! meet it.
+//!
+//! Band heights 1, 2, 7, 16, 17, 64 and the full height, most of which do not
+//! divide the frame's height, so the last band is shorter.
+
+use fixel::fixed::types::I16F16;
+use fixel::pipeline::VertexSlot;
+use fixel::pipeline::{draw_band, draw_mesh, sample_rows, DrawStats, MeshPass, Primitive};
+use fixel::target::band::{Band, BandError};
+use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
+use fixel_host_tests::oracle3d::Shading as Method3d;
+use fixel_host_tests::scene3d::{design_scene, random_scene, reference_scene, Scene3d};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+const BACKGROUND: Rgba = Rgba::new(10, 20, 30, 40);
+
+/// The band heights tested, with the frame's own height.
+fn band_heights(height: u16) -> Vec<u16> {
+    let mut h = vec![1, 2, 7, 16, 17, 64, height];
+    h.dedup();
+    h
+}
+
+/// The first row of every band of `band_height` rows of a `height`-row frame.
+fn band_starts(height: u16, band_height: u16) -> impl Iterator<Item = u16> {
+    (0..height).step_by(usize::from(band_height))
+}
+
+/// Asserts that `band` holds exactly the rows of the `width`-wide `full`.
+fn assert_rows_equal(band: &Band<'_>, full: &[RgbaZ], width: u16, what: &str) {
+    let w = usize::from(width);
+    for y in band.rows() {
+        let want = &full[usize::from(y) * w..][..w];
+        let got = band.row(y).expect("row of the band");
+        if got != want {
+            let x = got.iter().zip(want).position(|(a, b)| a != b).unwrap();
+            panic!(
+                "{what}: row {y} of band {:?} differs at x = {x}: {:?} instead of {:?}",
+                band.rows(),
+                got[x],
+                want[x]
+            );
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Screen-space triangles
+
+fn random_triangles(
+    rng: &mut Pcg64,
+    w: u16,
+    h: u16,
+    margin: f64,
+    n: usize,
+) -> Vec<[ScreenVertex; 3]> {
+    let coord = |rng: &mut Pcg64, size: u16| {
+        I16F16::from_num(rng.random_range(-margin..f64::from(size) + margin))
+    };
+    (0..n)
+        .map(|_| {
+            // Now and then a sliver (two vertices close together) for steep
+            // gradients and the 64-bit steppers.
+            let sliver = rng.random_bool(0.2);
+            let mut v = [0; 3].map(|_| {
+                ScreenVertex::new(
+                    coord(rng, w),
+                    coord(rng, h),
+                    rng.random_range(0..=65535),
+                    Rgba::new(rng.random(), rng.random(), rng.random(), rng.random()),
+                )
+            });
+            if sliver {
+                v[1].x = v[0].x + I16F16::from_num(rng.random_range(-0.3..0.3));
+                v[1].y = v[0].y + I16F16::from_num(rng.random_range(-0.3..0.3));
+            }
+            v
+        })
+        .collect()
+}
+
+fn screen_space<M: Interpolation, const S: u32>(seed: u64) {
+    let mut rng = Pcg64::seed_from_u64(seed);
+    let raster = Rasterizer::<M, S>::new();
+    // The guard band is 2^(14 - S) pixels either side of the center: 64 at
+    // S = 8, so frames and margins stay inside it.
+    let (w, h) = (61u16, 47u16);
+    let margin = if S == 8 { 8.0 } else { 40.0 };
+    for shading in [Shading::Flat, Shading::Gouraud] {
+        let tris = random_triangles(&mut rng, w, h, margin, 300);
+        let mut full = vec![RgbaZ::cleared(BACKGROUND); usize::from(w) * usize::from(h)];
+        let mut frame = FrameBuf::new(&mut full, w, h).unwrap();
+        for t in &tris {
+            raster.draw(&mut frame, t, shading).unwrap();
+        }
+        let drawn = full.iter().filter(|p| p.z != u16::MAX).count();
+        assert!(drawn > full.len() / 2, "only {drawn} pixels drawn");
+        for bh in band_heights(h) {
+            let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
+            for y0 in band_starts(h, bh) {
+                let mut band = Band::new(&mut storage, w, h, y0, bh).unwrap();
+                band.clear(BACKGROUND);
+                for t in &tris {
+                    raster.draw(&mut band, t, shading).unwrap();
+                }
+                let what = format!("{shading:?}, S = {S}, band height {bh}");
+                assert_rows_equal(&band, &full, w, &what);
+            }
+        }
+    }
+}
+
+#[test]
+fn screen_space_bands_equal_the_frame_exact_s4() {
+    screen_space::<Exact, 4>(1);
+}
+
+#[test]
+fn screen_space_bands_equal_the_frame_exact_s8() {
+    screen_space::<Exact, 8>(2);
+}
+
+#[test]
+fn screen_space_bands_equal_the_frame_fast_s4() {
+    screen_space::<Fast, 4>(3);
+}
+
+#[test]
+fn screen_space_bands_equal_the_frame_fast_s8() {
+    screen_space::<Fast, 8>(4);
+}
+
+/// One large triangle over a tall frame, where the fast stepper's start, if
+/// it were rounded afresh at a band's first row instead of stepped there,
+/// would differ in the last bit: every band must still match.
+#[test]
+fn large_triangles_in_one_row_bands() {
+    fn run<M: Interpolation>() {
+        let raster = Rasterizer::<M, 4>::new();
+        let (w, h) = (300u16, 700u16);
+        let v = |x: f64, y: f64, z: u16, c: Rgba| {
+            ScreenVertex::new(I16F16::from_num(x), I16F16::from_num(y), z, c)
+        };
+        let tris = [
+            [
+                v(-3.3, -7.1, 3, Rgba::new(255, 0, 17, 255)),
+                v(297.7, 31.9, 65531, Rgba::new(0, 250, 3, 1)),
+                v(11.2, 698.6, 30011, Rgba::new(7, 9, 255, 128)),
+            ],
+            [
+                v(290.1, 2.4, 65000, Rgba::new(1, 2, 3, 4)),
+                v(5.6, 690.3, 100, Rgba::new(250, 251, 252, 253)),
+                v(299.9, 699.9, 40000, Rgba::new(128, 0, 255, 7)),
+            ],
+        ];
+        for shading in [Shading::Flat, Shading::Gouraud] {
+            let mut full = vec![RgbaZ::cleared(BACKGROUND); usize::from(w) * usize::from(h)];
+            let mut frame = FrameBuf::new(&mut full, w, h).unwrap();
+            for t in &tris {
+                raster.draw(&mut frame, t, shading).unwrap();
+            }
+            let mut storage = vec![RgbaZ::default(); usize::from(w)];
+            for y0 in 0..h {
+                let mut band = Band::new(&mut storage, w, h, y0, 1).unwrap();
+                band.clear(BACKGROUND);
+                for t in &tris {
+                    raster.draw(&mut band, t, shading).unwrap();
+                }
+                assert_rows_equal(&band, &full, w, &format!("{shading:?}"));
+            }
+        }
+    }
+    run::<Exact>();
+    run::<Fast>();
+}
+
+#[test]
+fn band_arguments_are_checked() {
+    let mut s = vec![RgbaZ::default(); 40];
+    assert_eq!(Band::new(&mut s, 10, 8, 8, 4).unwrap_err(), BandError::Rows);
+    assert_eq!(Band::new(&mut s, 10, 8, 0, 0).unwrap_err(), BandError::Rows);
+    assert_eq!(
+        Band::new(&mut s, 10, 8, 0, 5).unwrap_err(),
+        BandError::Storage {
+            needed: 50,
+            given: 40
+        }
+    );
+    // The last band is shorter and needs less storage.
+    let band = Band::new(&mut s[..20], 10, 8, 6, 4).unwrap();
+    assert_eq!(band.rows(), 6..8);
+    assert_eq!(band.pixels().len(), 20);
+    assert!(band.row(5).is_none() && band.row(8).is_none() && band.row(7).is_some());
+    assert_eq!(band.pixel(9, 7), Some(RgbaZ::default()));
+    assert_eq!(band.pixel(10, 7), None);
+}
+
+// ---------------------------------------------------------------------------
+// 3D scenes
+
+/// How the bands get their vertices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Vertices {
+    /// No cache: every band redoes the vertex stage.
+    Uncached,
+    /// One cache a mesh, cleared once a frame and kept between bands.
+    Kept,
+    /// [`draw_band`] with a cache it clears at every band.
+    PerBand,
+}
+
+/// The core's full-frame render of `s`, and each mesh's statistics.
+fn full_frame<M: Interpolation, const S: u32>(s: &Scene3d) -> (Vec<RgbaZ>, Vec<DrawStats>) {
+    let (w, h) = (s.scene.width, s.scene.height);
+    let raster = Rasterizer::<M, S>::new();
+    let camera = s.camera().unwrap();
+    let lights = s.lights(&camera).unwrap();
+    let mut pixels = vec![RgbaZ::cleared(BACKGROUND); usize::from(w) * usize::from(h)];
+    let mut frame = FrameBuf::new(&mut pixels, w, h).unwrap();
+    let mut stats = Vec::new();
+    for (k, spec) in s.meshes.iter().enumerate() {
+        let storage = spec.storage();
+        let draw = s.draw(k, &storage).unwrap();
+        stats.push(draw_mesh(&raster, &mut frame, &camera, &lights, &draw).unwrap());
+    }
+    (pixels, stats)
+}
+
+/// The rows `(first, last)` of samples whose centers lie within the
+/// primitive's vertical extent, in f64 from its snapped positions.
+fn rows_f64(p: &Primitive) -> (i64, i64) {
+    let ys = p.positions.map(|v| v.y.to_num::<f64>());
+    let lo = ys.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    ((lo - 0.5).ceil() as i64, (hi - 0.5).floor() as i64)
+}
+
+/// Draws `s` band by band for every band height and compares with the full
+/// frame; also checks each band's count of primitives set up against the
+/// primitives whose rows meet it. Returns the bands drawn and the
+/// primitives set up over all of them.
+fn bands_equal_frame<M: Interpolation, const S: u32>(
+    s: &Scene3d,
+    vertices: Vertices,
+    heights: &[u16],
+) -> (usize, usize) {
+    let (w, h) = (s.scene.width, s.scene.height);
+    let (full, full_stats) = full_frame::<M, S>(s);
+    let raster = Rasterizer::<M, S>::new();
+    let camera = s.camera().unwrap();
+    let lights = s.lights(&camera).unwrap();
+    let storages: Vec<_> = s.meshes.iter().map(|m| m.storage()).collect();
+    let draws: Vec<_> = (0..s.meshes.len())
+        .map(|k| s.draw(k, &storages[k]).unwrap())
+        .collect();
+    let passes: Vec<_> = draws
+        .iter()
+        .map(|d| MeshPass::new(&raster, &camera, &lights, d, w, h).unwrap())
+        .collect();
+    // The primitives of each mesh and their rows, found independently.
+    let prims: Vec<Vec<(i64, i64)>> = passes
+        .iter()
+        .map(|p| {
+            let mut rows = Vec::new();
+            p.for_each(|prim| {
+                let r = rows_f64(prim);
+                assert_eq!(sample_rows(&prim.positions, S), (r.0 as i32, r.1 as i32));
+                rows.push(r);
+                Ok(true)
+            })
+            .unwrap();
+            rows
+        })
+        .collect();
+    let (mut bands, mut set_up_total) = (0, 0);
+    for &bh in heights {
+        let mut caches: Vec<Vec<VertexSlot>> = draws
+            .iter()
+            .map(|d| vec![VertexSlot::EMPTY; d.mesh.positions().len()])
+            .collect();
+        for (pass, cache) in passes.iter().zip(&mut caches) {
+            pass.clear_cache(cache).unwrap();
+        }
+        let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
+        for y0 in band_starts(h, bh) {
+            let mut band = Band::new(&mut storage, w, h, y0, bh).unwrap();
+            band.clear(BACKGROUND);
+            let rows = band.rows();
+            for (k, pass) in passes.iter().enumerate() {
+                let stats = match vertices {
+                    Vertices::Uncached => pass.draw_band(&raster, &mut band, None),
+                    Vertices::Kept => pass.draw_band(&raster, &mut band, Some(&mut caches[k])),
+                    Vertices::PerBand => draw_band(
+                        &raster,
+                        &mut band,
+                        &camera,
+                        &lights,
+                        &draws[k],
+                        Some(&mut caches[k]),
+                    ),
+                }
+                .unwrap();
+                assert_eq!(
+                    stats.frame, full_stats[k],
+                    "mesh {k}: the frame's statistics"
+                );
+                let touching = prims[k]
+                    .iter()
+                    .filter(|&&(a, b)| {
+                        a <= b && a < i64::from(rows.end) && b >= i64::from(rows.start)
+                    })
+                    .count();
+                assert_eq!(
+                    stats.set_up, touching,
+                    "mesh {k}, band {rows:?}: primitives set up"
+                );
+                set_up_total += stats.set_up;
+            }
+            let what = format!("{vertices:?}, band height {bh}");
+            assert_rows_equal(&band, &full, w, &what);
+            bands += 1;
+        }
+    }
+    (bands, set_up_total)
+}
+
+fn bands_equal_frame_any<M: Interpolation>(
+    s: &Scene3d,
+    vertices: Vertices,
+    heights: &[u16],
+) -> (usize, usize) {
+    match s.scene.subpixel_bits {
+        4 => bands_equal_frame::<M, 4>(s, vertices, heights),
+        6 => bands_equal_frame::<M, 6>(s, vertices, heights),
+        b => panic!("no test for {b} subpixel bits"),
+    }
+}
+
+#[test]
+fn reference_scene_bands_equal_the_frame() {
+    for method in [Method3d::Flat, Method3d::Gouraud, Method3d::Phong] {
+        let s = reference_scene(method);
+        let heights = band_heights(s.scene.height);
+        for vertices in [Vertices::Uncached, Vertices::Kept, Vertices::PerBand] {
+            let (bands, set_up) = bands_equal_frame_any::<Exact>(&s, vertices, &heights);
+            println!(
+                "reference {method:?} {vertices:?}: {bands} bands, {set_up} primitives set up"
+            );
+        }
+        bands_equal_frame_any::<Fast>(&s, Vertices::Kept, &heights);
+    }
+}
+
+#[test]
+fn design_scene_bands_equal_the_frame() {
+    let s = design_scene();
+    let heights = band_heights(s.scene.height);
+    for vertices in [Vertices::Uncached, Vertices::Kept, Vertices::PerBand] {
+        bands_equal_frame_any::<Exact>(&s, vertices, &heights);
+        bands_equal_frame_any::<Fast>(&s, vertices, &heights);
+    }
+}
+
+#[test]
+fn random_scenes_bands_equal_the_frame() {
+    let mut rng = Pcg64::seed_from_u64(0x57_1295);
+    let methods = [Method3d::Flat, Method3d::Gouraud, Method3d::Phong];
+    for i in 0..51 {
+        let s = random_scene(&mut rng, methods[i % 3]);
+        let heights = band_heights(s.scene.height);
+        let vertices = [Vertices::Uncached, Vertices::Kept, Vertices::PerBand][(i / 3) % 3];
+        bands_equal_frame_any::<Exact>(&s, vertices, &heights);
+        bands_equal_frame_any::<Fast>(&s, vertices, &heights);
+    }
+}
