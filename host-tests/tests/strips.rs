@@ -345,10 +345,15 @@ fn reference_scene_bands_equal_the_frame() {
         let s = reference_scene(method);
         let heights = band_heights(s.scene.height);
         for vertices in [Vertices::Uncached, Vertices::Kept, Vertices::PerBand] {
-            let (bands, set_up) = bands_equal_frame_any::<Exact>(&s, vertices, &heights);
-            println!(
-                "reference {method:?} {vertices:?}: {bands} bands, {set_up} primitives set up"
-            );
+            for &bh in &heights {
+                let start = std::time::Instant::now();
+                let (bands, set_up) = bands_equal_frame_any::<Exact>(&s, vertices, &[bh]);
+                println!(
+                    "reference {method:?} {vertices:?}, band height {bh}: {bands} bands, \
+                     {set_up} primitives set up, {:.1} ms with the checks",
+                    start.elapsed().as_secs_f64() * 1e3
+                );
+            }
         }
         bands_equal_frame_any::<Fast>(&s, Vertices::Kept, &heights);
     }
@@ -375,4 +380,77 @@ fn random_scenes_bands_equal_the_frame() {
         bands_equal_frame_any::<Exact>(&s, vertices, &heights);
         bands_equal_frame_any::<Fast>(&s, vertices, &heights);
     }
+}
+
+/// A display of `Rgb888` pixels, for the flush test.
+struct Display {
+    width: u32,
+    pixels: Vec<embedded_graphics::pixelcolor::Rgb888>,
+}
+
+impl embedded_graphics::geometry::OriginDimensions for Display {
+    fn size(&self) -> embedded_graphics::geometry::Size {
+        let h = self.pixels.len() as u32 / self.width;
+        embedded_graphics::geometry::Size::new(self.width, h)
+    }
+}
+
+impl embedded_graphics::draw_target::DrawTarget for Display {
+    type Color = embedded_graphics::pixelcolor::Rgb888;
+    type Error = core::convert::Infallible;
+    fn draw_iter<I>(&mut self, pixels: I) -> Result<(), Self::Error>
+    where
+        I: IntoIterator<Item = embedded_graphics::Pixel<Self::Color>>,
+    {
+        for embedded_graphics::Pixel(p, c) in pixels {
+            let (x, y) = (p.x as u32, p.y as u32);
+            assert!(x < self.width, "pixel off the display");
+            self.pixels[(y * self.width + x) as usize] = c;
+        }
+        Ok(())
+    }
+}
+
+/// Bands flushed at their offsets put the full frame on the display.
+#[test]
+fn band_local_rows_flush_at_their_offset() {
+    use embedded_graphics::pixelcolor::Rgb888;
+    use embedded_graphics::prelude::RgbColor;
+    use fixel::target::convert::Conversion;
+    use fixel::target::convert::{flush_as, flush_at};
+    use fixel::Target;
+    let (w, h, bh) = (23u16, 19u16, 7u16);
+    let raster = Rasterizer::<Exact, 4>::new();
+    let mut rng = Pcg64::seed_from_u64(77);
+    let tris = random_triangles(&mut rng, w, h, 4.0, 40);
+    let mut full = vec![RgbaZ::cleared(BACKGROUND); usize::from(w) * usize::from(h)];
+    let mut frame = FrameBuf::new(&mut full, w, h).unwrap();
+    for t in &tris {
+        raster.draw(&mut frame, t, Shading::Gouraud).unwrap();
+    }
+    let blank = || Display {
+        width: u32::from(w),
+        pixels: vec![Rgb888::BLACK; usize::from(w) * usize::from(h)],
+    };
+    let (mut want, mut got) = (blank(), blank());
+    flush_as(&frame, &mut want, Conversion::Ordered).unwrap();
+    let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
+    for y0 in band_starts(h, bh) {
+        let mut band = Band::new(&mut storage, w, h, y0, bh).unwrap();
+        band.clear(BACKGROUND);
+        for t in &tris {
+            raster.draw(&mut band, t, Shading::Gouraud).unwrap();
+        }
+        let rows = band.rows();
+        let local = band.local();
+        assert_eq!(local.height(), rows.end - rows.start);
+        for y in rows.clone() {
+            assert_eq!(local.row(y - rows.start), frame.row(y));
+        }
+        flush_at(&local, &mut got, (0, y0), Conversion::Ordered).unwrap();
+    }
+    assert!(
+        want.pixels == got.pixels,
+        "the flushed bands differ from the frame"
+    );
 }

@@ -46,6 +46,9 @@
 //!     for y in band.rows() {
 //!         assert_eq!(band.row(y), Some(frame.row(y)));
 //!     }
+//!     // Its own rows, as a target a display flush takes.
+//!     let local = band.local();
+//!     assert_eq!(local.row(0), frame.row(y0));
 //! }
 //! ```
 
@@ -137,7 +140,7 @@ impl core::error::Error for BandError {}
 pub struct Band<'a> {
     pixels: &'a mut [RgbaZ],
     width: u16,
-    height: u16,
+    frame_height: u16,
     y0: u16,
     rows: u16,
 }
@@ -170,7 +173,7 @@ impl<'a> Band<'a> {
         Ok(Self {
             pixels,
             width,
-            height,
+            frame_height: height,
             y0,
             rows,
         })
@@ -183,7 +186,7 @@ impl<'a> Band<'a> {
 
     /// The frame's height in pixels (not the band's).
     pub fn frame_height(&self) -> u16 {
-        self.height
+        self.frame_height
     }
 
     /// The frame rows the band holds.
@@ -219,6 +222,17 @@ impl<'a> Band<'a> {
         self.pixels.fill(RgbaZ::cleared(color));
     }
 
+    /// The band as a [`Target`] of its own rows, row 0 being the band's
+    /// first: what a display flush takes, e.g. `flush_at(&band.local(),
+    /// display, (0, y0), conversion)` with `y0 = band.rows().start`.
+    ///
+    /// Drawing goes through the band itself (the rasterizer reads the frame's
+    /// size from it); a draw into the local view would treat the band as a
+    /// small frame of its own.
+    pub fn local(&mut self) -> BandRows<'_, 'a> {
+        BandRows(self)
+    }
+
     /// The storage range of frame row `y`.
     fn span(&self, y: u16) -> Option<core::ops::Range<usize>> {
         let k = usize::from(y.checked_sub(self.y0)?);
@@ -233,7 +247,7 @@ impl<'a> Band<'a> {
 impl RowWindow for Band<'_> {
     #[inline(always)]
     fn frame_size(&self) -> (u16, u16) {
-        (self.width, self.height)
+        (self.width, self.frame_height)
     }
 
     #[inline(always)]
@@ -246,5 +260,37 @@ impl RowWindow for Band<'_> {
             Some(span) => &mut self.pixels[span],
             None => panic!("row {y} outside the band"),
         }
+    }
+}
+
+/// A [`Band`] seen as a [`Target`] of its own rows: `width x rows` pixels,
+/// row 0 being the band's first row. Made by [`Band::local`].
+#[derive(Debug)]
+pub struct BandRows<'b, 'a>(&'b mut Band<'a>);
+
+impl BandRows<'_, '_> {
+    fn span(&self, y: u16) -> core::ops::Range<usize> {
+        assert!(y < self.0.rows, "row {y} outside the band");
+        let start = usize::from(y) * usize::from(self.0.width);
+        start..start + usize::from(self.0.width)
+    }
+}
+
+impl Target for BandRows<'_, '_> {
+    fn width(&self) -> u16 {
+        self.0.width
+    }
+
+    fn height(&self) -> u16 {
+        self.0.rows
+    }
+
+    fn row(&self, y: u16) -> &[RgbaZ] {
+        &self.0.pixels[self.span(y)]
+    }
+
+    fn row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
+        let span = self.span(y);
+        &mut self.0.pixels[span]
     }
 }
