@@ -10,7 +10,14 @@
 //!   the top-left fill rule, incremental integer edge functions, 16-bit
 //!   depth with a strict-less test, exact or fast interpolation) and the
 //!   48-bit-a-pixel [`Frame`] it draws into, which [`flush`] sends to any
-//!   embedded-graphics display.
+//!   embedded-graphics display ([`flush_as`] with integer conversion to
+//!   `Rgb565`, `Gray8` or `Gray4` and an optional ordered dither).
+//! - [`Band`]: a few rows of a taller frame, for boards without the RAM of a
+//!   full frame; drawing in bands ([`pipeline::draw_band`]) gives the full
+//!   frame's pixels bit for bit.
+//! - [`surface`]: UV spheres, cylinders, cones, tori, bicubic Bezier patches
+//!   (the Utah teapot) and B-spline surfaces tessellated into caller storage,
+//!   with analytic or area-weighted vertex normals.
 //!
 //! The [`num`] module holds the fixed-point functions of lighting and
 //! projection, each with a stated error bound: normalization by reciprocal
@@ -61,4 +68,7 @@ pub use fixed;
 pub use color::Rgba;
 pub use raster::{Cull, Position};
 pub use raster::{Exact, Fast, Interpolation, RasterError, Rasterizer, ScreenVertex, Shading};
-pub use target::{flush, Frame, FrameBuf, RgbaZ, SizeError, Target, Z_FAR};
+pub use target::{
+    flush, flush_as, flush_at, Band, BandError, Conversion, Frame, FrameBuf, RgbaZ, SizeError,
+    Target, Z_FAR,
+};

@@ -13,6 +13,8 @@ mod frame;
 mod frame_buf;
 mod pixel;
 
+pub use band::{Band, BandError, RowWindow};
+pub use convert::{flush_as, flush_at, Conversion, DisplayColor};
 pub use flush::flush;
 pub use frame::Frame;
 pub use frame_buf::{FrameBuf, SizeError};
