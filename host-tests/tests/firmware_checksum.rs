@@ -2,15 +2,23 @@
 //! (`examples/cortex-m/src/scene.rs`), so the host and every microcontroller
 //! must produce the same frames, bit for bit.
 //!
-//! The checksums are pinned in `scene.rs`: this test checks them on the
+//! The same for the 3D scene of `scene3d.rs`, drawn in bands there: here
+//! its banded hashes are checked against the pins and against full-frame
+//! renders of the same scene.
+//!
+//! The checksums are pinned in `scene.rs` and `scene3d.rs`: this test checks them on the
 //! host, the firmware on the target (it exits QEMU with a failure when they
 //! differ), and `.ci/run` runs the firmware on a Cortex-M0 and a Cortex-M4F.
 
 #[path = "../../examples/cortex-m/src/scene.rs"]
 mod scene;
+#[path = "../../examples/cortex-m/src/scene3d.rs"]
+mod scene3d;
 
-use fixel::{Exact, Fast, Rgba, Target, Z_FAR};
+use fixel::pipeline::{draw_mesh, Method};
+use fixel::{Exact, Fast, Frame, Rgba, Target, Z_FAR};
 use scene::{Checksums, SceneFrame, BACKGROUND, EXPECTED_EXACT, EXPECTED_FAST, EXPECTED_REJECTED};
+use scene3d::{Hashes3d, Sphere, EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG};
 
 #[test]
 fn host_draws_the_pinned_frames() {
@@ -50,4 +58,86 @@ fn scene_draws_what_it_describes() {
     }
     // Below the diagonal: the flat half, in its first vertex's color.
     assert_eq!(exact.pixel(9, 18).unwrap().color, Rgba::new(255, 0, 0, 255));
+}
+
+/// The full 64 x 48 frame of the 3D scene drawn with `method` in one pass.
+fn full_frame_3d(sphere: &Sphere, method: Method) -> Box<Frame<64, 48>> {
+    let camera = scene3d::camera().unwrap();
+    let lights = scene3d::lights(&camera).unwrap();
+    let draw = scene3d::mesh_draw(sphere.mesh().unwrap(), method);
+    let mut frame = Box::new(Frame::<64, 48>::new(scene3d::BACKGROUND));
+    draw_mesh(&scene3d::RASTER, &mut *frame, &camera, &lights, &draw).unwrap();
+    frame
+}
+
+#[test]
+fn host_draws_the_pinned_3d_frames_in_bands() {
+    let hashes = Hashes3d::compute().unwrap();
+    let sums = Checksums::compute(&mut SceneFrame::new(BACKGROUND));
+    println!(
+        "checksum={:08x} ({hashes:x?})",
+        scene3d::combined(sums.exact, sums.fast, &hashes)
+    );
+    assert_eq!(
+        hashes.to_array(),
+        [EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG],
+        "the 3D scene's frames changed: if the core's output changed on purpose, pin the new values in scene3d.rs"
+    );
+    assert!(hashes.as_expected());
+}
+
+/// The bands, hashed one after the other, hash as the full frame does.
+#[test]
+fn full_frame_3d_hashes_equal_the_pins() {
+    let sphere = Sphere::new().unwrap();
+    let pins = [EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG];
+    for (method, pin) in scene3d::METHODS.into_iter().zip(pins) {
+        let frame = full_frame_3d(&sphere, method);
+        let mut h = scene::Fnv1a::new();
+        h.frame(&*frame);
+        assert_eq!(h.value(), pin, "{method:?}");
+    }
+}
+
+/// The hashes cover a real picture: a lit sphere of the expected size in
+/// the middle of the frame, a highlight where Phong shading puts one.
+#[test]
+fn scene_3d_draws_what_it_describes() {
+    let sphere = Sphere::new().unwrap();
+    let frames = scene3d::METHODS.map(|m| full_frame_3d(&sphere, m));
+    // The eye is at distance d = sqrt(1 + 2.25 + 12.25) from the unit
+    // sphere's center, on the view axis: its silhouette is a circle of
+    // tan(asin(1 / d)) x focal x (height / 2) pixels radius.
+    let d = 15.5_f64.sqrt();
+    let r = (1.0 / (d * d - 1.0).sqrt()) * (1.0 + 2.0_f64.sqrt()) * 24.0;
+    let disc = std::f64::consts::PI * r * r;
+    for (frame, method) in frames.iter().zip(scene3d::METHODS) {
+        let drawn: Vec<(u16, u16)> = (0..48)
+            .flat_map(|y| (0..64).map(move |x| (x, y)))
+            .filter(|&(x, y)| frame.pixel(x, y).unwrap().z != Z_FAR)
+            .collect();
+        let n = drawn.len() as f64;
+        // The polyhedron is inscribed in the sphere: its silhouette lies
+        // inside the circle, and covers most of it at 12 slices.
+        println!("{method:?}: {n} pixels drawn, disc {disc:.1}");
+        assert!(n <= disc + 2.0 * std::f64::consts::PI * r && n >= 0.85 * disc);
+        // Centered: the mean of the covered pixel centers within a pixel of
+        // the frame's center.
+        let cx = drawn.iter().map(|p| f64::from(p.0) + 0.5).sum::<f64>() / n;
+        let cy = drawn.iter().map(|p| f64::from(p.1) + 0.5).sum::<f64>() / n;
+        assert!(
+            (cx - 32.0).abs() < 1.0 && (cy - 24.0).abs() < 1.0,
+            "{cx} {cy}"
+        );
+    }
+    // Green at the highlight: ka Ia Oa + kd cos(alpha) Od + ks >= 0.5 (ks),
+    // reached by Phong shading, which lights every sample.
+    let max_green = |f: &Frame<64, 48>| f.pixels().map(|p| p.color.g).max().unwrap();
+    let phong = max_green(&frames[2]);
+    println!(
+        "max green: flat {}, gouraud {}, phong {phong}",
+        max_green(&frames[0]),
+        max_green(&frames[1])
+    );
+    assert!(phong >= 128, "{phong}");
 }

@@ -13,7 +13,9 @@
 //! triangle, and a triangle outside the guard band, which must be rejected.
 
 use fixel::fixed::types::I16F16;
-use fixel::{Exact, Fast, Frame, Interpolation, Rasterizer, Rgba, ScreenVertex, Shading, Target};
+use fixel::{
+    Exact, Fast, Frame, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading, Target,
+};
 
 /// Width of the scene's frame in pixels.
 pub const WIDTH: usize = 32;
@@ -60,13 +62,19 @@ impl Fnv1a {
     /// (little-endian): 6 bytes a pixel.
     pub fn frame<T: Target + ?Sized>(&mut self, frame: &T) {
         for y in 0..frame.height() {
-            for p in frame.row(y) {
-                for b in p.color.to_array() {
-                    self.byte(b);
-                }
-                for b in p.z.to_le_bytes() {
-                    self.byte(b);
-                }
+            self.pixels(frame.row(y));
+        }
+    }
+
+    /// Feeds `pixels` in order as R, G, B, A and Z (little-endian): a row
+    /// of a frame or of a band.
+    pub fn pixels(&mut self, pixels: &[RgbaZ]) {
+        for p in pixels {
+            for b in p.color.to_array() {
+                self.byte(b);
+            }
+            for b in p.z.to_le_bytes() {
+                self.byte(b);
             }
         }
     }

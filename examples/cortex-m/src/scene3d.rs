@@ -1,0 +1,303 @@
+//! The firmware's 3D scene, and its hashes.
+//!
+//! Like [`crate::scene`], this file uses nothing but `core`, `fixel` and the
+//! [`Fnv1a`] of `scene.rs`, so the same source runs on the microcontroller
+//! (`main.rs` declares it as a module) and on the host
+//! (`host-tests/tests/firmware_checksum.rs` includes it with `#[path]`).
+//!
+//! The scene: a UV sphere of radius 1 ([`STACKS`] x [`SLICES`], 86 vertices,
+//! 168 triangles, built at run time by `fixel::surface::uv_sphere`) seen
+//! through a 45-degree perspective camera from `(1, 1.5, 3.5)`, lit by one
+//! white directional light and a dim ambient light, in an orange material
+//! with a white highlight of specular exponent 32. It is drawn in
+//! [`Method::Flat`], [`Method::Gouraud`] and [`Method::Phong`] into a
+//! [`WIDTH`] x [`HEIGHT`] frame, one [`Band`] of [`BAND_ROWS`] rows at a time
+//! (64 x 8 x 6 = 3,072 bytes instead of the full frame's 18,432, which a
+//! micro:bit's 16 KiB of RAM cannot hold), with `fixel::pipeline::draw_band`.
+//! Each band is hashed in raster order as it is finished, so the hash of a
+//! method is the FNV-1a of the full frame (R, G, B, A, Z little-endian per
+//! pixel, row after row), which the host test checks against a full-frame
+//! render.
+//!
+//! RAM: the mesh is 86 x 12 (positions) + 86 x 12 (normals) + 168 x 6
+//! (indices) = 3,072 bytes, the band 3,072 bytes, both on the stack of
+//! [`Hashes3d::compute`]; no vertex cache (86 slots of about 100 bytes would
+//! not fit), so each band redoes the vertex stage. The whole firmware's
+//! stack peaks between 12 and 13 KiB on the Cortex-M0 (it runs with the RAM
+//! cut to 13 KiB in `memory.x`, and overflows at 12 KiB).
+//!
+//! Every constant is written as raw fixed-point bits: no floating point, in
+//! the firmware or at compile time.
+
+use fixel::camera::{look_at, Projection};
+use fixel::fixed::types::{I16F16, I2F30, I32F32};
+use fixel::geom::Affine;
+use fixel::light::{Light, Lights, Material, Viewer};
+use fixel::mesh::Mesh;
+use fixel::pipeline::{draw_band, Camera, DrawError, MeshDraw, Method};
+use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
+use fixel::target::band::Band;
+use fixel::{Cull, Exact, Rasterizer, Rgba, RgbaZ};
+
+use crate::scene::Fnv1a;
+
+/// Width of the 3D scene's frame in pixels.
+pub const WIDTH: u16 = 64;
+/// Height of the 3D scene's frame in pixels.
+pub const HEIGHT: u16 = 48;
+/// Rows of one band: 64 x 8 x 6 = 3,072 bytes.
+pub const BAND_ROWS: u16 = 8;
+/// Pixels of one band's storage.
+pub const BAND_PIXELS: usize = WIDTH as usize * BAND_ROWS as usize;
+
+/// The sphere's stacks (bands of latitude).
+pub const STACKS: u16 = 8;
+/// The sphere's slices (sectors of longitude).
+pub const SLICES: u16 = 12;
+/// The sphere's vertex and triangle counts: 86 and 168.
+pub const COUNTS: Counts = uv_sphere_counts(STACKS, SLICES);
+
+/// Background of each cleared band.
+pub const BACKGROUND: Rgba = Rgba::new(8, 8, 24, 255);
+
+/// FNV-1a of the frame drawn with [`Method::Flat`].
+pub const EXPECTED_FLAT: u32 = 0xf997_16f7;
+/// FNV-1a of the frame drawn with [`Method::Gouraud`].
+pub const EXPECTED_GOURAUD: u32 = 0x139e_dc46;
+/// FNV-1a of the frame drawn with [`Method::Phong`].
+pub const EXPECTED_PHONG: u32 = 0x543f_3724;
+
+/// The three methods, in the order they are drawn and hashed.
+pub const METHODS: [Method; 3] = [Method::Flat, Method::Gouraud, Method::Phong];
+
+/// `I16F16` from raw bits (resolution 2^-16).
+const fn q16(bits: i32) -> I16F16 {
+    I16F16::from_bits(bits)
+}
+
+/// `I32F32` of `num / 16` exactly (whole sixteenths; `|num| < 2^27`).
+const fn sixteenths(num: i64) -> I32F32 {
+    I32F32::from_bits(num << 28)
+}
+
+/// The sphere's storage: positions, unit normals and triangles.
+pub struct Sphere {
+    /// Vertex positions, `I16F16`, within radius 1.
+    pub positions: [[I16F16; 3]; COUNTS.vertices],
+    /// Unit vertex normals, `I2F30`.
+    pub normals: [[I2F30; 3]; COUNTS.vertices],
+    /// Triangles as index triples.
+    pub indices: [[u16; 3]; COUNTS.triangles],
+}
+
+impl Sphere {
+    /// The UV sphere of radius 1 with [`STACKS`] x [`SLICES`].
+    ///
+    /// # Errors
+    ///
+    /// None for these parameters; `uv_sphere`'s error otherwise.
+    pub fn new() -> Result<Self, fixel::surface::SurfaceError> {
+        let mut s = Self {
+            positions: [[I16F16::ZERO; 3]; COUNTS.vertices],
+            normals: [[I2F30::ZERO; 3]; COUNTS.vertices],
+            indices: [[0; 3]; COUNTS.triangles],
+        };
+        let out = MeshBuf {
+            positions: &mut s.positions,
+            normals: &mut s.normals,
+            indices: &mut s.indices,
+        };
+        uv_sphere(I16F16::ONE, STACKS, SLICES, out)?;
+        Ok(s)
+    }
+
+    /// The sphere as a mesh with its normals.
+    ///
+    /// # Errors
+    ///
+    /// None for a sphere from [`Sphere::new`].
+    pub fn mesh(&self) -> Result<Mesh<'_>, fixel::mesh::MeshError> {
+        Mesh::new(&self.positions, Some(&self.normals), &self.indices)
+    }
+}
+
+/// Why the 3D scene could not be drawn (never, for these constants).
+#[derive(Clone, Copy, Debug)]
+pub enum SceneError {
+    /// The sphere.
+    Surface(fixel::surface::SurfaceError),
+    /// The mesh.
+    Mesh(fixel::mesh::MeshError),
+    /// The camera.
+    Camera(fixel::camera::CameraError),
+    /// The lights.
+    Light(fixel::light::LightError),
+    /// The band.
+    Band(fixel::target::band::BandError),
+    /// The pipeline.
+    Draw(DrawError),
+}
+
+impl core::fmt::Display for SceneError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::Surface(e) => write!(f, "sphere: {e:?}"),
+            Self::Mesh(e) => write!(f, "mesh: {e:?}"),
+            Self::Camera(e) => write!(f, "camera: {e:?}"),
+            Self::Light(e) => write!(f, "lights: {e:?}"),
+            Self::Band(e) => write!(f, "band: {e:?}"),
+            Self::Draw(e) => write!(f, "pipeline: {e:?}"),
+        }
+    }
+}
+
+/// The camera: eye `(1, 1.5, 3.5)` looking at the origin, y up;
+/// `gluPerspective(45 degrees, 4 / 3, 1, 10)`.
+///
+/// # Errors
+///
+/// None for these constants.
+pub fn camera() -> Result<Camera, SceneError> {
+    let eye = [sixteenths(16), sixteenths(24), sixteenths(56)];
+    let view = look_at(
+        eye,
+        [I32F32::ZERO; 3],
+        [I32F32::ZERO, I32F32::ONE, I32F32::ZERO],
+    )
+    .map_err(SceneError::Camera)?;
+    Ok(Camera {
+        view,
+        projection: Projection::Perspective {
+            // cot(22.5 degrees) = 1 + sqrt(2) = 2.414213562...: round(x 2^32).
+            focal: I32F32::from_bits(10_368_968_296),
+            near: I32F32::ONE,
+            far: sixteenths(160),
+        },
+    })
+}
+
+/// One white directional light travelling along `(-1, -1.5, -1)` (from the
+/// upper left, in front), ambient 0.25 gray, infinite viewer.
+///
+/// # Errors
+///
+/// None for these constants.
+pub fn lights(camera: &Camera) -> Result<Lights<1>, SceneError> {
+    let light = Light::Directional {
+        direction: [sixteenths(-16), sixteenths(-24), sixteenths(-16)],
+        color: [I16F16::ONE; 3],
+    };
+    Lights::new([q16(0x4000); 3], &[light], Viewer::Infinite, &camera.view)
+        .map_err(SceneError::Light)
+}
+
+/// Orange, `ka = 0.25`, `kd = 0.75`, `ks = 0.5`, white highlight, `n = 32`.
+pub const MATERIAL: Material = Material {
+    ka: q16(0x4000),
+    kd: q16(0xc000),
+    ks: q16(0x8000),
+    n: 32,
+    ambient_color: [q16(0x1_0000), q16(0x8000), q16(0x2000)],
+    diffuse_color: [q16(0x1_0000), q16(0x8000), q16(0x2000)],
+    specular_color: [I16F16::ONE; 3],
+    alpha: 255,
+};
+
+/// The draw of `mesh` with `method`: no model transform, back faces culled.
+pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
+    MeshDraw {
+        mesh,
+        model: Affine::IDENTITY,
+        material: MATERIAL,
+        method,
+        cull: Cull::Back,
+    }
+}
+
+/// The rasterizer: exact interpolation, 1/16 pixel subpixel grid.
+pub const RASTER: Rasterizer<Exact, 4> = Rasterizer::<Exact, 4>::new();
+
+/// Draws the frame with `method` band by band into `storage`, hashing each
+/// band's rows as soon as it is drawn, and returns the hash of the frame.
+///
+/// # Errors
+///
+/// Any error of the camera, lights, band or pipeline (none for this scene).
+pub fn banded_hash(
+    mesh: Mesh<'_>,
+    method: Method,
+    storage: &mut [RgbaZ],
+) -> Result<u32, SceneError> {
+    let camera = camera()?;
+    let lights = lights(&camera)?;
+    let draw = mesh_draw(mesh, method);
+    let mut hash = Fnv1a::new();
+    for y0 in (0..HEIGHT).step_by(usize::from(BAND_ROWS)) {
+        let mut band =
+            Band::new(storage, WIDTH, HEIGHT, y0, BAND_ROWS).map_err(SceneError::Band)?;
+        band.clear(BACKGROUND);
+        draw_band(&RASTER, &mut band, &camera, &lights, &draw, None).map_err(SceneError::Draw)?;
+        for y in band.rows() {
+            hash.pixels(band.row(y).unwrap_or(&[]));
+        }
+    }
+    Ok(hash.value())
+}
+
+/// The 3D scene's hashes, one per method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hashes3d {
+    /// [`Method::Flat`].
+    pub flat: u32,
+    /// [`Method::Gouraud`].
+    pub gouraud: u32,
+    /// [`Method::Phong`].
+    pub phong: u32,
+}
+
+impl Hashes3d {
+    /// Builds the sphere and draws it in the three methods, in bands.
+    ///
+    /// # Errors
+    ///
+    /// Any error of [`Sphere::new`], [`Sphere::mesh`] or [`banded_hash`]
+    /// (none for this scene).
+    pub fn compute() -> Result<Self, SceneError> {
+        let sphere = Sphere::new().map_err(SceneError::Surface)?;
+        let mesh = sphere.mesh().map_err(SceneError::Mesh)?;
+        let mut storage = [RgbaZ::default(); BAND_PIXELS];
+        let [flat, gouraud, phong] = [
+            banded_hash(mesh, METHODS[0], &mut storage)?,
+            banded_hash(mesh, METHODS[1], &mut storage)?,
+            banded_hash(mesh, METHODS[2], &mut storage)?,
+        ];
+        Ok(Self {
+            flat,
+            gouraud,
+            phong,
+        })
+    }
+
+    /// The hashes as an array, flat, Gouraud, Phong.
+    pub const fn to_array(self) -> [u32; 3] {
+        [self.flat, self.gouraud, self.phong]
+    }
+
+    /// Whether these are the values pinned in this file.
+    pub fn as_expected(&self) -> bool {
+        self.to_array() == [EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG]
+    }
+}
+
+/// The one number the firmware prints as `checksum=`: FNV-1a over the 2D
+/// scene's exact and fast hashes and the 3D scene's flat, Gouraud and Phong
+/// hashes, each as 4 bytes little-endian, in that order.
+pub fn combined(exact: u32, fast: u32, hashes: &Hashes3d) -> u32 {
+    let mut h = Fnv1a::new();
+    for v in [exact, fast].into_iter().chain(hashes.to_array()) {
+        for b in v.to_le_bytes() {
+            h.byte(b);
+        }
+    }
+    h.value()
+}
