@@ -69,6 +69,6 @@ pub use color::Rgba;
 pub use raster::{Cull, Position};
 pub use raster::{Exact, Fast, Interpolation, RasterError, Rasterizer, ScreenVertex, Shading};
 pub use target::{
-    flush, flush_as, flush_at, Band, BandError, Conversion, Frame, FrameBuf, RgbaZ, SizeError,
-    Target, Z_FAR,
+    flush, flush_as, flush_at, Band, BandError, Conversion, DoubleBuffer, Frame, FrameBuf, RgbaZ,
+    SizeError, Target, Z_FAR,
 };

@@ -8,6 +8,7 @@
 
 pub mod band;
 pub mod convert;
+pub mod double;
 mod flush;
 mod frame;
 mod frame_buf;
@@ -15,6 +16,7 @@ mod pixel;
 
 pub use band::{Band, BandError, RowWindow};
 pub use convert::{flush_as, flush_at, Conversion, DisplayColor};
+pub use double::{DoubleBuffer, DoubleBufferError, FrontPixel};
 pub use flush::flush;
 pub use frame::Frame;
 pub use frame_buf::{FrameBuf, SizeError};
