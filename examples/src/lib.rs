@@ -12,6 +12,8 @@
 //!   through its pipeline;
 //! - [`png_out`]: encodes a target's color (8-bit RGBA) and depth (16-bit grey);
 //! - [`cli`]: the `fixel-render` command line;
+//! - [`footprint`]: the `fixel-footprint` command, the RAM of a
+//!   configuration from the core's type sizes and the flash of a firmware;
 //! - [`showcase`]: the demo picture built in code;
 //! - [`gallery`]: the figures comparing the shading methods, composed from
 //!   the scene files of `examples/scenes/gallery/`.
@@ -19,6 +21,7 @@
 #![deny(missing_docs, missing_debug_implementations)]
 
 pub mod cli;
+pub mod footprint;
 pub mod gallery;
 pub mod mesh;
 pub mod obj;

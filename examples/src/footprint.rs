@@ -1,0 +1,780 @@
+//! The memory footprint of a fixel configuration: the `fixel-footprint`
+//! command.
+//!
+//! For a target size, an optional band height, a light capacity and a mesh
+//! size, [`footprint`] adds up the RAM a configuration needs from the core's
+//! own type sizes (`core::mem::size_of` of [`RgbaZ`], [`Rgba`],
+//! [`VertexSlot`], [`Lights`] and the mesh element types):
+//!
+//! - the frame, `size_of::<RgbaZ>()` (6 bytes) a pixel over `W x H`, or one
+//!   band of `W x band` when strip rendering;
+//! - optionally a front plane for double buffering
+//!   ([`fixel::DoubleBuffer`]), modelled as one `size_of::<Rgba>()`
+//!   (4 bytes) a pixel over the whole `W x H` frame (a front of display
+//!   colors such as `Rgb565` takes less);
+//! - optionally the vertex cache, one [`VertexSlot`] a mesh vertex;
+//! - the mesh storage (positions `[I16F16; 3]`, normals `[I2F30; 3]`,
+//!   indices `[u16; 3]`), or nothing when the mesh lives in flash;
+//! - the lights, `size_of::<Lights<L>>()`.
+//!
+//! The sizes are those of the host that runs the tool. [`RgbaZ`], [`Rgba`]
+//! and the mesh element types have the same size on every target;
+//! [`VertexSlot`] and [`Lights`] hold `i64` and `usize` fields, so on a
+//! 32-bit Cortex-M they can be smaller (never larger) than reported here.
+//!
+//! The flash cost is measured from a built firmware ELF with
+//! `arm-none-eabi-size -A` ([`measure_elf`], [`parse_size_a`]).
+//!
+//! [`run`] is the command line; its exit codes are 0 on success, 1 when the
+//! flash measurement failed, 2 for bad arguments (with the usage).
+
+use std::fmt::{self, Write as _};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use fixel::fixed::types::{I16F16, I2F30};
+use fixel::light::Lights;
+use fixel::pipeline::VertexSlot;
+use fixel::{Rgba, RgbaZ};
+use serde::Serialize;
+use serde_json::json;
+
+/// The command line, printed with every argument error.
+pub const USAGE: &str = "\
+usage: fixel-footprint [--width W --height H [--band ROWS] [--cache]]
+                       [--lights L] [--vertices V] [--triangles T]
+                       [--double-buffer] [--mesh-in-flash] [--no-normals]
+                       [--json] [--elf FIRMWARE.elf]
+
+Without --width/--height: the documented configurations (128 x 64, 240 x 240,
+320 x 240), each as a full frame and as 16-row bands, with and without the
+vertex cache.
+
+  --width W, --height H  target size in pixels, 1..=65535 (both or neither)
+  --band ROWS            strip rendering in bands of ROWS rows (1..=H);
+                         default: the full frame
+  --cache                keep a vertex cache (one VertexSlot a vertex)
+  --lights L             light capacity, 0..=16 (default 1)
+  --vertices V           mesh vertices, 0..=65536 (default 482, the reference sphere)
+  --triangles T          mesh triangles, 0..=4294967295 (default 960)
+  --double-buffer        add a front plane of 4 bytes (Rgba) a pixel over W x H
+  --mesh-in-flash        the mesh is static data in flash: 0 bytes of RAM
+  --no-normals           the mesh has no normals (flat shading only)
+  --json                 JSON instead of Markdown
+  --elf PATH             measure .text, .rodata, .data, .bss with arm-none-eabi-size -A
+  --help                 this text";
+
+/// The most lights [`lights_bytes`] knows the size of.
+pub const MAX_LIGHTS: usize = 16;
+
+/// The most vertices a mesh can index (`u16` indices).
+pub const MAX_VERTICES: u32 = 1 << 16;
+
+/// The reference sphere of the project's benchmarks: vertices.
+pub const SPHERE_VERTICES: u32 = 482;
+
+/// The reference sphere of the project's benchmarks: triangles.
+pub const SPHERE_TRIANGLES: u32 = 960;
+
+/// The band height of the documented strip-rendering configurations.
+pub const DOCUMENTED_BAND: u16 = 16;
+
+/// The target sizes the project documents.
+pub const DOCUMENTED_SIZES: [(u16, u16); 3] = [(128, 64), (240, 240), (320, 240)];
+
+/// The core's type sizes in bytes, from `core::mem::size_of` on this host.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct TypeSizes {
+    /// [`RgbaZ`]: one frame or band pixel.
+    pub rgbaz: usize,
+    /// [`Rgba`]: one front-plane pixel.
+    pub rgba: usize,
+    /// [`VertexSlot`]: one vertex-cache entry.
+    pub vertex_slot: usize,
+    /// A mesh position, `[I16F16; 3]`.
+    pub position: usize,
+    /// A mesh normal, `[I2F30; 3]`.
+    pub normal: usize,
+    /// A mesh triangle, `[u16; 3]`.
+    pub triangle: usize,
+}
+
+/// The sizes of the core's types on this host.
+pub const SIZES: TypeSizes = TypeSizes {
+    rgbaz: size_of::<RgbaZ>(),
+    rgba: size_of::<Rgba>(),
+    vertex_slot: size_of::<VertexSlot>(),
+    position: size_of::<[I16F16; 3]>(),
+    normal: size_of::<[I2F30; 3]>(),
+    triangle: size_of::<[u16; 3]>(),
+};
+
+/// `size_of::<Lights<L>>()` for a capacity `l` (the capacity is a const
+/// generic in the core, so each one is its own type); `None` above
+/// [`MAX_LIGHTS`].
+pub fn lights_bytes(l: usize) -> Option<usize> {
+    macro_rules! sizes {
+        ($($n:literal)*) => { [$(size_of::<Lights<$n>>()),*] };
+    }
+    const LIGHTS: [usize; MAX_LIGHTS + 1] = sizes!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+    LIGHTS.get(l).copied()
+}
+
+/// One configuration to measure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Config {
+    /// Target width in pixels.
+    pub width: u16,
+    /// Target height in pixels.
+    pub height: u16,
+    /// Band height in rows for strip rendering; `None`: the full frame.
+    pub band: Option<u16>,
+    /// Light capacity `L` of `Lights<L>`.
+    pub lights: usize,
+    /// Mesh vertices.
+    pub vertices: u32,
+    /// Mesh triangles.
+    pub triangles: u32,
+    /// Whether a vertex cache is kept.
+    pub cache: bool,
+    /// Whether a 4-byte-a-pixel front plane is added for double buffering.
+    pub double_buffer: bool,
+    /// Whether the mesh is static data in flash (no RAM).
+    pub mesh_in_flash: bool,
+    /// Whether the mesh stores normals.
+    pub normals: bool,
+}
+
+impl Config {
+    /// A full-frame `width x height` configuration with the reference
+    /// sphere, one light, no vertex cache, no double buffering, the mesh in
+    /// RAM with normals.
+    pub const fn new(width: u16, height: u16) -> Self {
+        Self {
+            width,
+            height,
+            band: None,
+            lights: 1,
+            vertices: SPHERE_VERTICES,
+            triangles: SPHERE_TRIANGLES,
+            cache: false,
+            double_buffer: false,
+            mesh_in_flash: false,
+            normals: true,
+        }
+    }
+}
+
+/// Why a configuration cannot be measured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConfigError {
+    /// Width or height 0.
+    EmptyTarget,
+    /// A band of 0 rows or taller than the target.
+    Band {
+        /// The band height asked for.
+        band: u16,
+        /// The target height.
+        height: u16,
+    },
+    /// More lights than [`MAX_LIGHTS`].
+    Lights(usize),
+    /// More vertices than [`MAX_VERTICES`].
+    Vertices(u32),
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::EmptyTarget => write!(f, "the target must be at least 1 x 1 pixel"),
+            Self::Band { band, height } => {
+                write!(
+                    f,
+                    "a band of {band} rows on a target {height} rows high (1..={height})"
+                )
+            }
+            Self::Lights(l) => write!(f, "{l} lights, at most {MAX_LIGHTS}"),
+            Self::Vertices(v) => write!(f, "{v} vertices, at most {MAX_VERTICES} (u16 indices)"),
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+/// The RAM of one configuration, in bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Footprint {
+    /// What was measured.
+    pub config: Config,
+    /// The frame (`W x H`) or the band (`W x band`) of [`RgbaZ`].
+    pub frame: u64,
+    /// The front plane of [`Rgba`] over `W x H`; 0 without double buffering.
+    pub front: u64,
+    /// The vertex cache; 0 without one.
+    pub cache: u64,
+    /// Positions, normals and indices in RAM; 0 when the mesh is in flash.
+    pub mesh: u64,
+    /// `Lights<L>`.
+    pub lights: u64,
+    /// The sum of the above.
+    pub total: u64,
+}
+
+/// Widens a `usize` type size (always far below 2^32 here).
+fn wide(n: usize) -> u64 {
+    u64::try_from(n).unwrap_or(u64::MAX)
+}
+
+/// The RAM `config` needs.
+///
+/// Every product is of factors below 2^32 and 2^7, so it stays below 2^40
+/// in `u64`; the sum of six such terms cannot overflow either.
+///
+/// # Errors
+///
+/// [`ConfigError`] for an empty target, a band of 0 rows or taller than the
+/// target, more than [`MAX_LIGHTS`] lights or [`MAX_VERTICES`] vertices.
+pub fn footprint(config: &Config) -> Result<Footprint, ConfigError> {
+    let &Config {
+        width,
+        height,
+        band,
+        lights,
+        vertices,
+        triangles,
+        ..
+    } = config;
+    if width == 0 || height == 0 {
+        return Err(ConfigError::EmptyTarget);
+    }
+    if let Some(band) = band {
+        if band == 0 || band > height {
+            return Err(ConfigError::Band { band, height });
+        }
+    }
+    if vertices > MAX_VERTICES {
+        return Err(ConfigError::Vertices(vertices));
+    }
+    let lights_size = lights_bytes(lights).ok_or(ConfigError::Lights(lights))?;
+    let (w, h) = (u64::from(width), u64::from(height));
+    let rows = u64::from(band.unwrap_or(height));
+    let (v, t) = (u64::from(vertices), u64::from(triangles));
+    let frame = wide(SIZES.rgbaz) * w * rows;
+    let front = if config.double_buffer {
+        wide(SIZES.rgba) * w * h
+    } else {
+        0
+    };
+    let cache = if config.cache {
+        wide(SIZES.vertex_slot) * v
+    } else {
+        0
+    };
+    let mesh = if config.mesh_in_flash {
+        0
+    } else {
+        let normals = if config.normals {
+            wide(SIZES.normal)
+        } else {
+            0
+        };
+        (wide(SIZES.position) + normals) * v + wide(SIZES.triangle) * t
+    };
+    let lights = wide(lights_size);
+    Ok(Footprint {
+        config: *config,
+        frame,
+        front,
+        cache,
+        mesh,
+        lights,
+        total: frame + front + cache + mesh + lights,
+    })
+}
+
+/// The documented configurations with `base`'s lights and mesh: each size
+/// of [`DOCUMENTED_SIZES`] as a full frame and in bands of
+/// [`DOCUMENTED_BAND`] rows, each without and with the vertex cache.
+pub fn documented(base: &Config) -> Vec<Config> {
+    let mut out = Vec::new();
+    for (width, height) in DOCUMENTED_SIZES {
+        for band in [None, Some(DOCUMENTED_BAND)] {
+            for cache in [false, true] {
+                out.push(Config {
+                    width,
+                    height,
+                    band,
+                    cache,
+                    ..*base
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Section sizes of a firmware image, in bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Flash {
+    /// `.text`: code.
+    pub text: u64,
+    /// `.rodata`: constants.
+    pub rodata: u64,
+    /// `.data`: initialized statics (in flash and copied to RAM).
+    pub data: u64,
+    /// `.bss`: zeroed statics (RAM only).
+    pub bss: u64,
+}
+
+impl Flash {
+    /// Flash the image occupies for these sections: `.text + .rodata + .data`.
+    pub const fn flash(&self) -> u64 {
+        self.text + self.rodata + self.data
+    }
+
+    /// Static RAM: `.data + .bss`.
+    pub const fn static_ram(&self) -> u64 {
+        self.data + self.bss
+    }
+}
+
+/// Why the flash cost could not be measured.
+#[derive(Debug)]
+pub enum FlashError {
+    /// The ELF file does not exist.
+    MissingFile(PathBuf),
+    /// `arm-none-eabi-size` could not be run.
+    MissingTool(std::io::Error),
+    /// `arm-none-eabi-size` failed.
+    ToolFailed {
+        /// Its exit status.
+        status: std::process::ExitStatus,
+        /// What it wrote to stderr.
+        stderr: String,
+    },
+    /// Its output lacks a section or does not read as `size -A` output.
+    Parse(String),
+}
+
+impl fmt::Display for FlashError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::MissingFile(p) => write!(f, "firmware ELF {} does not exist", p.display()),
+            Self::MissingTool(e) => write!(f, "cannot run arm-none-eabi-size: {e}"),
+            Self::ToolFailed { status, stderr } => {
+                write!(f, "arm-none-eabi-size failed ({status}): {}", stderr.trim())
+            }
+            Self::Parse(why) => write!(f, "cannot read arm-none-eabi-size -A output: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for FlashError {}
+
+/// The sizes of `.text`, `.rodata`, `.data` and `.bss` in the output of
+/// `arm-none-eabi-size -A` (lines `section size addr`; the header, the
+/// total and other sections are skipped). `.text` is required; a missing
+/// `.rodata`, `.data` or `.bss` counts as 0 bytes.
+///
+/// # Errors
+///
+/// [`FlashError::Parse`] when there is no `.text` line, a size is not a
+/// number, or a section appears twice.
+pub fn parse_size_a(text: &str) -> Result<Flash, FlashError> {
+    let mut found: [Option<u64>; 4] = [None; 4];
+    const NAMES: [&str; 4] = [".text", ".rodata", ".data", ".bss"];
+    for line in text.lines() {
+        let mut words = line.split_whitespace();
+        let (Some(name), Some(size)) = (words.next(), words.next()) else {
+            continue;
+        };
+        let Some(k) = NAMES.iter().position(|&n| n == name) else {
+            continue;
+        };
+        let size: u64 = size
+            .parse()
+            .map_err(|_| FlashError::Parse(format!("size {size:?} of {name} is not a number")))?;
+        if found[k].replace(size).is_some() {
+            return Err(FlashError::Parse(format!("{name} appears twice")));
+        }
+    }
+    let [text, rodata, data, bss] = found;
+    Ok(Flash {
+        text: text.ok_or_else(|| FlashError::Parse("no .text section".into()))?,
+        rodata: rodata.unwrap_or(0),
+        data: data.unwrap_or(0),
+        bss: bss.unwrap_or(0),
+    })
+}
+
+/// Runs `arm-none-eabi-size -A path` and reads its sections.
+///
+/// # Errors
+///
+/// [`FlashError`]: the file or the tool missing, the tool failing, its
+/// output unreadable.
+pub fn measure_elf(path: &Path) -> Result<Flash, FlashError> {
+    if !path.is_file() {
+        return Err(FlashError::MissingFile(path.to_owned()));
+    }
+    let out = Command::new("arm-none-eabi-size")
+        .arg("-A")
+        .arg(path)
+        .output()
+        .map_err(FlashError::MissingTool)?;
+    if !out.status.success() {
+        return Err(FlashError::ToolFailed {
+            status: out.status,
+            stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        });
+    }
+    parse_size_a(&String::from_utf8_lossy(&out.stdout))
+}
+
+/// `n` with a comma every three digits: `460,800`.
+pub fn grouped(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (k, c) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// The flash measurement as the report shows it: sections, or why not.
+pub type FlashResult = Option<Result<Flash, FlashError>>;
+
+/// The Markdown report: the type sizes, a table of `rows`, the flash
+/// sections when an ELF was measured, and the modelling notes.
+pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
+    let s = SIZES;
+    let mut out = String::new();
+    // Writing to a String cannot fail.
+    let _ = writeln!(
+        out,
+        "Type sizes (bytes, `size_of` on this host): RgbaZ {}, Rgba {}, VertexSlot {}, \
+         position {}, normal {}, triangle {}.\n",
+        s.rgbaz, s.rgba, s.vertex_slot, s.position, s.normal, s.triangle
+    );
+    out.push_str(
+        "| Target | Rendering | Lights | Mesh (V / T) | Frame or band | Front plane | Vertex cache | Mesh | Lights | Total |\n",
+    );
+    out.push_str("|---|---|--:|---|--:|--:|--:|--:|--:|--:|\n");
+    for r in rows {
+        let c = &r.config;
+        let rendering = match c.band {
+            None => "full frame".to_owned(),
+            Some(b) => format!("{b}-row bands"),
+        };
+        let mesh = format!(
+            "{} / {}{}{}",
+            c.vertices,
+            c.triangles,
+            if c.normals { "" } else { ", no normals" },
+            if c.mesh_in_flash { ", in flash" } else { "" }
+        );
+        let opt = |on: bool, n: u64| if on { grouped(n) } else { "-".to_owned() };
+        let _ = writeln!(
+            out,
+            "| {} x {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            c.width,
+            c.height,
+            rendering,
+            c.lights,
+            mesh,
+            grouped(r.frame),
+            opt(c.double_buffer, r.front),
+            opt(c.cache, r.cache),
+            grouped(r.mesh),
+            grouped(r.lights),
+            grouped(r.total),
+        );
+    }
+    match flash {
+        None => {}
+        Some(Ok(f)) => {
+            out.push_str("\nFlash (`arm-none-eabi-size -A`):\n\n");
+            out.push_str("| .text | .rodata | .data | .bss | Flash (text + rodata + data) | Static RAM (data + bss) |\n");
+            out.push_str("|--:|--:|--:|--:|--:|--:|\n");
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {} | {} | {} |",
+                grouped(f.text),
+                grouped(f.rodata),
+                grouped(f.data),
+                grouped(f.bss),
+                grouped(f.flash()),
+                grouped(f.static_ram())
+            );
+        }
+        Some(Err(e)) => {
+            let _ = writeln!(out, "\nFlash: not measured: {e}.");
+        }
+    }
+    out.push_str(
+        "\nThe front plane of double buffering (`fixel::DoubleBuffer`) is modelled as 4 bytes \
+         (Rgba) a pixel over the whole frame; a front of display colors such as Rgb565 takes \
+         less. VertexSlot and Lights hold i64 and usize fields: on a 32-bit target they \
+         can be smaller than on this host, never larger.\n",
+    );
+    out
+}
+
+/// The JSON report: `type_sizes`, `configurations` (each with its
+/// `config` and byte counts) and `flash` (`null` when no ELF was given,
+/// the sections, or `{"error": "..."}`).
+pub fn to_json(rows: &[Footprint], flash: &FlashResult) -> serde_json::Value {
+    let flash = match flash {
+        None => serde_json::Value::Null,
+        Some(Ok(f)) => json!({
+            "text": f.text,
+            "rodata": f.rodata,
+            "data": f.data,
+            "bss": f.bss,
+            "flash": f.flash(),
+            "static_ram": f.static_ram(),
+        }),
+        Some(Err(e)) => json!({ "error": e.to_string() }),
+    };
+    json!({
+        "type_sizes": SIZES,
+        "configurations": rows,
+        "flash": flash,
+        "front_plane_model": "4 bytes (Rgba) a pixel over the whole frame",
+    })
+}
+
+/// A bad command line.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ArgError {
+    /// An argument that is not an option of the command.
+    Unknown(String),
+    /// An option without its value.
+    MissingValue(&'static str),
+    /// An option given twice.
+    Repeated(&'static str),
+    /// A value that is not a number in the option's range.
+    BadValue {
+        /// The option.
+        option: &'static str,
+        /// The value given.
+        value: String,
+    },
+    /// `--width` without `--height` or the other way round, or `--band` /
+    /// `--cache` without a target size.
+    NeedsSize(&'static str),
+    /// A configuration the numbers refuse.
+    Config(ConfigError),
+}
+
+impl fmt::Display for ArgError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Unknown(a) => write!(f, "unknown argument {a:?}"),
+            Self::MissingValue(o) => write!(f, "{o} needs a value"),
+            Self::Repeated(o) => write!(f, "{o} given twice"),
+            Self::BadValue { option, value } => write!(f, "{option}: bad value {value:?}"),
+            Self::NeedsSize(o) => write!(f, "{o} needs both --width and --height"),
+            Self::Config(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ArgError {}
+
+impl From<ConfigError> for ArgError {
+    fn from(e: ConfigError) -> Self {
+        Self::Config(e)
+    }
+}
+
+/// What the command line asks for.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Request {
+    /// The configurations to measure.
+    pub configs: Vec<Config>,
+    /// JSON instead of Markdown.
+    pub json: bool,
+    /// The firmware ELF to measure.
+    pub elf: Option<PathBuf>,
+    /// `--help`.
+    pub help: bool,
+}
+
+/// Stores `value` in `slot`, refusing a second one.
+fn set<T>(slot: &mut Option<T>, option: &'static str, value: T) -> Result<(), ArgError> {
+    if slot.replace(value).is_some() {
+        return Err(ArgError::Repeated(option));
+    }
+    Ok(())
+}
+
+/// Reads `args` (without the program name).
+///
+/// # Errors
+///
+/// [`ArgError`] for unknown, repeated, incomplete or out-of-range options.
+pub fn parse_args<I, S>(args: I) -> Result<Request, ArgError>
+where
+    I: IntoIterator<Item = S>,
+    S: Into<std::ffi::OsString>,
+{
+    let mut args = args.into_iter().map(Into::into);
+    let (mut width, mut height, mut band) = (None, None, None);
+    let (mut lights, mut vertices, mut triangles, mut elf) = (None, None, None, None);
+    let mut flags = [false; 6];
+    const FLAGS: [&str; 6] = [
+        "--cache",
+        "--double-buffer",
+        "--mesh-in-flash",
+        "--no-normals",
+        "--json",
+        "--help",
+    ];
+    while let Some(arg) = args.next() {
+        let Some(arg) = arg.to_str().map(str::to_owned) else {
+            return Err(ArgError::Unknown(arg.to_string_lossy().into_owned()));
+        };
+        if let Some(k) = FLAGS.iter().position(|&f| f == arg) {
+            if std::mem::replace(&mut flags[k], true) {
+                return Err(ArgError::Repeated(FLAGS[k]));
+            }
+            continue;
+        }
+        const VALUED: [&str; 7] = [
+            "--width",
+            "--height",
+            "--band",
+            "--lights",
+            "--vertices",
+            "--triangles",
+            "--elf",
+        ];
+        let Some(&option) = VALUED.iter().find(|&&o| o == arg) else {
+            return Err(ArgError::Unknown(arg));
+        };
+        let value = args.next().ok_or(ArgError::MissingValue(option))?;
+        if option == "--elf" {
+            set(&mut elf, option, PathBuf::from(value))?;
+            continue;
+        }
+        let text = value.to_string_lossy().into_owned();
+        let bad = || ArgError::BadValue {
+            option,
+            value: text.clone(),
+        };
+        match option {
+            "--width" => set(&mut width, option, text.parse::<u16>().map_err(|_| bad())?)?,
+            "--height" => set(&mut height, option, text.parse::<u16>().map_err(|_| bad())?)?,
+            "--band" => set(&mut band, option, text.parse::<u16>().map_err(|_| bad())?)?,
+            "--lights" => set(
+                &mut lights,
+                option,
+                text.parse::<usize>().map_err(|_| bad())?,
+            )?,
+            "--vertices" => set(
+                &mut vertices,
+                option,
+                text.parse::<u32>().map_err(|_| bad())?,
+            )?,
+            _ => set(
+                &mut triangles,
+                option,
+                text.parse::<u32>().map_err(|_| bad())?,
+            )?,
+        }
+    }
+    let [cache, double_buffer, mesh_in_flash, no_normals, json, help] = flags;
+    let base = Config {
+        lights: lights.unwrap_or(1),
+        vertices: vertices.unwrap_or(SPHERE_VERTICES),
+        triangles: triangles.unwrap_or(SPHERE_TRIANGLES),
+        double_buffer,
+        mesh_in_flash,
+        normals: !no_normals,
+        ..Config::new(1, 1)
+    };
+    let configs = match (width, height) {
+        (Some(width), Some(height)) => vec![Config {
+            width,
+            height,
+            band,
+            cache,
+            ..base
+        }],
+        (Some(_), None) => return Err(ArgError::NeedsSize("--width")),
+        (None, Some(_)) => return Err(ArgError::NeedsSize("--height")),
+        (None, None) if band.is_some() => return Err(ArgError::NeedsSize("--band")),
+        (None, None) if cache => return Err(ArgError::NeedsSize("--cache")),
+        (None, None) => documented(&base),
+    };
+    for c in &configs {
+        footprint(c)?;
+    }
+    Ok(Request {
+        configs,
+        json,
+        elf,
+        help,
+    })
+}
+
+/// What [`run`] prints and returns.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Outcome {
+    /// Standard output.
+    pub stdout: String,
+    /// Standard error.
+    pub stderr: String,
+    /// The exit code: 0, 1 (flash not measured) or 2 (bad arguments).
+    pub code: u8,
+}
+
+/// The command: parses `args`, measures, renders the report.
+pub fn run<I, S>(args: I) -> Outcome
+where
+    I: IntoIterator<Item = S>,
+    S: Into<std::ffi::OsString>,
+{
+    let request = match parse_args(args) {
+        Ok(r) => r,
+        Err(e) => {
+            return Outcome {
+                stdout: String::new(),
+                stderr: format!("fixel-footprint: {e}\n\n{USAGE}\n"),
+                code: 2,
+            }
+        }
+    };
+    if request.help {
+        return Outcome {
+            stdout: format!("{USAGE}\n"),
+            stderr: String::new(),
+            code: 0,
+        };
+    }
+    // Every configuration was checked by `parse_args`.
+    let rows: Vec<Footprint> = request
+        .configs
+        .iter()
+        .filter_map(|c| footprint(c).ok())
+        .collect();
+    let flash = request.elf.as_deref().map(measure_elf);
+    let stdout = if request.json {
+        format!("{:#}\n", to_json(&rows, &flash))
+    } else {
+        markdown(&rows, &flash)
+    };
+    let (stderr, code) = match &flash {
+        Some(Err(e)) => (format!("fixel-footprint: {e}\n"), 1),
+        _ => (String::new(), 0),
+    };
+    Outcome {
+        stdout,
+        stderr,
+        code,
+    }
+}
