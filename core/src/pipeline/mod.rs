@@ -350,8 +350,11 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         ))
     }
 
-    /// Lights corner `c` of mesh vertex `i`.
+    /// Lights corner `c` of mesh vertex `i`, unless it is lit already.
     fn light(&self, c: &mut Corner, i: usize) {
+        if c.lit {
+            return;
+        }
         let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
         self.tf.light(&mut c.v, n, self.needs, &self.shader);
         c.lit = true;
@@ -484,23 +487,17 @@ impl<const L: usize> Corners<L> for Uncached {
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
         self.0 = idx.map(|i| pass.corner(i));
-        let [Some(a), Some(b), Some(c)] = &self.0 else {
-            return None;
-        };
-        Some(([a.out, b.out, c.out], [a.pos, b.pos, c.pos]))
+        let c = all3(self.0)?;
+        Some((c.map(|c| c.out), c.map(|c| c.pos)))
     }
 
     fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
-        let mut v = [None; 3];
-        for ((v, c), i) in v.iter_mut().zip(&mut self.0).zip(idx) {
-            let c = c.as_mut()?;
-            pass.light(c, i);
-            *v = Some(c.v);
-        }
-        let [Some(a), Some(b), Some(c)] = v else {
-            return None;
-        };
-        Some([a, b, c])
+        let corners = &mut self.0;
+        all3(core::array::from_fn(|k| {
+            let c = corners[k].as_mut()?;
+            pass.light(c, idx[k]);
+            Some(c.v)
+        }))
     }
 }
 
@@ -513,33 +510,32 @@ impl<const L: usize> Corners<L> for Cached<'_> {
         pass: &MeshPass<'_, L>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
-        let mut out = [0; 3];
-        let mut pos = [Position::new(Default::default(), Default::default(), 0); 3];
-        for (k, i) in idx.into_iter().enumerate() {
-            let slot = self.0.get_mut(i)?;
+        let slots = &mut self.0;
+        let c = all3(core::array::from_fn(|k| {
+            let slot = slots.get_mut(idx[k])?;
             if slot.0.is_none() {
-                slot.0 = Some(pass.corner(i)?);
+                slot.0 = Some(pass.corner(idx[k])?);
             }
-            let c = slot.0.as_ref()?;
-            out[k] = c.out;
-            pos[k] = c.pos;
-        }
-        Some((out, pos))
+            slot.0
+        }))?;
+        Some((c.map(|c| c.out), c.map(|c| c.pos)))
     }
 
     fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
-        let mut v = [None; 3];
-        for (v, i) in v.iter_mut().zip(idx) {
-            let c = self.0.get_mut(i)?.0.as_mut()?;
-            if !c.lit {
-                pass.light(c, i);
-            }
-            *v = Some(c.v);
-        }
-        let [Some(a), Some(b), Some(c)] = v else {
-            return None;
-        };
-        Some([a, b, c])
+        let slots = &mut self.0;
+        all3(core::array::from_fn(|k| {
+            let c = slots.get_mut(idx[k])?.0.as_mut()?;
+            pass.light(c, idx[k]);
+            Some(c.v)
+        }))
+    }
+}
+
+/// All three, or `None` if one is missing.
+fn all3<T: Copy>(v: [Option<T>; 3]) -> Option<[T; 3]> {
+    match v {
+        [Some(a), Some(b), Some(c)] => Some([a, b, c]),
+        _ => None,
     }
 }
 
@@ -640,11 +636,13 @@ where
         Method::Phong => {
             let (values, origin, shift) = phong_values(piece);
             raster.draw_linear(target, pos, cull, values, |d| {
-                let r = recip_u64(d.unsigned_abs());
+                // Per primitive: the reciprocal of D and the shift that
+                // turn the offsets' numerators into view-space positions.
+                let map = recip_u64(d.unsigned_abs()).map(|r| PositionMap::new(r, shift));
                 move |l: &[i64; 6]| {
                     let n = normalize_i64([l[0], l[1], l[2]]).unwrap_or([0; 3]);
-                    let p = match r {
-                        Some(r) => position(origin, [l[3], l[4], l[5]], r, shift),
+                    let p = match &map {
+                        Some(map) => map.at(origin, [l[3], l[4], l[5]]),
                         None => origin,
                     };
                     color(shader.intensity(n, p), alpha)
@@ -654,24 +652,39 @@ where
     }
 }
 
-/// The view-space position at a sample: `origin + (L / D) 2^shift`, with
-/// `1 / D = m 2^(exp - 31)` from [`recip_u64`].
-#[inline(always)]
-fn position(origin: [i64; 3], l: [i64; 3], r: crate::num::Recip, shift: u32) -> [i64; 3] {
-    let right = 31 - r.exp() - shift as i32;
-    let m = i128::from(r.mantissa().to_bits());
-    core::array::from_fn(|k| {
-        // |L| < 2^63 and m < 2^32: the product is below 2^95.
-        let q = i128::from(l[k]) * m;
-        let q = if right > 0 {
-            (q + (1 << (right - 1))) >> right
-        } else {
-            q << (-right).min(32)
-        };
-        // The sample's position lies between the primitive's vertices,
-        // within I32F32 (up to the rounding of the offsets).
-        (i128::from(origin[k]) + q).clamp(i64::MIN.into(), i64::MAX.into()) as i64
-    })
+/// `origin + (L / D) 2^shift` for one primitive, with `1 / D = m 2^(exp -
+/// 31)` from [`recip_u64`]: the multiplier and the shift are fixed per
+/// primitive, so a sample costs three products and shifts.
+struct PositionMap {
+    m: i128,
+    right: i32,
+}
+
+impl PositionMap {
+    fn new(r: crate::num::Recip, shift: u32) -> Self {
+        Self {
+            m: i128::from(r.mantissa().to_bits()),
+            right: 31 - r.exp() - shift as i32,
+        }
+    }
+
+    /// The view-space position at a sample with offset numerators `l`.
+    #[inline(always)]
+    fn at(&self, origin: [i64; 3], l: [i64; 3]) -> [i64; 3] {
+        let right = self.right;
+        core::array::from_fn(|k| {
+            // |L| < 2^63 and m < 2^32: the product is below 2^95.
+            let q = i128::from(l[k]) * self.m;
+            let q = if right > 0 {
+                (q + (1 << (right - 1))) >> right
+            } else {
+                q << (-right).min(32)
+            };
+            // The sample's position lies between the primitive's vertices,
+            // within I32F32 (up to the rounding of the offsets).
+            (i128::from(origin[k]) + q).clamp(i64::MIN.into(), i64::MAX.into()) as i64
+        })
+    }
 }
 
 /// Phong's per-vertex values with positions: the normal, then the view
