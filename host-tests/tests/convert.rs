@@ -219,9 +219,9 @@ fn flat_colors_dither_to_their_mean_through_a_flush() {
     let mut max_dev = 0.0f64;
     for v in (0..=255u8).step_by(5) {
         let frame = Frame::<8, 8>::new(color(v, 255 - v, v / 2));
-        let mut d565 = Recorder::<Rgb565>::default();
+        let mut d565 = Recorder::<Rgb565>::new(64, 64);
         flush_as(&frame, &mut d565, Conversion::Ordered).unwrap();
-        let mut d4 = Recorder::<Gray4>::default();
+        let mut d4 = Recorder::<Gray4>::new(64, 64);
         flush_as(&frame, &mut d4, Conversion::Ordered).unwrap();
         let colors = &d565.fills[0].1;
         let mean =
@@ -261,48 +261,10 @@ fn gradient() -> Frame<16, 12> {
     frame
 }
 
-/// A display that records how it was drawn to.
-struct Recorder<C> {
-    fills: Vec<(Rectangle, Vec<C>)>,
-    single_pixels: usize,
-}
+#[path = "common/recorder.rs"]
+mod recorder;
 
-impl<C> Default for Recorder<C> {
-    fn default() -> Self {
-        Self {
-            fills: Vec::new(),
-            single_pixels: 0,
-        }
-    }
-}
-
-impl<C> OriginDimensions for Recorder<C> {
-    fn size(&self) -> Size {
-        Size::new(64, 64)
-    }
-}
-
-impl<C: PixelColor> DrawTarget for Recorder<C> {
-    type Color = C;
-    type Error = core::convert::Infallible;
-
-    fn draw_iter<I: IntoIterator<Item = Pixel<C>>>(
-        &mut self,
-        pixels: I,
-    ) -> Result<(), Self::Error> {
-        self.single_pixels += pixels.into_iter().count();
-        Ok(())
-    }
-
-    fn fill_contiguous<I: IntoIterator<Item = C>>(
-        &mut self,
-        area: &Rectangle,
-        colors: I,
-    ) -> Result<(), Self::Error> {
-        self.fills.push((*area, colors.into_iter().collect()));
-        Ok(())
-    }
-}
+use recorder::Recorder;
 
 /// The expected colors of `frame`'s rows `y0..`, columns `x0..`, placed at
 /// frame position `(x0, y0)`, from the reference functions.
@@ -334,14 +296,14 @@ fn one_fill_contiguous_call_with_the_expected_colors() {
     let frame = gradient();
     let full = Rectangle::new(Point::zero(), Size::new(16, 12));
     for conv in [Conversion::Nearest, Conversion::Ordered] {
-        let mut d = Recorder::<Rgb565>::default();
+        let mut d = Recorder::<Rgb565>::new(64, 64);
         flush_as(&frame, &mut d, conv).unwrap();
         assert_eq!(d.single_pixels, 0);
         assert_eq!(d.fills.len(), 1);
         assert_eq!(d.fills[0].0, full);
         assert_eq!(d.fills[0].1, expected_565(&frame, conv), "{conv:?}");
 
-        let mut g4 = Recorder::<Gray4>::default();
+        let mut g4 = Recorder::<Gray4>::new(64, 64);
         flush_as(&frame, &mut g4, conv).unwrap();
         assert_eq!((g4.fills.len(), g4.single_pixels), (1, 0));
         let want: Vec<Gray4> = frame
@@ -361,7 +323,7 @@ fn one_fill_contiguous_call_with_the_expected_colors() {
             .collect();
         assert_eq!(g4.fills[0], (full, want));
 
-        let mut g8 = Recorder::<Gray8>::default();
+        let mut g8 = Recorder::<Gray8>::new(64, 64);
         flush_as(&frame, &mut g8, conv).unwrap();
         let want: Vec<Gray8> = frame
             .pixels()
@@ -369,7 +331,7 @@ fn one_fill_contiguous_call_with_the_expected_colors() {
             .collect();
         assert_eq!(g8.fills, vec![(full, want)]);
 
-        let mut c8 = Recorder::<Rgb888>::default();
+        let mut c8 = Recorder::<Rgb888>::new(64, 64);
         flush_as(&frame, &mut c8, conv).unwrap();
         let want: Vec<Rgb888> = frame
             .pixels()
@@ -434,9 +396,9 @@ fn a_band_dithers_like_the_same_rows_of_the_full_frame() {
 
         // Gray4 through a recorder: the band's colors are the full frame's
         // from row y0 on, in one call at the offset.
-        let mut full4 = Recorder::<Gray4>::default();
+        let mut full4 = Recorder::<Gray4>::new(64, 64);
         flush_as(&frame, &mut full4, Conversion::Ordered).unwrap();
-        let mut part4 = Recorder::<Gray4>::default();
+        let mut part4 = Recorder::<Gray4>::new(64, 64);
         flush_at(&band, &mut part4, (0, y0), Conversion::Ordered).unwrap();
         assert_eq!(part4.fills.len(), 1);
         assert_eq!(
@@ -448,9 +410,9 @@ fn a_band_dithers_like_the_same_rows_of_the_full_frame() {
     // same two rows down): the test above can fail.
     let mut storage = band_storage(&frame, 5);
     let band = FrameBuf::new(&mut storage, 16, 7).unwrap();
-    let mut at0 = Recorder::<Rgb565>::default();
+    let mut at0 = Recorder::<Rgb565>::new(64, 64);
     flush_as(&band, &mut at0, Conversion::Ordered).unwrap();
-    let mut full = Recorder::<Rgb565>::default();
+    let mut full = Recorder::<Rgb565>::new(64, 64);
     flush_as(&frame, &mut full, Conversion::Ordered).unwrap();
     assert_ne!(at0.fills[0].1[..], full.fills[0].1[5 * 16..]);
 }
@@ -464,7 +426,7 @@ fn a_horizontal_offset_shifts_area_and_dither() {
         .flat_map(|y| frame.row(y)[6..10].iter().copied())
         .collect();
     let strip = FrameBuf::new(&mut storage, 4, 12).unwrap();
-    let mut d = Recorder::<Rgb565>::default();
+    let mut d = Recorder::<Rgb565>::new(64, 64);
     flush_at(&strip, &mut d, (6, 0), Conversion::Ordered).unwrap();
     assert_eq!(
         d.fills[0].0,

@@ -43,50 +43,10 @@ fn colors(pixels: &[RgbaZ]) -> Vec<Rgba> {
     pixels.iter().map(|p| p.color).collect()
 }
 
-/// A display that records how it was drawn to.
-struct Recorder<C> {
-    size: Size,
-    fills: Vec<(Rectangle, Vec<C>)>,
-    single_pixels: usize,
-}
+#[path = "common/recorder.rs"]
+mod recorder;
 
-impl<C> Recorder<C> {
-    fn new(w: u16, h: u16) -> Self {
-        Self {
-            size: Size::new(u32::from(w), u32::from(h)),
-            fills: Vec::new(),
-            single_pixels: 0,
-        }
-    }
-}
-
-impl<C> OriginDimensions for Recorder<C> {
-    fn size(&self) -> Size {
-        self.size
-    }
-}
-
-impl<C: PixelColor> DrawTarget for Recorder<C> {
-    type Color = C;
-    type Error = core::convert::Infallible;
-
-    fn draw_iter<I: IntoIterator<Item = Pixel<C>>>(
-        &mut self,
-        pixels: I,
-    ) -> Result<(), Self::Error> {
-        self.single_pixels += pixels.into_iter().count();
-        Ok(())
-    }
-
-    fn fill_contiguous<I: IntoIterator<Item = C>>(
-        &mut self,
-        area: &Rectangle,
-        colors: I,
-    ) -> Result<(), Self::Error> {
-        self.fills.push((*area, colors.into_iter().collect()));
-        Ok(())
-    }
-}
+use recorder::Recorder;
 
 /// The one fill a recorder received: its area must be the whole `w x h`
 /// frame at the origin, and no single pixel may have been drawn.

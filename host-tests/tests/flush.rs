@@ -103,45 +103,15 @@ fn rgb565_keeps_full_channels_full() {
     );
 }
 
-/// A display that records how it was drawn to.
-#[derive(Default)]
-struct Recorder {
-    fills: Vec<(Rectangle, Vec<Rgb888>)>,
-    single_pixels: usize,
-}
+#[path = "common/recorder.rs"]
+mod recorder;
 
-impl OriginDimensions for Recorder {
-    fn size(&self) -> Size {
-        Size::new(16, 12)
-    }
-}
-
-impl DrawTarget for Recorder {
-    type Color = Rgb888;
-    type Error = core::convert::Infallible;
-
-    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(
-        &mut self,
-        pixels: I,
-    ) -> Result<(), Self::Error> {
-        self.single_pixels += pixels.into_iter().count();
-        Ok(())
-    }
-
-    fn fill_contiguous<I: IntoIterator<Item = Rgb888>>(
-        &mut self,
-        area: &Rectangle,
-        colors: I,
-    ) -> Result<(), Self::Error> {
-        self.fills.push((*area, colors.into_iter().collect()));
-        Ok(())
-    }
-}
+use recorder::Recorder;
 
 #[test]
 fn one_fill_contiguous_call_in_row_order() {
     let frame = scene();
-    let mut display = Recorder::default();
+    let mut display = Recorder::<Rgb888>::new(16, 12);
     flush(&frame, &mut display).unwrap();
     assert_eq!(display.single_pixels, 0);
     assert_eq!(display.fills.len(), 1);
@@ -156,7 +126,10 @@ fn frame_buf_flushes_like_a_frame() {
     let frame = scene();
     let mut storage: Vec<RgbaZ> = frame.pixels().copied().collect();
     let buf = FrameBuf::new(&mut storage, 16, 12).unwrap();
-    let (mut a, mut b) = (Recorder::default(), Recorder::default());
+    let (mut a, mut b) = (
+        Recorder::<Rgb888>::new(16, 12),
+        Recorder::<Rgb888>::new(16, 12),
+    );
     flush(&frame, &mut a).unwrap();
     flush(&buf, &mut b).unwrap();
     assert_eq!(a.fills, b.fills);
