@@ -21,39 +21,10 @@ fn pow2(k: i32) -> f64 {
     2f64.powi(k)
 }
 
-/// Max, mean and count of absolute errors.
-#[derive(Default)]
-struct Stats {
-    max: f64,
-    sum: f64,
-    n: u64,
-    worst: String,
-}
+#[path = "common/stats.rs"]
+mod stats;
 
-impl Stats {
-    fn add(&mut self, err: f64, what: impl FnOnce() -> String) {
-        self.sum += err;
-        self.n += 1;
-        if err > self.max {
-            self.max = err;
-            self.worst = what();
-        }
-    }
-
-    fn mean(&self) -> f64 {
-        self.sum / self.n as f64
-    }
-
-    fn print(&self, label: &str, unit: &str) {
-        println!(
-            "{label}: {} inputs, max {:.4} {unit}, mean {:.4} {unit} (worst: {})",
-            self.n,
-            self.max,
-            self.mean(),
-            self.worst
-        );
-    }
-}
+use stats::Stats;
 
 /// A random `u64` with a uniformly random bit length in 1..=64.
 fn log_uniform_u64(rng: &mut Pcg64Mcg) -> u64 {

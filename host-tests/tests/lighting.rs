@@ -34,35 +34,10 @@ fn bound(k: usize) -> f64 {
 /// Light capacity of the tests.
 const L: usize = 4;
 
-/// Max, mean and count of absolute errors.
-#[derive(Default)]
-struct Stats {
-    max: f64,
-    sum: f64,
-    n: u64,
-    worst: String,
-}
+#[path = "common/stats.rs"]
+mod stats;
 
-impl Stats {
-    fn add(&mut self, err: f64, what: impl FnOnce() -> String) {
-        self.sum += err;
-        self.n += 1;
-        if err > self.max {
-            self.max = err;
-            self.worst = what();
-        }
-    }
-
-    fn print(&self, label: &str) {
-        println!(
-            "{label}: {} channel values, max {:.4}, mean {:.5} units of 8.8 (worst: {})",
-            self.n,
-            self.max,
-            self.sum / self.n as f64,
-            self.worst
-        );
-    }
-}
+use stats::Stats;
 
 fn fx16(x: f64) -> I16F16 {
     I16F16::from_num(x)
@@ -355,9 +330,9 @@ fn random_scenes_match_the_oracle() {
             }
         }
     }
-    all.print(&format!("lighting, {evals} evaluations"));
+    all.print(&format!("lighting, {evals} evaluations"), "units of 8.8");
     for (n, s) in &by_n {
-        s.print(&format!("  n = {n}"));
+        s.print(&format!("  n = {n}"), "units of 8.8");
         assert!(s.n > 5_000, "n = {n}: only {} values", s.n);
     }
     assert!(evals >= 100_000);
@@ -543,5 +518,5 @@ fn exponents_near_the_highlight() {
             }
         }
     }
-    st.print("specular near the highlight, n = 1..=1024");
+    st.print("specular near the highlight, n = 1..=1024", "units of 8.8");
 }
