@@ -313,7 +313,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         &self,
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        self.run(&mut Uncached([None; 3]), visit)
+        self.run(&mut Uncached([None; 3]), |_| true, visit)
     }
 
     /// [`MeshPass::for_each`], transforming and lighting each vertex once:
@@ -329,12 +329,17 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         cache: &mut [VertexSlot],
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        let n = self.draw.mesh.positions().len();
-        let cache = cache
-            .get_mut(..n)
-            .ok_or(DrawError::CacheTooSmall { needed: n })?;
+        let cache = self.slots(cache)?;
         cache.fill(VertexSlot::EMPTY);
-        self.run(&mut Cached(cache), visit)
+        self.run(&mut Cached(cache), |_| true, visit)
+    }
+
+    /// The first slot of `cache` for every mesh vertex.
+    fn slots<'c>(&self, cache: &'c mut [VertexSlot]) -> Result<&'c mut [VertexSlot], DrawError> {
+        let n = self.draw.mesh.positions().len();
+        cache
+            .get_mut(..n)
+            .ok_or(DrawError::CacheTooSmall { needed: n })
     }
 
     /// Mesh vertex `i` projected, unlit.
@@ -362,9 +367,15 @@ impl<'a, const L: usize> MeshPass<'a, L> {
 
     /// The primitive stage over the mesh's triangles, the vertices from
     /// `corners`.
+    ///
+    /// `wanted` sees the snapped positions of each triangle that needs no
+    /// clipping once it has passed culling, before its vertices are lit:
+    /// `false` skips it as if `visit` had drawn it (strip rendering drops a
+    /// band's other triangles there, so it lights only its own).
     fn run(
         &self,
         corners: &mut impl Corners<L>,
+        wanted: impl Fn(&[Position; 3]) -> bool,
         mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
         let mut stats = DrawStats::default();
@@ -386,6 +397,10 @@ impl<'a, const L: usize> MeshPass<'a, L> {
                 let d = area2(&pos, self.subpixel_bits);
                 if d == 0 || self.draw.cull.drops_area(d) {
                     stats.culled += 1;
+                    continue;
+                }
+                if !wanted(&pos) {
+                    stats.drawn += 1;
                     continue;
                 }
             }

@@ -4,7 +4,8 @@
 //! frame, with the full frame's size (so every primitive is snapped, clipped
 //! and culled exactly as in the full frame); only the primitives whose
 //! snapped rows of samples meet the band's rows reach the rasterizer, the
-//! others are dropped before triangle setup, and the rasterizer clips the
+//! others are dropped before triangle setup (and, when they need no
+//! clipping, before their vertices are lit), and the rasterizer clips the
 //! rest to the band's rows. The bands of a frame, put together, are the full
 //! frame bit for bit (see [`crate::target::band`]).
 //!
@@ -15,8 +16,9 @@
 //!
 //! - Without a vertex cache ([`MeshPass::draw_band`] with `None`, or
 //!   [`draw_band`] with `None`), every band redoes the vertex and primitive
-//!   stages for the whole mesh: `bands x` the full frame's vertex work, and
-//!   no RAM beyond the band. Right for few bands, or when RAM is the limit.
+//!   stages for the whole mesh: `bands x` the full frame's projections
+//!   (lighting only for the triangles that meet the band), and no RAM
+//!   beyond the band. Right for few bands, or when RAM is the limit.
 //! - With a cache of one [`VertexSlot`] a mesh vertex (about 100 bytes
 //!   each) kept between the bands ([`MeshPass::draw_band`] with `Some`,
 //!   cleared once a frame by [`MeshPass::clear_cache`]), each vertex is
@@ -82,7 +84,9 @@
 use fixed::types::I16F16;
 
 use super::corner::area2;
-use super::{Cached, Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, VertexSlot};
+use super::{
+    Cached, Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, Uncached, VertexSlot,
+};
 use crate::light::Lights;
 use crate::raster::{Interpolation, Position, Rasterizer};
 use crate::target::band::{Band, RowWindow};
@@ -121,9 +125,10 @@ pub fn sample_rows(positions: &[Position; 3], s: u32) -> (i32, i32) {
     ((lo - half + (1 << s) - 1) >> s, (hi - half) >> s)
 }
 
-/// Whether the rows of `prim` meet the window `(first, end)`.
-fn touches(prim: &Primitive, window: (u16, u16), s: u32) -> bool {
-    let (first, last) = sample_rows(&prim.positions, s);
+/// Whether the rows of the snapped triangle `positions` meet the window
+/// `(first, end)`.
+fn touches(positions: &[Position; 3], window: (u16, u16), s: u32) -> bool {
+    let (first, last) = sample_rows(positions, s);
     first <= last && first < i32::from(window.1) && last >= i32::from(window.0)
 }
 
@@ -143,11 +148,7 @@ impl<const L: usize> MeshPass<'_, L> {
         cache: &mut [VertexSlot],
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        let n = self.draw.mesh.positions().len();
-        let cache = cache
-            .get_mut(..n)
-            .ok_or(DrawError::CacheTooSmall { needed: n })?;
-        self.run(&mut Cached(cache), visit)
+        self.run(&mut Cached(self.slots(cache)?), |_| true, visit)
     }
 
     /// Empties the first slot of `cache` for every mesh vertex, for
@@ -158,16 +159,13 @@ impl<const L: usize> MeshPass<'_, L> {
     /// [`DrawError::CacheTooSmall`] when `cache` has fewer slots than the
     /// mesh has vertices.
     pub fn clear_cache(&self, cache: &mut [VertexSlot]) -> Result<(), DrawError> {
-        let n = self.draw.mesh.positions().len();
-        cache
-            .get_mut(..n)
-            .ok_or(DrawError::CacheTooSmall { needed: n })?
-            .fill(VertexSlot::EMPTY);
+        self.slots(cache)?.fill(VertexSlot::EMPTY);
         Ok(())
     }
 
     /// Draws the pass's primitives that meet `band`'s rows into it; the
-    /// others are dropped before triangle setup.
+    /// others are dropped before triangle setup, and those that need no
+    /// clipping before their vertices are lit.
     ///
     /// The pass must have been made for the band's frame size (the
     /// rasterizer refuses another size only when it exceeds the guard band,
@@ -194,7 +192,9 @@ impl<const L: usize> MeshPass<'_, L> {
         let cull = self.draw.cull;
         let mut set_up = 0;
         let visit = |prim: &Primitive| {
-            if touches(prim, window, S) {
+            // Triangles that need no clipping were tested before lighting
+            // (`wanted` below); the pieces of clipped ones are tested here.
+            if touches(&prim.positions, window, S) {
                 set_up += 1;
                 self.draw(raster, &mut *band, prim)
             } else {
@@ -204,9 +204,10 @@ impl<const L: usize> MeshPass<'_, L> {
                 Ok(d != 0 && !cull.drops_area(d))
             }
         };
+        let wanted = |positions: &[Position; 3]| touches(positions, window, S);
         let frame = match cache {
-            Some(cache) => self.for_each_reusing(cache, visit)?,
-            None => self.for_each(visit)?,
+            Some(cache) => self.run(&mut Cached(self.slots(cache)?), wanted, visit)?,
+            None => self.run(&mut Uncached([None; 3]), wanted, visit)?,
         };
         Ok(BandStats { frame, set_up })
     }
