@@ -11,6 +11,9 @@
 //! - [`render`]: draws a checked scene into memory with the core, 3D scenes
 //!   through its pipeline;
 //! - [`png_out`]: encodes a target's color (8-bit RGBA) and depth (16-bit grey);
+//! - [`hash`]: the FNV-1a frame hash the firmware prints, for `--hash`;
+//! - [`gray4`]: what a 4-bit grey display shows (the core's ordered-dither
+//!   `Gray4` conversion) and its 8-bit grey PNG, for `--gray4`;
 //! - [`cli`]: the `fixel-render` command line;
 //! - [`footprint`]: the `fixel-footprint` command, the RAM of a
 //!   configuration from the core's type sizes and the flash of a firmware;
@@ -23,6 +26,8 @@
 pub mod cli;
 pub mod footprint;
 pub mod gallery;
+pub mod gray4;
+pub mod hash;
 pub mod mesh;
 pub mod obj;
 pub mod png_out;

@@ -10,7 +10,13 @@ pub fn color_png<T: Target + ?Sized>(target: &T) -> Result<Vec<u8>, EncodingErro
     for y in 0..target.height() {
         data.extend(target.row(y).iter().flat_map(|p| p.color.to_array()));
     }
-    encode(target, ColorType::Rgba, BitDepth::Eight, &data)
+    encode(
+        target.width(),
+        target.height(),
+        ColorType::Rgba,
+        BitDepth::Eight,
+        &data,
+    )
 }
 
 /// The depth of every pixel as a greyscale PNG, 16 bits per sample: exactly
@@ -20,25 +26,30 @@ pub fn depth_png<T: Target + ?Sized>(target: &T) -> Result<Vec<u8>, EncodingErro
     for y in 0..target.height() {
         data.extend(target.row(y).iter().flat_map(|p| p.z.to_be_bytes()));
     }
-    encode(target, ColorType::Grayscale, BitDepth::Sixteen, &data)
+    encode(
+        target.width(),
+        target.height(),
+        ColorType::Grayscale,
+        BitDepth::Sixteen,
+        &data,
+    )
 }
 
 fn samples<T: Target + ?Sized>(target: &T) -> usize {
     usize::from(target.width()) * usize::from(target.height())
 }
 
-fn encode<T: Target + ?Sized>(
-    target: &T,
+/// A `width x height` PNG of `data`, samples row after row in `color` and
+/// `depth` (big-endian above 8 bits, as PNG stores them).
+pub(crate) fn encode(
+    width: u16,
+    height: u16,
     color: ColorType,
     depth: BitDepth,
     data: &[u8],
 ) -> Result<Vec<u8>, EncodingError> {
     let mut out = Vec::new();
-    let mut encoder = png::Encoder::new(
-        &mut out,
-        u32::from(target.width()),
-        u32::from(target.height()),
-    );
+    let mut encoder = png::Encoder::new(&mut out, u32::from(width), u32::from(height));
     encoder.set_color(color);
     encoder.set_depth(depth);
     let mut writer = encoder.write_header()?;

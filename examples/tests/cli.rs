@@ -2,59 +2,14 @@
 //! with frames the core renders in-process, and every kind of bad input
 //! refused with exit status 2, a message naming the key path, and no file.
 
+mod common;
+
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
+use common::{depth_samples, fixel_render, rgba_pixels, stderr, TempDir};
 use fixel::fixed::types::I16F16;
 use fixel::{Exact, Fast, Frame, Interpolation, Rasterizer, Rgba, ScreenVertex, Shading, Z_FAR};
-use png::{BitDepth, ColorType};
-
-/// A fresh directory under the system's temporary directory, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(name: &str) -> Self {
-        static NEXT: AtomicUsize = AtomicUsize::new(0);
-        let unique = NEXT.fetch_add(1, Ordering::Relaxed);
-        let dir =
-            std::env::temp_dir().join(format!("fixel-cli-{}-{name}-{unique}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).expect("create the temporary directory");
-        Self(dir)
-    }
-
-    fn path(&self, name: &str) -> PathBuf {
-        self.0.join(name)
-    }
-
-    /// Writes `text` to `name` and returns its path.
-    fn file(&self, name: &str, text: &str) -> PathBuf {
-        let path = self.path(name);
-        fs::write(&path, text).expect("write a test input");
-        path
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
-
-/// Runs `fixel-render` in `dir` with `args`.
-fn fixel_render(dir: &TempDir, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fixel-render"))
-        .args(args)
-        .current_dir(&dir.0)
-        .output()
-        .expect("run fixel-render")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
 
 /// The scene file that is DESIGN.md's example.
 fn design_example_file() -> PathBuf {
@@ -84,49 +39,6 @@ fn design_example_frame<M: Interpolation>() -> Frame<64, 48> {
         )
         .expect("the example lies inside the guard band");
     frame
-}
-
-/// A decoded PNG: its header and its samples.
-struct Decoded {
-    info: png::OutputInfo,
-    data: Vec<u8>,
-}
-
-fn decode(path: &Path) -> Decoded {
-    let file = fs::File::open(path).unwrap_or_else(|e| panic!("open {}: {e}", path.display()));
-    let mut reader = png::Decoder::new(file).read_info().expect("a PNG header");
-    let mut data = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut data).expect("a PNG frame");
-    data.truncate(info.buffer_size());
-    Decoded { info, data }
-}
-
-/// The PNG's RGBA pixels, checking the format on the way.
-fn rgba_pixels(path: &Path, width: u32, height: u32) -> Vec<[u8; 4]> {
-    let png = decode(path);
-    assert_eq!((png.info.width, png.info.height), (width, height));
-    assert_eq!(
-        (png.info.color_type, png.info.bit_depth),
-        (ColorType::Rgba, BitDepth::Eight)
-    );
-    png.data
-        .chunks_exact(4)
-        .map(|c| [c[0], c[1], c[2], c[3]])
-        .collect()
-}
-
-/// The PNG's 16-bit grey samples (big-endian in the file), checking the format.
-fn depth_samples(path: &Path, width: u32, height: u32) -> Vec<u16> {
-    let png = decode(path);
-    assert_eq!((png.info.width, png.info.height), (width, height));
-    assert_eq!(
-        (png.info.color_type, png.info.bit_depth),
-        (ColorType::Grayscale, BitDepth::Sixteen)
-    );
-    png.data
-        .chunks_exact(2)
-        .map(|c| u16::from_be_bytes([c[0], c[1]]))
-        .collect()
 }
 
 /// Renders DESIGN.md's example with the CLI and checks both PNGs against the
@@ -314,7 +226,7 @@ fn refuse(name: &str, scene: Option<&str>, args: &[&str], code: i32, expected: &
         message.starts_with("fixel-render: error: "),
         "{name}: {message:?}"
     );
-    for file in ["out.png", "out-depth.png"] {
+    for file in ["out.png", "out-depth.png", "out-gray.png"] {
         assert!(!dir.path(file).exists(), "{name}: {file} was written");
     }
 }
@@ -592,7 +504,13 @@ fn help_prints_the_usage() {
     let out = fixel_render(&dir, &["--help"]);
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("Usage: fixel-render SCENE.json --color OUT.png [--depth OUT_DEPTH.png] [--mode exact|fast]"));
+    assert!(text.contains(
+        "Usage: fixel-render SCENE.json [--color OUT.png] [--depth OUT_DEPTH.png]\n\
+         \x20                   [--gray4 OUT_GRAY.png] [--hash] [--mode exact|fast]"
+    ));
+    for option in ["--color", "--depth", "--gray4", "--hash", "--mode"] {
+        assert!(text.contains(&format!("\n  {option} ")), "{option}");
+    }
     let out = fixel_render(&dir, &[]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("missing the scene file"));

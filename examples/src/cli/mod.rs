@@ -1,19 +1,24 @@
-//! The `fixel-render` command: read a scene, render it, write the PNGs.
+//! The `fixel-render` command: read a scene, render it, write the PNGs and
+//! print the frame's hash.
 //!
 //! Everything that can be refused is checked before the first byte is
 //! written: the arguments, the scene (parsed, checked and rendered into
-//! memory) and the PNG encoding. Only then are the files written.
+//! memory) and the PNG encoding. Only then are the files written, and only
+//! when all are written is the hash printed.
 
 mod args;
 
 use std::ffi::OsString;
 use std::fmt;
 use std::fs;
+use std::io::{self, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
-pub use args::{parse_args, Command, Options, UsageError};
+pub use args::{parse_args, Command, Options, Output, UsageError};
 
+use crate::gray4::{gray4_png, to_gray4};
+use crate::hash::Fnv1a;
 use crate::png_out::{color_png, depth_png};
 use crate::render::render_any;
 use crate::scene::AnyScene;
@@ -25,13 +30,23 @@ const NAME: &str = "fixel-render";
 pub const USAGE: &str = "\
 fixel-render: renders a scene file with the fixel rasterizer
 
-Usage: fixel-render SCENE.json --color OUT.png [--depth OUT_DEPTH.png] [--mode exact|fast]
+Usage: fixel-render SCENE.json [--color OUT.png] [--depth OUT_DEPTH.png]
+                    [--gray4 OUT_GRAY.png] [--hash] [--mode exact|fast]
 
 Options:
-  --color OUT.png        write the frame's R, G, B, A as an 8-bit RGBA PNG (required)
+  --color OUT.png        write the frame's R, G, B, A as an 8-bit RGBA PNG
+                         (required unless --gray4 or --hash is given)
   --depth OUT_DEPTH.png  write the frame's Z as a 16-bit greyscale PNG
+  --gray4 OUT_GRAY.png   write what a 4-bit grey display shows: Rec. 601 luma
+                         to Gray4 with the 4x4 ordered dither, as an 8-bit
+                         greyscale PNG of level * 17 (0..=255)
+  --hash                 print `fnv1a=xxxxxxxx`, the 32-bit FNV-1a of every
+                         pixel, row after row, as R, G, B, A and Z (2 bytes,
+                         little-endian): what the Cortex-M firmware prints
   --mode exact|fast      attribute interpolation: exact (default) or fast
   -h, --help             print this help
+
+No two output files may be the same; the hash is printed after they are written.
 
 The scene format is described in DESIGN.md, section \"Scene files\": screen-space
 `triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
@@ -121,18 +136,27 @@ pub fn run<I: IntoIterator<Item = OsString>>(args: I) -> Result<(), Failure> {
     let frame = render_any(&scene, options.mode)
         .map_err(|e| Failure::bad_input(format!("{scene_path}: {e}")))?;
     let encoding = |e: png::EncodingError| Failure::other(format!("cannot encode PNG: {e}"));
-    let color = color_png(&frame).map_err(encoding)?;
-    let depth = match &options.depth {
-        Some(path) => Some((path, depth_png(&frame).map_err(encoding)?)),
-        None => None,
-    };
-    write(&options.color, &color)?;
-    if let Some((path, png)) = depth {
-        if let Err(failure) = write(path, &png) {
-            // All or nothing: do not leave the color file of a failed run.
-            let _ = fs::remove_file(&options.color);
+    let mut files = Vec::new();
+    for (output, path) in options.files() {
+        let png = match output {
+            Output::Color => color_png(&frame),
+            Output::Depth => depth_png(&frame),
+            Output::Gray4 => gray4_png(&to_gray4(&frame)),
+        };
+        files.push((path, png.map_err(encoding)?));
+    }
+    for (i, (path, png)) in files.iter().enumerate() {
+        if let Err(failure) = write(path, png) {
+            // All or nothing: do not leave the files of a failed run.
+            for (written, _) in &files[..i] {
+                let _ = fs::remove_file(written);
+            }
             return Err(failure);
         }
+    }
+    if options.hash {
+        writeln!(io::stdout(), "{}", Fnv1a::of_frame(&frame))
+            .map_err(|e| Failure::other(format!("cannot print the hash: {e}")))?;
     }
     Ok(())
 }
