@@ -24,10 +24,11 @@ thumb_target=${CARGO_TARGET_DIR:-$root/target}/thumb
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-(cd examples/cortex-m && for t in thumbv6m-none-eabi thumbv7em-none-eabihf; do
+(cd examples/cortex-m && for tb in thumbv6m-none-eabi:microbit thumbv7em-none-eabihf:mps2-an386; do
   RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
     CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo build -q --release --locked --target "$t" -Zbuild-std=core --target-dir "$thumb_target"
+    /usr/bin/cargo build -q --release --locked --target "${tb%%:*}" --features "${tb#*:}" \
+    -Zbuild-std=core --target-dir "$thumb_target"
 done)
 
 cat >"$tmp/phase.c" <<'EOF'
@@ -136,7 +137,9 @@ EOF
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/phase.so" "$tmp/phase.c"
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/icount.so" "$icount_src"
 
-phases=(start-up "2D scene" "2D print" "sphere, mesh" flat "(return)" gouraud "(return)" phong "end, print")
+phases=(start-up "2D scene" "2D print" "sphere, mesh" flat "(return)" gouraud "(return)" phong
+  "print, flash mesh" "reference flat" "(return)" "reference gouraud" "(return)" "reference phong"
+  "end, print")
 
 # measure TARGET MACHINE
 measure() {
@@ -153,9 +156,12 @@ measure() {
   addr() { arm-none-eabi-nm "$elf" | awk -v re="$1" '$0 ~ re { print "0x" $1; exit }'; }
   after_bl() { grep -A1 -E "bl(\.w)?[[:space:]]+[0-9a-f]+ <[^>]*$1>" "$dis" | grep -vE 'bl|^--' |
     awk '{ sub(":", "", $1); printf "0x%s\n", $1 }'; }
+  # The reference scene: bands on the M0, a full frame on the M4F.
+  local reference='9reference(11banded|10frame)_hash'
   local marks=(
     "$(addr '8scene_2d$')" "$(after_bl 8scene_2d | head -1)" "$(addr '8scene_3d$')"
-    "$(addr '11banded_hash$')" $(after_bl 11banded_hash)
+    "$(addr '7scene3d11banded_hash$')" $(after_bl 7scene3d11banded_hash)
+    "$(addr "$reference\$")" $(after_bl "$reference")
   )
   local args="out=$tmp/phases,syms=$tmp/syms"
   for m in "${marks[@]}"; do args+=",mark=$m"; done
@@ -179,17 +185,17 @@ measure() {
     }
     { I[$1, $2] += $3; E[$1, $2] += $4; T[$1] += $3; tot += $3; if ($1 > maxp) maxp = $1 }
     END {
-      printf "total (tb-granular): %d\n", tot
-      for (p = 0; p <= maxp; p++) printf "  phase %d %-16s %12d\n", p, P[p + 1], T[p]
+      printf "total (tb-granular): %.0f\n", tot
+      for (p = 0; p <= maxp; p++) printf "  phase %d %-18s %12.0f\n", p, P[p + 1], T[p]
       for (p = 0; p <= maxp; p++) {
-        if (P[p + 1] !~ /^(flat|gouraud|phong)$/) continue
-        printf "-- %s frame: %d instructions\n", P[p + 1], T[p]
+        if (P[p + 1] !~ /^(reference )?(flat|gouraud|phong)$/) continue
+        printf "-- %s frame: %.0f instructions\n", P[p + 1], T[p]
         delete G
         for (s = 0; s <= n; s++) if ((p, s) in I) G[group(N[s])] += I[p, s]
-        for (g in G) printf "   %-30s %10d  %5.1f%%\n", g, G[g], 100 * G[g] / T[p] | "sort -k1,1"
+        for (g in G) printf "   %-30s %12.0f  %5.1f%%\n", g, G[g], 100 * G[g] / T[p] | "sort -k1,1"
         close("sort -k1,1")
         cmd = "sort -rn | head -30 | cut -c1-170"
-        for (s = 0; s <= n; s++) if ((p, s) in I) printf "%10d %7d  %s\n", I[p, s], E[p, s], N[s] | cmd
+        for (s = 0; s <= n; s++) if ((p, s) in I) printf "%12.0f %9.0f  %s\n", I[p, s], E[p, s], N[s] | cmd
         close(cmd)
       }
     }' "$tmp/phases"

@@ -18,7 +18,8 @@ t=thumbv6m-none-eabi
 
 (cd examples/cortex-m &&
   RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo build -q --release --locked --target "$t" -Zbuild-std=core --target-dir "$thumb_target")
+    /usr/bin/cargo build -q --release --locked --target "$t" --features microbit \
+    -Zbuild-std=core --target-dir "$thumb_target")
 elf=$thumb_target/$t/release/fixel-cortex-m
 plugin=$thumb_target/libicount.so
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$plugin" "$plugin_src"

@@ -13,6 +13,7 @@
 #[path = "../../examples/cortex-m/src/scene.rs"]
 mod scene;
 #[path = "../../examples/cortex-m/src/scene3d.rs"]
+#[allow(dead_code)] // `SceneError::Storage` is for reference.rs, not drawn here.
 mod scene3d;
 
 use fixel::pipeline::{draw_mesh, Method};

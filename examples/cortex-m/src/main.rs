@@ -1,15 +1,39 @@
-//! Firmware that draws the 2D scene of [`scene`] in both interpolation
-//! modes and the 3D scene of [`scene3d`] in flat, Gouraud and Phong shading
-//! with fixel, prints the hashes over semihosting and exits QEMU with status
-//! 0 when they are the values the host computes too.
+//! Firmware that draws fixel's test scenes on a Cortex-M under QEMU, prints
+//! their hashes over semihosting and exits QEMU with status 0 when the
+//! pinned ones are the values the host computes too.
+//!
+//! Every board draws the 2D scene of [`scene`] in both interpolation modes
+//! and the small 3D sphere of [`scene3d`] in flat, Gouraud and Phong
+//! shading (hashes pinned in those files), then the 320 x 240 reference
+//! scene of [`reference`] in the three methods, whose hashes
+//! `scripts/firmware.sh` compares with `fixel-render --hash` of the same
+//! scene files on the host:
+//!
+//! | feature | board (QEMU machine) | core | reference scene |
+//! |---|---|---|---|
+//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 4-row bands (7,680 bytes) |
+//! | `mps2-an386` | Arm MPS2 AN386 | Cortex-M4F, 4M RAM | full frame (460,800 bytes) with a vertex cache |
+//! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands, then shown on the 128 x 64 OLED |
 //!
 //! Build and run (rustup, with `rustup target add thumbv6m-none-eabi`):
-//! `cargo run --release --target thumbv6m-none-eabi`.
+//! `cargo run --release --target thumbv6m-none-eabi --features microbit`.
 #![no_std]
 #![no_main]
 
+mod flash_mesh;
+#[cfg(feature = "lm3s6965evb")]
+mod oled;
+// Shared with the host tests, which use all of it; each board draws the
+// reference scene one way (bands or full frame), so some items of these
+// modules go unused on each.
+#[allow(dead_code)]
+mod reference;
 mod scene;
+#[allow(dead_code)]
 mod scene3d;
+
+#[cfg(not(any(feature = "microbit", feature = "mps2-an386", feature = "lm3s6965evb")))]
+compile_error!("enable one board feature: microbit, mps2-an386 or lm3s6965evb");
 
 use core::panic::PanicInfo;
 
@@ -35,6 +59,56 @@ fn scene_3d() -> Hashes3d {
     }
 }
 
+/// Rows of a reference band on the micro:bit: 320 x 4 x 6 = 7,680 bytes of
+/// its 16K.
+#[cfg(feature = "microbit")]
+const REFERENCE_ROWS: u16 = 4;
+/// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
+/// of its 64K.
+#[cfg(feature = "lm3s6965evb")]
+const REFERENCE_ROWS: u16 = 16;
+
+/// The reference scene's hashes, flat, Gouraud, Phong, drawn in bands in a
+/// stack frame of their own.
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[inline(never)]
+fn reference_hashes() -> [u32; 3] {
+    use fixel::RgbaZ;
+    let mesh = flash_mesh::mesh();
+    let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
+    reference::SCENES.map(|(name, method)| {
+        match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage) {
+            Ok(h) => h,
+            Err(e) => panic!("{}: {}", name, e),
+        }
+    })
+}
+
+/// The reference scene's hashes, flat, Gouraud, Phong, each drawn as one
+/// full frame in static RAM with a vertex cache of one slot a vertex.
+#[cfg(feature = "mps2-an386")]
+#[inline(never)]
+fn reference_hashes() -> [u32; 3] {
+    use fixel::pipeline::VertexSlot;
+    use fixel::RgbaZ;
+    const PIXELS: usize = reference::WIDTH as usize * reference::HEIGHT as usize;
+    let storage =
+        cortex_m::singleton!(: [RgbaZ; PIXELS] = [RgbaZ::cleared(fixel::Rgba::BLACK); PIXELS]);
+    let cache = cortex_m::singleton!(
+        : [VertexSlot; flash_mesh::VERTICES] = [VertexSlot::EMPTY; flash_mesh::VERTICES]
+    );
+    let (Some(storage), Some(cache)) = (storage, cache) else {
+        panic!("reference frame taken twice");
+    };
+    let mesh = flash_mesh::mesh();
+    reference::SCENES.map(|(name, method)| {
+        match reference::frame_hash(mesh, method, storage, cache) {
+            Ok(h) => h,
+            Err(e) => panic!("{}: {}", name, e),
+        }
+    })
+}
+
 #[entry]
 fn main() -> ! {
     let sums = scene_2d();
@@ -55,13 +129,58 @@ fn main() -> ! {
         "checksum={:08x}",
         scene3d::combined(sums.exact, sums.fast, &hashes)
     );
-    if sums.as_expected() && hashes.as_expected() {
-        debug::exit(debug::EXIT_SUCCESS);
-    } else {
+    let pinned = sums.as_expected() && hashes.as_expected();
+    if !pinned {
         hprintln!("hashes differ from the pinned values in scene.rs and scene3d.rs");
         debug::exit(debug::EXIT_FAILURE);
     }
+    for ((name, _), hash) in reference::SCENES.iter().zip(reference_hashes()) {
+        hprintln!("{}={:08x}", name, hash);
+    }
+    finish()
+}
+
+/// Exits QEMU with success.
+#[cfg(not(feature = "lm3s6965evb"))]
+fn finish() -> ! {
+    debug::exit(debug::EXIT_SUCCESS);
     loop {}
+}
+
+/// Rows of an OLED band: 128 x 8 x 6 = 6,144 bytes.
+#[cfg(feature = "lm3s6965evb")]
+const OLED_ROWS: u16 = 8;
+
+/// Draws `oled.json` (the reference scene in Gouraud shading at 128 x 64)
+/// in bands onto the board's OLED, each band converted to its 4-bit grey
+/// with the ordered dither and sent in one `fill_contiguous`, prints
+/// `oled=ready` and waits: `scripts/oled-capture.sh` then takes QEMU's
+/// screen and quits.
+#[cfg(feature = "lm3s6965evb")]
+#[inline(never)]
+fn finish() -> ! {
+    use fixel::pipeline::Method;
+    use fixel::target::convert::{flush_at, Conversion};
+    use fixel::RgbaZ;
+    use reference::{OLED_HEIGHT, OLED_WIDTH};
+
+    let mut display = oled::Oled::new();
+    let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
+    let size = (OLED_WIDTH, OLED_HEIGHT);
+    let drawn = reference::banded_scene(flash_mesh::mesh(), Method::Gouraud, size).and_then(|s| {
+        s.draw_bands(OLED_ROWS, &mut storage, |band| {
+            let y0 = band.rows().start;
+            // The display's error type is `Infallible`.
+            let Ok(()) = flush_at(&band.local(), &mut display, (0, y0), Conversion::Ordered);
+        })
+    });
+    if let Err(e) = drawn {
+        panic!("oled scene: {}", e);
+    }
+    hprintln!("oled=ready");
+    loop {
+        cortex_m::asm::wfi();
+    }
 }
 
 /// Reports the panic and exits QEMU with a failure status.

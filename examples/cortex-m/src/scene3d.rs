@@ -34,7 +34,7 @@ use fixel::fixed::types::{I16F16, I2F30, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{draw_band, Camera, DrawError, MeshDraw, Method};
+use fixel::pipeline::{Camera, DrawError, MeshDraw, MeshPass, Method};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
 use fixel::{Cull, Exact, Rasterizer, Rgba, RgbaZ};
@@ -121,7 +121,7 @@ impl Sphere {
     }
 }
 
-/// Why the 3D scene could not be drawn (never, for these constants).
+/// Why a 3D scene could not be drawn (never, for the firmware's constants).
 #[derive(Clone, Copy, Debug)]
 pub enum SceneError {
     /// The sphere.
@@ -136,6 +136,8 @@ pub enum SceneError {
     Band(fixel::target::band::BandError),
     /// The pipeline.
     Draw(DrawError),
+    /// The caller's frame storage has too few pixels.
+    Storage,
 }
 
 impl core::fmt::Display for SceneError {
@@ -147,6 +149,7 @@ impl core::fmt::Display for SceneError {
             Self::Light(e) => write!(f, "lights: {e:?}"),
             Self::Band(e) => write!(f, "band: {e:?}"),
             Self::Draw(e) => write!(f, "pipeline: {e:?}"),
+            Self::Storage => write!(f, "frame storage too small"),
         }
     }
 }
@@ -217,8 +220,94 @@ pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
 /// The rasterizer: exact interpolation, 1/16 pixel subpixel grid.
 pub const RASTER: Rasterizer<Exact, 4> = Rasterizer::<Exact, 4>::new();
 
-/// Draws the frame with `method` band by band into `storage`, hashing each
-/// band's rows as soon as it is drawn, and returns the hash of the frame.
+/// What a frame drawn in bands shows: one mesh draw seen by a camera under
+/// lights, on a background, and the frame's size.
+#[derive(Debug)]
+pub struct BandedScene<'a, const L: usize> {
+    /// The camera.
+    pub camera: Camera,
+    /// The lights, in the camera's view space.
+    pub lights: Lights<L>,
+    /// The mesh, its material and method.
+    pub draw: MeshDraw<'a>,
+    /// The color every band is cleared to.
+    pub background: Rgba,
+    /// The frame's width and height in pixels.
+    pub size: (u16, u16),
+}
+
+impl<const L: usize> BandedScene<'_, L> {
+    /// Draws the frame one band of `rows` rows at a time in `storage` (at
+    /// least `width x rows` pixels), calling `each` with every band once it
+    /// is drawn, top to bottom. One pass for all bands and no vertex cache:
+    /// each band projects the whole mesh again and lights the triangles it
+    /// meets.
+    ///
+    /// # Errors
+    ///
+    /// Any error of the band or the pipeline.
+    pub fn draw_bands(
+        &self,
+        rows: u16,
+        storage: &mut [RgbaZ],
+        mut each: impl FnMut(&mut Band<'_>),
+    ) -> Result<(), SceneError> {
+        let (width, height) = self.size;
+        let pass = MeshPass::new(
+            &RASTER,
+            &self.camera,
+            &self.lights,
+            &self.draw,
+            width,
+            height,
+        )
+        .map_err(SceneError::Draw)?;
+        for y0 in (0..height).step_by(usize::from(rows.max(1))) {
+            let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
+            band.clear(self.background);
+            pass.draw_band(&RASTER, &mut band, None)
+                .map_err(SceneError::Draw)?;
+            each(&mut band);
+        }
+        Ok(())
+    }
+
+    /// The FNV-1a of the frame drawn in bands of `rows` rows
+    /// ([`BandedScene::draw_bands`]): R, G, B, A, Z of every pixel in
+    /// raster order, each band hashed as soon as it is drawn.
+    ///
+    /// # Errors
+    ///
+    /// As [`BandedScene::draw_bands`].
+    pub fn hash_bands(&self, rows: u16, storage: &mut [RgbaZ]) -> Result<u32, SceneError> {
+        let mut hash = Fnv1a::new();
+        self.draw_bands(rows, storage, |band| {
+            for y in band.rows() {
+                hash.pixels(band.row(y).unwrap_or(&[]));
+            }
+        })?;
+        Ok(hash.value())
+    }
+}
+
+/// This scene drawn with `method`.
+///
+/// # Errors
+///
+/// Any error of the camera or lights (none for this scene).
+pub fn banded_scene(mesh: Mesh<'_>, method: Method) -> Result<BandedScene<'_, 1>, SceneError> {
+    let camera = camera()?;
+    Ok(BandedScene {
+        lights: lights(&camera)?,
+        camera,
+        draw: mesh_draw(mesh, method),
+        background: BACKGROUND,
+        size: (WIDTH, HEIGHT),
+    })
+}
+
+/// The hash of the frame drawn with `method` in bands of [`BAND_ROWS`] in
+/// `storage`.
 ///
 /// # Errors
 ///
@@ -228,20 +317,7 @@ pub fn banded_hash(
     method: Method,
     storage: &mut [RgbaZ],
 ) -> Result<u32, SceneError> {
-    let camera = camera()?;
-    let lights = lights(&camera)?;
-    let draw = mesh_draw(mesh, method);
-    let mut hash = Fnv1a::new();
-    for y0 in (0..HEIGHT).step_by(usize::from(BAND_ROWS)) {
-        let mut band =
-            Band::new(storage, WIDTH, HEIGHT, y0, BAND_ROWS).map_err(SceneError::Band)?;
-        band.clear(BACKGROUND);
-        draw_band(&RASTER, &mut band, &camera, &lights, &draw, None).map_err(SceneError::Draw)?;
-        for y in band.rows() {
-            hash.pixels(band.row(y).unwrap_or(&[]));
-        }
-    }
-    Ok(hash.value())
+    banded_scene(mesh, method)?.hash_bands(BAND_ROWS, storage)
 }
 
 /// The 3D scene's hashes, one per method.

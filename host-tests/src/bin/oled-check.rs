@@ -1,7 +1,7 @@
 //! Checks a capture of the lm3s6965evb's OLED against the expected screen:
 //!
 //! ```text
-//! oled-check CAPTURE.ppm EXPECTED.gray4 [--png OUT.png] [--expected-png OUT2.png] [--scale N]
+//! oled-check CAPTURE.ppm EXPECTED.png [--png OUT.png] [--expected-png OUT2.png] [--scale N]
 //! ```
 //!
 //! `CAPTURE.ppm` is QEMU's `screendump` of the board (see
@@ -12,8 +12,8 @@
 //! anything else (a block that is not uniform, a colour that is not grey, a
 //! grey that is not a multiple of 17) is a malformed capture.
 //!
-//! `EXPECTED.gray4` holds 8,192 bytes, one level `0..=15` per pixel, rows of
-//! 128 pixels from the top. The tool prints how many pixels differ (and the
+//! `EXPECTED.png` is the screen as `fixel-render SCENE.json --gray4` writes
+//! it: an 8-bit grey PNG of 128 x 64 whose values are `17 * level`. The tool prints how many pixels differ (and the
 //! first few) and exits 1 if any do, 2 on a usage or input error. `--png`
 //! writes the capture's levels as an 8-bit grey PNG of the screen (grey
 //! `17 * level`, `--scale` times magnified, default 1), `--expected-png` the
@@ -181,18 +181,43 @@ fn capture_levels(ppm: &Ppm) -> Result<Box<Levels>, InputError> {
     Ok(levels)
 }
 
-/// Reads the expected screen: 8,192 bytes, each a level `0..=15`.
+/// Reads the expected screen from a PNG of `fixel-render --gray4`: 8-bit
+/// grey, 128 x 64, each value `17 * level`.
 fn expected_levels(data: &[u8]) -> Result<Box<Levels>, InputError> {
-    let levels: Box<Levels> = data.to_vec().into_boxed_slice().try_into().map_err(|_| {
-        InputError::Format(format!(
-            "expected screen has {} bytes, not {PIXELS}",
-            data.len()
-        ))
-    })?;
-    if let Some(i) = levels.iter().position(|&l| l > 15) {
+    let format = |e: png::DecodingError| InputError::Format(format!("expected PNG: {e}"));
+    let mut reader = png::Decoder::new(data).read_info().map_err(format)?;
+    let mut greys = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut greys).map_err(format)?;
+    if (info.width, info.height) != (WIDTH as u32, HEIGHT as u32)
+        || (info.color_type, info.bit_depth) != (ColorType::Grayscale, BitDepth::Eight)
+    {
         return Err(InputError::Format(format!(
-            "expected level {} at pixel ({}, {}) is above 15",
-            levels[i],
+            "expected PNG is {}x{} {:?} {:?}, not {WIDTH}x{HEIGHT} 8-bit grey",
+            info.width, info.height, info.color_type, info.bit_depth
+        )));
+    }
+    greys.truncate(info.buffer_size());
+    levels_of_greys(&greys)
+}
+
+/// The levels of 8,192 greys, each `17 * level`.
+fn levels_of_greys(greys: &[u8]) -> Result<Box<Levels>, InputError> {
+    let levels: Box<Levels> = greys
+        .iter()
+        .map(|g| g / 17)
+        .collect::<Vec<u8>>()
+        .into_boxed_slice()
+        .try_into()
+        .map_err(|_| {
+            InputError::Format(format!(
+                "expected screen has {} pixels, not {PIXELS}",
+                greys.len()
+            ))
+        })?;
+    if let Some(i) = greys.iter().position(|&g| g % 17 != 0) {
+        return Err(InputError::Format(format!(
+            "expected grey {} at pixel ({}, {}) is not 17 x a level",
+            greys[i],
             i % WIDTH,
             i / WIDTH
         )));
@@ -285,7 +310,7 @@ fn parse_args(args: &[String]) -> Result<Args, String> {
         }
     }
     let [capture, expected] = <[String; 2]>::try_from(positional)
-        .map_err(|_| "need CAPTURE.ppm and EXPECTED.gray4".to_string())?;
+        .map_err(|_| "need CAPTURE.ppm and EXPECTED.png".to_string())?;
     Ok(Args {
         capture,
         expected,
@@ -307,7 +332,7 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("oled-check: {e}");
             eprintln!(
-                "usage: oled-check CAPTURE.ppm EXPECTED.gray4 [--png OUT.png] \
+                "usage: oled-check CAPTURE.ppm EXPECTED.png [--png OUT.png] \
                  [--expected-png OUT2.png] [--scale N]"
             );
             return ExitCode::from(2);
@@ -419,11 +444,14 @@ mod tests {
     }
 
     #[test]
-    fn expected_levels_must_be_8192_levels_of_16() {
-        assert!(expected_levels(&[0; PIXELS]).is_ok());
-        assert!(expected_levels(&[0; PIXELS - 1]).is_err());
-        let mut data = vec![15; PIXELS];
-        data[5] = 16;
-        assert!(expected_levels(&data).is_err());
+    fn expected_greys_must_be_8192_multiples_of_17() {
+        let mut greys = vec![0; PIXELS];
+        greys[1] = 255;
+        greys[2] = 17 * 7;
+        let levels = levels_of_greys(&greys).unwrap();
+        assert_eq!(&levels[..3], &[0, 15, 7]);
+        assert!(levels_of_greys(&[0; PIXELS - 1]).is_err());
+        greys[5] = 16;
+        assert!(levels_of_greys(&greys).is_err());
     }
 }

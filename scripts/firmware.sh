@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Builds the firmware of examples/cortex-m for each board, checks that no
+# floating point slipped into it, runs it under QEMU and compares what it
+# drew with the host:
+#
+#   scripts/firmware.sh [BOARD ...]    (default: microbit mps2-an386 lm3s6965evb)
+#
+# - every board must print the same `checksum=` (the 2D scene and the small
+#   3D sphere, pinned in scene.rs and scene3d.rs: the firmware exits 1 when
+#   they differ from the pins);
+# - each `reference-*=` hash must equal `fixel-render --hash` of the scene
+#   file of that name in examples/scenes (full frames on the host; bands on
+#   the micro:bit and the LM3S6965, a full frame on the AN386);
+# - on lm3s6965evb the firmware shows examples/scenes/oled.json on the
+#   board's emulated OLED; scripts/oled-capture.sh takes QEMU's screen and
+#   `oled-check` compares it, pixel for pixel, with `fixel-render --gray4`
+#   of the same file. The capture is written to target/oled/capture.png.
+#
+# Thumb builds use Debian's rustc with -Zbuild-std (see ../shared/EMBEDDED.md);
+# with rustup's thumb targets, set THUMB_CARGO=cargo.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+root=$PWD
+host_target=${CARGO_TARGET_DIR:-$root/target}
+thumb_target=$host_target/thumb
+
+boards=("$@")
+[ ${#boards[@]} -gt 0 ] || boards=(microbit mps2-an386 lm3s6965evb)
+declare -A triple=(
+  [microbit]=thumbv6m-none-eabi
+  [mps2-an386]=thumbv7em-none-eabihf
+  [lm3s6965evb]=thumbv7m-none-eabi
+)
+
+thumb_cargo() {
+  if [ -n "${THUMB_CARGO:-}" ]; then
+    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
+    return
+  fi
+  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
+    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
+    CARGO_TARGET_THUMBV7M_NONE_EABI_LINKER=arm-none-eabi-ld \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
+    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
+}
+
+fail() {
+  echo "firmware.sh: $*" >&2
+  exit 1
+}
+
+echo "host: fixel-render --hash of the reference scene files"
+cargo build --release --locked -q -p fixel-examples --bin fixel-render
+render=$host_target/release/fixel-render
+scenes=(reference-flat reference-gouraud reference-phong)
+declare -A host
+for name in "${scenes[@]}"; do
+  host[$name]=$("$render" "examples/scenes/$name.json" --hash | sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
+  [ -n "${host[$name]}" ] || fail "fixel-render printed no hash for $name.json"
+  echo "  $name=${host[$name]}"
+done
+
+checksum=
+for board in "${boards[@]}"; do
+  t=${triple[$board]:-}
+  [ -n "$t" ] || fail "unknown board '$board' (microbit, mps2-an386, lm3s6965evb)"
+  echo
+  echo "== $board ($t)"
+  (cd examples/cortex-m && thumb_cargo build --release --locked --target "$t" --features "$board")
+  elf=$thumb_target/$t/release/fixel-cortex-m
+  arm-none-eabi-size "$elf"
+  .ci/check-no-float.sh "$elf"
+  if [ "$board" = lm3s6965evb ]; then
+    mkdir -p "$host_target/oled"
+    capture=$host_target/oled/capture.ppm
+    out=$(scripts/oled-capture.sh "$elf" "$capture") || {
+      printf '%s\n' "$out"
+      fail "$board: the OLED capture failed"
+    }
+  else
+    out=$(timeout 120 qemu-system-arm -machine "$board" -nographic \
+      -semihosting-config enable=on,target=native -kernel "$elf") || {
+      status=$?
+      printf '%s\n' "$out"
+      fail "$board: the firmware exited with status $status"
+    }
+  fi
+  printf '%s\n' "$out"
+  sum=$(sed -n 's/^checksum=\([0-9a-f]\{8\}\)$/\1/p' <<<"$out")
+  [ -n "$sum" ] || fail "$board printed no checksum"
+  [ -z "$checksum" ] || [ "$sum" = "$checksum" ] ||
+    fail "checksums differ between boards: $checksum, $sum ($board)"
+  checksum=$sum
+  for name in "${scenes[@]}"; do
+    got=$(sed -n "s/^$name=\([0-9a-f]\{8\}\)$/\1/p" <<<"$out")
+    [ "$got" = "${host[$name]}" ] ||
+      fail "$board: $name=${got:-(none)}, the host's fixel-render --hash is ${host[$name]}"
+  done
+  echo "$board: checksum=$sum; ${scenes[*]} equal to the host's"
+  if [ "$board" = lm3s6965evb ]; then
+    expected=$host_target/oled/expected.png
+    "$render" examples/scenes/oled.json --gray4 "$expected"
+    cargo run --release --locked -q -p fixel-host-tests --bin oled-check -- \
+      "$capture" "$expected" --png "$host_target/oled/capture.png"
+  fi
+done
+echo
+echo "firmware.sh: ${boards[*]}: every hash equal to the host's (checksum=$checksum)"
