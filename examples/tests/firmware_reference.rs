@@ -19,7 +19,7 @@ use std::path::Path;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{Method, VertexSlot};
+use fixel::pipeline::{Method, RowSpan, VertexSlot};
 use fixel::surface::{uv_sphere, uv_sphere_counts, MeshBuf};
 use fixel::{Cull, RgbaZ, Target};
 use fixel_examples::hash::Fnv1a;
@@ -108,10 +108,15 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         let host = Fnv1a::of_frame(&rendered).value();
         let whole = reference::frame_hash(sphere.mesh(), method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame");
-        // 4 and 16 are the firmware's band heights; 7 does not divide 240.
-        for rows in [1, 4, 7, 16, 240] {
-            let banded = reference::banded_hash(sphere.mesh(), method, rows, &mut storage).unwrap();
+        // 2 and 16 are the firmware's band heights; 7 does not divide 240.
+        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        for rows in [1, 2, 7, 16, 240] {
+            let mesh = sphere.mesh();
+            let banded = reference::banded_hash(mesh, method, rows, &mut storage, None).unwrap();
             assert_eq!(banded, host, "{name}: bands of {rows} rows");
+            let bins = Some(&mut bins[..]);
+            let binned = reference::banded_hash(mesh, method, rows, &mut storage, bins).unwrap();
+            assert_eq!(binned, host, "{name}: bands of {rows} rows, binned");
         }
     }
 }

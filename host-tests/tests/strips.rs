@@ -6,8 +6,8 @@
 //! divide the frame's height, so the last band is shorter.
 
 use fixel::fixed::types::I16F16;
-use fixel::pipeline::VertexSlot;
 use fixel::pipeline::{draw_band, draw_mesh, sample_rows, DrawStats, MeshPass, Primitive};
+use fixel::pipeline::{RowSpan, VertexSlot};
 use fixel::target::band::{Band, BandError};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
 use fixel_host_tests::oracle3d::Shading as Method3d;
@@ -210,7 +210,18 @@ enum Vertices {
     Kept,
     /// [`draw_band`] with a cache it clears at every band.
     PerBand,
+    /// No cache; the triangles binned by rows once a frame
+    /// ([`MeshPass::bin`]), each band visiting only its own.
+    Binned,
 }
+
+/// Every way of drawing a band, for the tests that cycle through them.
+const ALL_VERTICES: [Vertices; 4] = [
+    Vertices::Uncached,
+    Vertices::Kept,
+    Vertices::PerBand,
+    Vertices::Binned,
+];
 
 /// The core's full-frame render of `s`, and each mesh's statistics.
 fn full_frame<M: Interpolation, const S: u32>(s: &Scene3d) -> (Vec<RgbaZ>, Vec<DrawStats>) {
@@ -275,6 +286,40 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
             rows
         })
         .collect();
+    // The row bins of each mesh: each triangle's the union of the rows of
+    // its primitives that the rasterizer keeps (found independently).
+    let mut scratch = vec![RgbaZ::default(); usize::from(w) * usize::from(h)];
+    let mut scratch = FrameBuf::new(&mut scratch, w, h).unwrap();
+    let bins: Vec<Vec<RowSpan>> = passes
+        .iter()
+        .zip(&draws)
+        .zip(&full_stats)
+        .map(|((p, d), stats)| {
+            let mut expected: Vec<Option<(i64, i64)>> = vec![None; d.mesh.indices().len()];
+            p.for_each(|prim| {
+                let (a, b) = rows_f64(prim);
+                let kept = p.draw(&raster, &mut scratch, prim)?;
+                if kept && a <= b && b >= 0 {
+                    let a = a.max(0);
+                    let e = &mut expected[prim.triangle];
+                    *e = Some(e.map_or((a, b), |(x, y)| (x.min(a), y.max(b))));
+                }
+                Ok(kept)
+            })
+            .unwrap();
+            let mut bins = vec![RowSpan::EMPTY; expected.len()];
+            assert_eq!(
+                p.bin(&mut bins).unwrap(),
+                *stats,
+                "the bin pass's statistics"
+            );
+            for (k, (bin, e)) in bins.iter().zip(&expected).enumerate() {
+                let e = e.map(|(a, b)| (a as u16, b as u16));
+                assert_eq!(bin.rows(), e, "triangle {k}'s rows");
+            }
+            bins
+        })
+        .collect();
     let (mut bands, mut set_up_total) = (0, 0);
     for &bh in heights {
         let mut caches: Vec<Vec<VertexSlot>> = draws
@@ -301,12 +346,15 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         &draws[k],
                         Some(&mut caches[k]),
                     ),
+                    Vertices::Binned => pass.draw_band_binned(&raster, &mut band, &bins[k], None),
                 }
                 .unwrap();
-                assert_eq!(
-                    stats.frame, full_stats[k],
-                    "mesh {k}: the frame's statistics"
-                );
+                if vertices != Vertices::Binned {
+                    assert_eq!(
+                        stats.frame, full_stats[k],
+                        "mesh {k}: the frame's statistics"
+                    );
+                }
                 let touching = prims[k]
                     .iter()
                     .filter(|&&(a, b)| {
@@ -344,7 +392,7 @@ fn reference_scene_bands_equal_the_frame() {
     for method in [Method3d::Flat, Method3d::Gouraud, Method3d::Phong] {
         let s = reference_scene(method);
         let heights = band_heights(s.scene.height);
-        for vertices in [Vertices::Uncached, Vertices::Kept, Vertices::PerBand] {
+        for vertices in ALL_VERTICES {
             for &bh in &heights {
                 let start = std::time::Instant::now();
                 let (bands, set_up) = bands_equal_frame_any::<Exact>(&s, vertices, &[bh]);
@@ -363,7 +411,7 @@ fn reference_scene_bands_equal_the_frame() {
 fn design_scene_bands_equal_the_frame() {
     let s = design_scene();
     let heights = band_heights(s.scene.height);
-    for vertices in [Vertices::Uncached, Vertices::Kept, Vertices::PerBand] {
+    for vertices in ALL_VERTICES {
         bands_equal_frame_any::<Exact>(&s, vertices, &heights);
         bands_equal_frame_any::<Fast>(&s, vertices, &heights);
     }
@@ -376,7 +424,7 @@ fn random_scenes_bands_equal_the_frame() {
     for i in 0..51 {
         let s = random_scene(&mut rng, methods[i % 3]);
         let heights = band_heights(s.scene.height);
-        let vertices = [Vertices::Uncached, Vertices::Kept, Vertices::PerBand][(i / 3) % 3];
+        let vertices = ALL_VERTICES[(i / 3) % 4];
         bands_equal_frame_any::<Exact>(&s, vertices, &heights);
         bands_equal_frame_any::<Fast>(&s, vertices, &heights);
     }

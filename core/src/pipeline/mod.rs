@@ -52,6 +52,7 @@
 //! assert!((229..=230).contains(&centre.color.r) && centre.color.g == 0);
 //! ```
 
+mod bin;
 mod clip;
 mod corner;
 mod screen;
@@ -68,6 +69,7 @@ use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINE
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
+pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
 use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
@@ -131,6 +133,11 @@ pub enum DrawError {
         /// The slots needed.
         needed: usize,
     },
+    /// The row bins have fewer entries than the mesh has triangles.
+    BinsTooSmall {
+        /// The entries needed.
+        needed: usize,
+    },
     /// A transformed coordinate left `I32F32` (the triangles before it
     /// were drawn).
     OutOfRange {
@@ -148,6 +155,9 @@ impl core::fmt::Display for DrawError {
             Self::MissingNormals => f.write_str("the shading method needs vertex normals"),
             Self::CacheTooSmall { needed } => {
                 write!(f, "the vertex cache needs {needed} slots")
+            }
+            Self::BinsTooSmall { needed } => {
+                write!(f, "the row bins need {needed} entries")
             }
             Self::OutOfRange { triangle } => {
                 write!(f, "triangle {triangle} leaves the I32F32 range")
@@ -313,7 +323,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         &self,
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        self.run(&mut Uncached([None; 3]), |_| true, visit)
+        self.run(&mut Uncached([None; 3]), |_| false, |_, _| true, visit)
     }
 
     /// [`MeshPass::for_each`], transforming and lighting each vertex once:
@@ -331,7 +341,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
     ) -> Result<DrawStats, DrawError> {
         let cache = self.slots(cache)?;
         cache.fill(VertexSlot::EMPTY);
-        self.run(&mut Cached(cache), |_| true, visit)
+        self.run(&mut Cached(cache), |_| false, |_, _| true, visit)
     }
 
     /// The first slot of `cache` for every mesh vertex.
@@ -368,14 +378,18 @@ impl<'a, const L: usize> MeshPass<'a, L> {
     /// The primitive stage over the mesh's triangles, the vertices from
     /// `corners`.
     ///
-    /// `wanted` sees the snapped positions of each triangle that needs no
-    /// clipping once it has passed culling, before its vertices are lit:
-    /// `false` skips it as if `visit` had drawn it (strip rendering drops a
-    /// band's other triangles there, so it lights only its own).
+    /// `skip` sees each triangle's index first: `true` passes over it
+    /// unseen and uncounted (binned strip rendering skips the triangles
+    /// whose rows miss the band). `wanted` sees the index and snapped
+    /// positions of each triangle that needs no clipping once it has passed
+    /// culling, before its vertices are lit: `false` skips it as if `visit`
+    /// had drawn it (strip rendering drops a band's other triangles there,
+    /// so it lights only its own).
     fn run(
         &self,
         corners: &mut impl Corners<L>,
-        wanted: impl Fn(&[Position; 3]) -> bool,
+        skip: impl Fn(usize) -> bool,
+        wanted: impl Fn(usize, &[Position; 3]) -> bool,
         mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
         let mut stats = DrawStats::default();
@@ -383,6 +397,9 @@ impl<'a, const L: usize> MeshPass<'a, L> {
             return Ok(stats);
         }
         for (k, idx) in self.draw.mesh.indices().iter().enumerate() {
+            if skip(k) {
+                continue;
+            }
             stats.triangles += 1;
             let out_of_range = DrawError::OutOfRange { triangle: k };
             let idx = idx.map(usize::from);
@@ -399,7 +416,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
                     stats.culled += 1;
                     continue;
                 }
-                if !wanted(&pos) {
+                if !wanted(k, &pos) {
                     stats.drawn += 1;
                     continue;
                 }

@@ -85,7 +85,8 @@ use fixed::types::I16F16;
 
 use super::corner::area2;
 use super::{
-    Cached, Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, Uncached, VertexSlot,
+    Cached, Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, RowSpan, Uncached,
+    VertexSlot,
 };
 use crate::light::Lights;
 use crate::raster::{Interpolation, Position, Rasterizer};
@@ -128,8 +129,7 @@ pub fn sample_rows(positions: &[Position; 3], s: u32) -> (i32, i32) {
 /// Whether the rows of the snapped triangle `positions` meet the window
 /// `(first, end)`.
 fn touches(positions: &[Position; 3], window: (u16, u16), s: u32) -> bool {
-    let (first, last) = sample_rows(positions, s);
-    first <= last && first < i32::from(window.1) && last >= i32::from(window.0)
+    RowSpan::of(positions, s).meets(window)
 }
 
 impl<const L: usize> MeshPass<'_, L> {
@@ -148,7 +148,12 @@ impl<const L: usize> MeshPass<'_, L> {
         cache: &mut [VertexSlot],
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        self.run(&mut Cached(self.slots(cache)?), |_| true, visit)
+        self.run(
+            &mut Cached(self.slots(cache)?),
+            |_| false,
+            |_, _| true,
+            visit,
+        )
     }
 
     /// Empties the first slot of `cache` for every mesh vertex, for
@@ -188,6 +193,20 @@ impl<const L: usize> MeshPass<'_, L> {
     where
         M: Interpolation,
     {
+        self.draw_band_skipping(raster, band, cache, |_| false)
+    }
+
+    /// [`MeshPass::draw_band`] passing over the triangles `skip` names.
+    pub(super) fn draw_band_skipping<M, const S: u32>(
+        &self,
+        raster: &Rasterizer<M, S>,
+        band: &mut Band<'_>,
+        cache: Option<&mut [VertexSlot]>,
+        skip: impl Fn(usize) -> bool,
+    ) -> Result<BandStats, DrawError>
+    where
+        M: Interpolation,
+    {
         let window = band.row_range();
         let cull = self.draw.cull;
         let mut set_up = 0;
@@ -204,10 +223,10 @@ impl<const L: usize> MeshPass<'_, L> {
                 Ok(d != 0 && !cull.drops_area(d))
             }
         };
-        let wanted = |positions: &[Position; 3]| touches(positions, window, S);
+        let wanted = |_, positions: &[Position; 3]| touches(positions, window, S);
         let frame = match cache {
-            Some(cache) => self.run(&mut Cached(self.slots(cache)?), wanted, visit)?,
-            None => self.run(&mut Uncached([None; 3]), wanted, visit)?,
+            Some(cache) => self.run(&mut Cached(self.slots(cache)?), skip, wanted, visit)?,
+            None => self.run(&mut Uncached([None; 3]), skip, wanted, visit)?,
         };
         Ok(BandStats { frame, set_up })
     }

@@ -11,9 +11,9 @@
 //!
 //! | feature | board (QEMU machine) | core | reference scene |
 //! |---|---|---|---|
-//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 4-row bands (7,680 bytes) |
+//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 2-row bands (3,840 bytes), triangles binned by rows (3,840 bytes) |
 //! | `mps2-an386` | Arm MPS2 AN386 | Cortex-M4F, 4M RAM | full frame (460,800 bytes) with a vertex cache |
-//! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands, then shown on the 128 x 64 OLED |
+//! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands, binned, then shown on the 128 x 64 OLED |
 //!
 //! Build and run (rustup, with `rustup target add thumbv6m-none-eabi`):
 //! `cargo run --release --target thumbv6m-none-eabi --features microbit`.
@@ -59,10 +59,10 @@ fn scene_3d() -> Hashes3d {
     }
 }
 
-/// Rows of a reference band on the micro:bit: 320 x 4 x 6 = 7,680 bytes of
-/// its 16K.
+/// Rows of a reference band on the micro:bit: 320 x 2 x 6 = 3,840 bytes of
+/// its 16K, beside the 3,840 bytes of row bins (3 rows overflow the stack).
 #[cfg(feature = "microbit")]
-const REFERENCE_ROWS: u16 = 4;
+const REFERENCE_ROWS: u16 = 2;
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
 /// of its 64K.
 #[cfg(feature = "lm3s6965evb")]
@@ -73,11 +73,14 @@ const REFERENCE_ROWS: u16 = 16;
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
 fn reference_hashes() -> [u32; 3] {
+    use fixel::pipeline::RowSpan;
     use fixel::RgbaZ;
     let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
+    let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
     reference::SCENES.map(|(name, method)| {
-        match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage) {
+        let bins = Some(&mut bins[..]);
+        match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, bins) {
             Ok(h) => h,
             Err(e) => panic!("{}: {}", name, e),
         }
@@ -166,9 +169,10 @@ fn finish() -> ! {
 
     let mut display = oled::Oled::new();
     let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
+    let mut bins = [fixel::pipeline::RowSpan::EMPTY; reference::TRIANGLES];
     let size = (OLED_WIDTH, OLED_HEIGHT);
     let drawn = reference::banded_scene(flash_mesh::mesh(), Method::Gouraud, size).and_then(|s| {
-        s.draw_bands(OLED_ROWS, &mut storage, |band| {
+        s.draw_bands(OLED_ROWS, &mut storage, Some(&mut bins), |band| {
             let y0 = band.rows().start;
             // The display's error type is `Infallible`.
             let Ok(()) = flush_at(&band.local(), &mut display, (0, y0), Conversion::Ordered);

@@ -26,7 +26,7 @@ use fixel::fixed::types::{I16F16, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, VertexSlot};
+use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, RowSpan, VertexSlot};
 use fixel::{Cull, Exact, FrameBuf, Rasterizer, Rgba, RgbaZ, Target};
 
 use crate::scene::Fnv1a;
@@ -45,6 +45,8 @@ pub const OLED_HEIGHT: u16 = 64;
 pub const STACKS: u16 = 16;
 /// The sphere's slices (sectors of longitude).
 pub const SLICES: u16 = 32;
+/// The sphere's triangles: 960, one [`RowSpan`] each when binned by rows.
+pub const TRIANGLES: usize = fixel::surface::uv_sphere_counts(STACKS, SLICES).triangles;
 
 /// The background, `[12, 16, 32, 255]`.
 pub const BACKGROUND: Rgba = Rgba::new(12, 16, 32, 255);
@@ -165,20 +167,22 @@ pub fn banded_scene(
 
 /// The FNV-1a of the [`WIDTH`] x [`HEIGHT`] frame drawn with `method` in
 /// bands of `rows` rows, R, G, B, A, Z in raster order: what `fixel-render
-/// --hash` prints for the scene file.
+/// --hash` prints for the scene file. With `Some(bins)` (one a triangle)
+/// the triangles are binned by rows first.
 ///
 /// # Errors
 ///
-/// Any error of the camera, lights, band or pipeline (none for this scene
-/// and a `storage` of at least `WIDTH x rows` pixels).
+/// Any error of the camera, lights, band or pipeline (none for this scene,
+/// a `storage` of at least `WIDTH x rows` pixels and enough bins).
 #[inline(never)] // A phase of its own for scripts/qemu-icount-3d.sh.
 pub fn banded_hash(
     mesh: Mesh<'_>,
     method: Method,
     rows: u16,
     storage: &mut [RgbaZ],
+    bins: Option<&mut [RowSpan]>,
 ) -> Result<u32, SceneError> {
-    banded_scene(mesh, method, (WIDTH, HEIGHT))?.hash_bands(rows, storage)
+    banded_scene(mesh, method, (WIDTH, HEIGHT))?.hash_bands(rows, storage, bins)
 }
 
 /// The FNV-1a of the [`WIDTH`] x [`HEIGHT`] frame drawn with `method` in

@@ -34,7 +34,7 @@ use fixel::fixed::types::{I16F16, I2F30, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{Camera, DrawError, MeshDraw, MeshPass, Method};
+use fixel::pipeline::{Camera, DrawError, MeshDraw, MeshPass, Method, RowSpan};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
 use fixel::{Cull, Exact, Rasterizer, Rgba, RgbaZ};
@@ -239,9 +239,12 @@ pub struct BandedScene<'a, const L: usize> {
 impl<const L: usize> BandedScene<'_, L> {
     /// Draws the frame one band of `rows` rows at a time in `storage` (at
     /// least `width x rows` pixels), calling `each` with every band once it
-    /// is drawn, top to bottom. One pass for all bands and no vertex cache:
-    /// each band projects the whole mesh again and lights the triangles it
-    /// meets.
+    /// is drawn, top to bottom. One pass for all bands and no vertex cache.
+    ///
+    /// With `Some(bins)` (one [`RowSpan`] a triangle, 4 bytes) the mesh is
+    /// binned by rows first and each band projects only the triangles that
+    /// meet it; with `None` each band projects the whole mesh again. Either
+    /// way a band lights only its own triangles, and the frame is the same.
     ///
     /// # Errors
     ///
@@ -250,6 +253,7 @@ impl<const L: usize> BandedScene<'_, L> {
         &self,
         rows: u16,
         storage: &mut [RgbaZ],
+        mut bins: Option<&mut [RowSpan]>,
         mut each: impl FnMut(&mut Band<'_>),
     ) -> Result<(), SceneError> {
         let (width, height) = self.size;
@@ -262,11 +266,17 @@ impl<const L: usize> BandedScene<'_, L> {
             height,
         )
         .map_err(SceneError::Draw)?;
+        if let Some(bins) = bins.as_deref_mut() {
+            pass.bin(bins).map_err(SceneError::Draw)?;
+        }
         for y0 in (0..height).step_by(usize::from(rows.max(1))) {
             let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
             band.clear(self.background);
-            pass.draw_band(&RASTER, &mut band, None)
-                .map_err(SceneError::Draw)?;
+            match bins.as_deref() {
+                Some(bins) => pass.draw_band_binned(&RASTER, &mut band, bins, None),
+                None => pass.draw_band(&RASTER, &mut band, None),
+            }
+            .map_err(SceneError::Draw)?;
             each(&mut band);
         }
         Ok(())
@@ -279,9 +289,14 @@ impl<const L: usize> BandedScene<'_, L> {
     /// # Errors
     ///
     /// As [`BandedScene::draw_bands`].
-    pub fn hash_bands(&self, rows: u16, storage: &mut [RgbaZ]) -> Result<u32, SceneError> {
+    pub fn hash_bands(
+        &self,
+        rows: u16,
+        storage: &mut [RgbaZ],
+        bins: Option<&mut [RowSpan]>,
+    ) -> Result<u32, SceneError> {
         let mut hash = Fnv1a::new();
-        self.draw_bands(rows, storage, |band| {
+        self.draw_bands(rows, storage, bins, |band| {
             for y in band.rows() {
                 hash.pixels(band.row(y).unwrap_or(&[]));
             }
@@ -307,7 +322,7 @@ pub fn banded_scene(mesh: Mesh<'_>, method: Method) -> Result<BandedScene<'_, 1>
 }
 
 /// The hash of the frame drawn with `method` in bands of [`BAND_ROWS`] in
-/// `storage`.
+/// `storage`, without row bins.
 ///
 /// # Errors
 ///
@@ -317,7 +332,7 @@ pub fn banded_hash(
     method: Method,
     storage: &mut [RgbaZ],
 ) -> Result<u32, SceneError> {
-    banded_scene(mesh, method)?.hash_bands(BAND_ROWS, storage)
+    banded_scene(mesh, method)?.hash_bands(BAND_ROWS, storage, None)
 }
 
 /// The 3D scene's hashes, one per method.
