@@ -145,7 +145,8 @@ fn every_shipped_scene_renders_in_both_modes() {
         .collect();
     names.sort();
     // The screen-space scenes; the 3D ones are checked in `scene3d.rs`,
-    // `render3d.rs` and (`obj.json`) `obj.rs`.
+    // `render3d.rs`, (`obj.json`) `obj.rs` and (`oled.json`)
+    // `firmware_reference.rs`.
     let (screen, world): (Vec<String>, Vec<String>) = names.into_iter().partition(|name| {
         let text = fs::read_to_string(scenes_dir().join(name)).unwrap();
         matches!(AnyScene::from_json(&text), Ok(AnyScene::Screen(_)))
@@ -161,6 +162,7 @@ fn every_shipped_scene_renders_in_both_modes() {
             "design-gouraud.json",
             "design.json",
             "obj.json",
+            "oled.json",
             "reference-flat.json",
             "reference-gouraud.json",
             "reference-phong.json"
