@@ -4,7 +4,7 @@
 //! For a target size, an optional band height, a light capacity and a mesh
 //! size, [`footprint`] adds up the RAM a configuration needs from the core's
 //! own type sizes (`core::mem::size_of` of [`RgbaZ`], [`Rgba`],
-//! [`VertexSlot`], [`Lights`] and the mesh element types):
+//! [`VertexSlot`], [`RowSpan`], [`Lights`] and the mesh element types):
 //!
 //! - the frame, `size_of::<RgbaZ>()` (6 bytes) a pixel over `W x H`, or one
 //!   band of `W x band` when strip rendering;
@@ -13,12 +13,16 @@
 //!   (4 bytes) a pixel over the whole `W x H` frame (a front of display
 //!   colors such as `Rgb565` takes less);
 //! - optionally the vertex cache, one [`VertexSlot`] a mesh vertex;
+//! - optionally, with bands, the row bins of
+//!   [`MeshPass::bin`](fixel::pipeline::MeshPass::bin), one [`RowSpan`]
+//!   (4 bytes) a mesh triangle, so that each band visits only the
+//!   triangles that meet it;
 //! - the mesh storage (positions `[I16F16; 3]`, normals `[I2F30; 3]`,
 //!   indices `[u16; 3]`), or nothing when the mesh lives in flash;
 //! - the lights, `size_of::<Lights<L>>()`.
 //!
-//! The sizes are those of the host that runs the tool. [`RgbaZ`], [`Rgba`]
-//! and the mesh element types have the same size on every target;
+//! The sizes are those of the host that runs the tool. [`RgbaZ`], [`Rgba`],
+//! [`RowSpan`] and the mesh element types have the same size on every target;
 //! [`VertexSlot`] and [`Lights`] hold `i64` and `usize` fields, so on a
 //! 32-bit Cortex-M they can be smaller (never larger) than reported here.
 //!
@@ -34,25 +38,27 @@ use std::process::Command;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::light::Lights;
-use fixel::pipeline::VertexSlot;
+use fixel::pipeline::{RowSpan, VertexSlot};
 use fixel::{Rgba, RgbaZ};
 use serde::Serialize;
 use serde_json::json;
 
 /// The command line, printed with every argument error.
 pub const USAGE: &str = "\
-usage: fixel-footprint [--width W --height H [--band ROWS] [--cache]]
+usage: fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]]
                        [--lights L] [--vertices V] [--triangles T]
                        [--double-buffer] [--mesh-in-flash] [--no-normals]
                        [--json] [--elf FIRMWARE.elf]
 
 Without --width/--height: the documented configurations (128 x 64, 240 x 240,
 320 x 240), each as a full frame and as 16-row bands, with and without the
-vertex cache.
+vertex cache, and in 2-row bands, binned, with the mesh in flash (the
+micro:bit's configuration).
 
   --width W, --height H  target size in pixels, 1..=65535 (both or neither)
   --band ROWS            strip rendering in bands of ROWS rows (1..=H);
                          default: the full frame
+  --bins                 with --band: keep row bins (one RowSpan a triangle)
   --cache                keep a vertex cache (one VertexSlot a vertex)
   --lights L             light capacity, 0..=16 (default 1)
   --vertices V           mesh vertices, 0..=65536 (default 482, the reference sphere)
@@ -79,6 +85,10 @@ pub const SPHERE_TRIANGLES: u32 = 960;
 /// The band height of the documented strip-rendering configurations.
 pub const DOCUMENTED_BAND: u16 = 16;
 
+/// The band height of the documented binned configurations, with the mesh
+/// in flash: the micro:bit's reference bands.
+pub const DOCUMENTED_BINNED_BAND: u16 = 2;
+
 /// The target sizes the project documents.
 pub const DOCUMENTED_SIZES: [(u16, u16); 3] = [(128, 64), (240, 240), (320, 240)];
 
@@ -91,6 +101,8 @@ pub struct TypeSizes {
     pub rgba: usize,
     /// [`VertexSlot`]: one vertex-cache entry.
     pub vertex_slot: usize,
+    /// [`RowSpan`]: one triangle's row bin.
+    pub row_span: usize,
     /// A mesh position, `[I16F16; 3]`.
     pub position: usize,
     /// A mesh normal, `[I2F30; 3]`.
@@ -104,6 +116,7 @@ pub const SIZES: TypeSizes = TypeSizes {
     rgbaz: size_of::<RgbaZ>(),
     rgba: size_of::<Rgba>(),
     vertex_slot: size_of::<VertexSlot>(),
+    row_span: size_of::<RowSpan>(),
     position: size_of::<[I16F16; 3]>(),
     normal: size_of::<[I2F30; 3]>(),
     triangle: size_of::<[u16; 3]>(),
@@ -137,6 +150,8 @@ pub struct Config {
     pub triangles: u32,
     /// Whether a vertex cache is kept.
     pub cache: bool,
+    /// Whether row bins are kept (one [`RowSpan`] a triangle); bands only.
+    pub bins: bool,
     /// Whether a 4-byte-a-pixel front plane is added for double buffering.
     pub double_buffer: bool,
     /// Whether the mesh is static data in flash (no RAM).
@@ -147,8 +162,8 @@ pub struct Config {
 
 impl Config {
     /// A full-frame `width x height` configuration with the reference
-    /// sphere, one light, no vertex cache, no double buffering, the mesh in
-    /// RAM with normals.
+    /// sphere, one light, no vertex cache, no row bins, no double
+    /// buffering, the mesh in RAM with normals.
     pub const fn new(width: u16, height: u16) -> Self {
         Self {
             width,
@@ -158,6 +173,7 @@ impl Config {
             vertices: SPHERE_VERTICES,
             triangles: SPHERE_TRIANGLES,
             cache: false,
+            bins: false,
             double_buffer: false,
             mesh_in_flash: false,
             normals: true,
@@ -181,6 +197,8 @@ pub enum ConfigError {
     Lights(usize),
     /// More vertices than [`MAX_VERTICES`].
     Vertices(u32),
+    /// Row bins asked for on a full frame: they serve bands only.
+    BinsWithoutBand,
 }
 
 impl fmt::Display for ConfigError {
@@ -195,6 +213,7 @@ impl fmt::Display for ConfigError {
             }
             Self::Lights(l) => write!(f, "{l} lights, at most {MAX_LIGHTS}"),
             Self::Vertices(v) => write!(f, "{v} vertices, at most {MAX_VERTICES} (u16 indices)"),
+            Self::BinsWithoutBand => write!(f, "row bins serve bands only (a full frame asked)"),
         }
     }
 }
@@ -212,6 +231,8 @@ pub struct Footprint {
     pub front: u64,
     /// The vertex cache; 0 without one.
     pub cache: u64,
+    /// The row bins, [`RowSpan`] over the triangles; 0 without them.
+    pub bins: u64,
     /// Positions, normals and indices in RAM; 0 when the mesh is in flash.
     pub mesh: u64,
     /// `Lights<L>`.
@@ -228,12 +249,13 @@ fn wide(n: usize) -> u64 {
 /// The RAM `config` needs.
 ///
 /// Every product is of factors below 2^32 and 2^7, so it stays below 2^40
-/// in `u64`; the sum of six such terms cannot overflow either.
+/// in `u64`; the sum of seven such terms cannot overflow either.
 ///
 /// # Errors
 ///
 /// [`ConfigError`] for an empty target, a band of 0 rows or taller than the
-/// target, more than [`MAX_LIGHTS`] lights or [`MAX_VERTICES`] vertices.
+/// target, more than [`MAX_LIGHTS`] lights or [`MAX_VERTICES`] vertices,
+/// row bins without bands.
 pub fn footprint(config: &Config) -> Result<Footprint, ConfigError> {
     let &Config {
         width,
@@ -255,6 +277,9 @@ pub fn footprint(config: &Config) -> Result<Footprint, ConfigError> {
     if vertices > MAX_VERTICES {
         return Err(ConfigError::Vertices(vertices));
     }
+    if config.bins && band.is_none() {
+        return Err(ConfigError::BinsWithoutBand);
+    }
     let lights_size = lights_bytes(lights).ok_or(ConfigError::Lights(lights))?;
     let (w, h) = (u64::from(width), u64::from(height));
     let rows = u64::from(band.unwrap_or(height));
@@ -267,6 +292,11 @@ pub fn footprint(config: &Config) -> Result<Footprint, ConfigError> {
     };
     let cache = if config.cache {
         wide(SIZES.vertex_slot) * v
+    } else {
+        0
+    };
+    let bins = if config.bins {
+        wide(SIZES.row_span) * t
     } else {
         0
     };
@@ -286,29 +316,42 @@ pub fn footprint(config: &Config) -> Result<Footprint, ConfigError> {
         frame,
         front,
         cache,
+        bins,
         mesh,
         lights,
-        total: frame + front + cache + mesh + lights,
+        total: frame + front + cache + bins + mesh + lights,
     })
 }
 
 /// The documented configurations with `base`'s lights and mesh: each size
 /// of [`DOCUMENTED_SIZES`] as a full frame and in bands of
-/// [`DOCUMENTED_BAND`] rows, each without and with the vertex cache.
+/// [`DOCUMENTED_BAND`] rows, each without and with the vertex cache, then
+/// in bands of [`DOCUMENTED_BINNED_BAND`] rows with row bins, no vertex
+/// cache and the mesh in flash.
 pub fn documented(base: &Config) -> Vec<Config> {
     let mut out = Vec::new();
     for (width, height) in DOCUMENTED_SIZES {
+        let size = Config {
+            width,
+            height,
+            ..*base
+        };
         for band in [None, Some(DOCUMENTED_BAND)] {
             for cache in [false, true] {
                 out.push(Config {
-                    width,
-                    height,
                     band,
                     cache,
-                    ..*base
+                    ..size
                 });
             }
         }
+        out.push(Config {
+            band: Some(DOCUMENTED_BINNED_BAND),
+            cache: false,
+            bins: true,
+            mesh_in_flash: true,
+            ..size
+        });
     }
     out
 }
@@ -456,18 +499,18 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
     let _ = writeln!(
         out,
         "Type sizes (bytes, `size_of` on this host): RgbaZ {}, Rgba {}, VertexSlot {}, \
-         position {}, normal {}, triangle {}.\n",
-        s.rgbaz, s.rgba, s.vertex_slot, s.position, s.normal, s.triangle
+         RowSpan {}, position {}, normal {}, triangle {}.\n",
+        s.rgbaz, s.rgba, s.vertex_slot, s.row_span, s.position, s.normal, s.triangle
     );
     out.push_str(
-        "| Target | Rendering | Lights | Mesh (V / T) | Frame or band | Front plane | Vertex cache | Mesh | Lights | Total |\n",
+        "| Target | Rendering | Lights | Mesh (V / T) | Frame or band | Front plane | Vertex cache | Row bins | Mesh | Lights | Total |\n",
     );
-    out.push_str("|---|---|--:|---|--:|--:|--:|--:|--:|--:|\n");
+    out.push_str("|---|---|--:|---|--:|--:|--:|--:|--:|--:|--:|\n");
     for r in rows {
         let c = &r.config;
         let rendering = match c.band {
             None => "full frame".to_owned(),
-            Some(b) => format!("{b}-row bands"),
+            Some(b) => format!("{b}-row bands{}", if c.bins { ", binned" } else { "" }),
         };
         let mesh = format!(
             "{} / {}{}{}",
@@ -479,7 +522,7 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
         let opt = |on: bool, n: u64| if on { grouped(n) } else { "-".to_owned() };
         let _ = writeln!(
             out,
-            "| {} x {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} x {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             c.width,
             c.height,
             rendering,
@@ -488,6 +531,7 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
             grouped(r.frame),
             opt(c.double_buffer, r.front),
             opt(c.cache, r.cache),
+            opt(c.bins, r.bins),
             grouped(r.mesh),
             grouped(r.lights),
             grouped(r.total),
@@ -518,7 +562,9 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
         "\nThe front plane of double buffering (`fixel::DoubleBuffer`) is modelled as 4 bytes \
          (Rgba) a pixel over the whole frame; a front of display colors such as Rgb565 takes \
          less. VertexSlot and Lights hold i64 and usize fields: on a 32-bit target they \
-         can be smaller than on this host, never larger.\n",
+         can be smaller than on this host, never larger. Row bins (bands only) are one \
+         RowSpan a triangle, filled by `MeshPass::bin` so that each band visits only the \
+         triangles that meet it.\n",
     );
     out
 }
@@ -566,6 +612,8 @@ pub enum ArgError {
     /// `--width` without `--height` or the other way round, or `--band` /
     /// `--cache` without a target size.
     NeedsSize(&'static str),
+    /// `--bins` without `--band`: row bins serve bands only.
+    NeedsBand(&'static str),
     /// A configuration the numbers refuse.
     Config(ConfigError),
 }
@@ -578,6 +626,7 @@ impl fmt::Display for ArgError {
             Self::Repeated(o) => write!(f, "{o} given twice"),
             Self::BadValue { option, value } => write!(f, "{option}: bad value {value:?}"),
             Self::NeedsSize(o) => write!(f, "{o} needs both --width and --height"),
+            Self::NeedsBand(o) => write!(f, "{o} needs --band (row bins serve bands only)"),
             Self::Config(e) => write!(f, "{e}"),
         }
     }
@@ -625,9 +674,10 @@ where
     let mut args = args.into_iter().map(Into::into);
     let (mut width, mut height, mut band) = (None, None, None);
     let (mut lights, mut vertices, mut triangles, mut elf) = (None, None, None, None);
-    let mut flags = [false; 6];
-    const FLAGS: [&str; 6] = [
+    let mut flags = [false; 7];
+    const FLAGS: [&str; 7] = [
         "--cache",
+        "--bins",
         "--double-buffer",
         "--mesh-in-flash",
         "--no-normals",
@@ -687,7 +737,10 @@ where
             )?,
         }
     }
-    let [cache, double_buffer, mesh_in_flash, no_normals, json, help] = flags;
+    let [cache, bins, double_buffer, mesh_in_flash, no_normals, json, help] = flags;
+    if bins && band.is_none() {
+        return Err(ArgError::NeedsBand("--bins"));
+    }
     let base = Config {
         lights: lights.unwrap_or(1),
         vertices: vertices.unwrap_or(SPHERE_VERTICES),
@@ -703,6 +756,7 @@ where
             height,
             band,
             cache,
+            bins,
             ..base
         }],
         (Some(_), None) => return Err(ArgError::NeedsSize("--width")),

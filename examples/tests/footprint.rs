@@ -3,8 +3,10 @@
 
 use std::process::Command;
 
+use fixel::pipeline::RowSpan;
 use fixel_examples::footprint::{
-    footprint, grouped, parse_size_a, run, Config, ConfigError, Flash, FlashError, SIZES,
+    footprint, grouped, parse_args, parse_size_a, run, ArgError, Config, ConfigError, Flash,
+    FlashError, SIZES,
 };
 
 const BIN: &str = env!("CARGO_BIN_EXE_fixel-footprint");
@@ -45,6 +47,8 @@ fn core_type_sizes_are_the_documented_ones() {
     assert_eq!(SIZES.position, 12);
     assert_eq!(SIZES.normal, 12);
     assert_eq!(SIZES.triangle, 6);
+    assert_eq!(SIZES.row_span, std::mem::size_of::<RowSpan>());
+    assert_eq!(SIZES.row_span, 4);
     assert_eq!(
         SIZES.vertex_slot,
         std::mem::size_of::<fixel::pipeline::VertexSlot>()
@@ -77,6 +81,7 @@ fn band_320x16_is_30720_bytes_and_options_add_up() {
     // The front plane covers the whole frame, 4 bytes a pixel.
     assert_eq!(f.front, 307_200);
     assert_eq!(f.cache, 482 * SIZES.vertex_slot as u64);
+    assert_eq!(f.bins, 0);
     assert_eq!(f.total, f.frame + f.front + f.cache + f.mesh + f.lights);
     let flash = footprint(&Config {
         mesh_in_flash: true,
@@ -90,6 +95,69 @@ fn band_320x16_is_30720_bytes_and_options_add_up() {
     })
     .unwrap();
     assert_eq!(flat.mesh, 482 * 12 + 960 * 6);
+}
+
+/// The micro:bit's reference scene: 320 x 240 in 2-row bands, binned, the
+/// mesh in flash.
+const MICROBIT: Config = Config {
+    band: Some(2),
+    bins: true,
+    mesh_in_flash: true,
+    ..Config::new(320, 240)
+};
+
+#[test]
+fn row_bins_are_one_row_span_a_triangle() {
+    let c = MICROBIT;
+    let f = footprint(&c).unwrap();
+    assert_eq!(f.frame, 320 * 2 * 6);
+    assert_eq!(f.bins, 960 * std::mem::size_of::<RowSpan>() as u64);
+    assert_eq!(f.bins, 3_840);
+    assert_eq!(f.cache, 0);
+    assert_eq!(f.mesh, 0);
+    let lights = std::mem::size_of::<fixel::light::Lights<1>>() as u64;
+    assert_eq!(f.total, 3_840 + 3_840 + lights);
+    // The bins follow the triangle count, not the vertices or the band.
+    let other = footprint(&Config {
+        triangles: 100,
+        vertices: 7,
+        band: Some(16),
+        ..c
+    })
+    .unwrap();
+    assert_eq!(other.bins, 100 * std::mem::size_of::<RowSpan>() as u64);
+    // And cost nothing when off.
+    let off = footprint(&Config { bins: false, ..c }).unwrap();
+    assert_eq!(off.bins, 0);
+    assert_eq!(off.total, f.total - f.bins);
+}
+
+#[test]
+fn row_bins_need_bands() {
+    assert_eq!(
+        footprint(&Config {
+            bins: true,
+            ..Config::new(320, 240)
+        }),
+        Err(ConfigError::BinsWithoutBand)
+    );
+    assert_eq!(
+        parse_args(["--width", "320", "--height", "240", "--bins"]),
+        Err(ArgError::NeedsBand("--bins"))
+    );
+    assert_eq!(parse_args(["--bins"]), Err(ArgError::NeedsBand("--bins")));
+    let out = run(["--width", "320", "--height", "240", "--bins"]);
+    assert_eq!(out.code, 2);
+    assert!(out.stdout.is_empty());
+    assert!(
+        out.stderr
+            .starts_with("fixel-footprint: --bins needs --band (row bins serve bands only)\n"),
+        "{}",
+        out.stderr
+    );
+    assert!(out.stderr.contains("usage: fixel-footprint"));
+    let ok = parse_args(["--width", "320", "--height", "240", "--band", "2", "--bins"]).unwrap();
+    assert!(ok.configs[0].bins);
 }
 
 #[test]
@@ -139,10 +207,21 @@ fn default_run_prints_the_documented_table() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| ")).collect();
-    // A header and 3 sizes x 2 renderings x 2 cache settings.
-    assert_eq!(rows.len(), 13, "{text}");
-    assert!(text.contains("| 320 x 240 | full frame | 1 | 482 / 960 | 460,800 | - | - | 17,328 |"));
-    assert!(text.contains("| 320 x 240 | 16-row bands | 1 | 482 / 960 | 30,720 | - | - | 17,328 |"));
+    // A header and 3 sizes x (2 renderings x 2 cache settings + 1 binned).
+    assert_eq!(rows.len(), 16, "{text}");
+    assert!(text.contains("RowSpan 4,"));
+    assert!(
+        text.contains("| 320 x 240 | full frame | 1 | 482 / 960 | 460,800 | - | - | - | 17,328 |")
+    );
+    assert!(
+        text.contains("| 320 x 240 | 16-row bands | 1 | 482 / 960 | 30,720 | - | - | - | 17,328 |")
+    );
+    assert!(text.contains(
+        "| 320 x 240 | 2-row bands, binned | 1 | 482 / 960, in flash | 3,840 | - | - | 3,840 | 0 |"
+    ));
+    assert!(text.contains(
+        "| 128 x 64 | 2-row bands, binned | 1 | 482 / 960, in flash | 1,536 | - | - | 3,840 | 0 |"
+    ));
     assert!(text.contains("| 128 x 64 | full frame | 1 | 482 / 960 | 49,152 |"));
     assert!(text.contains("| 240 x 240 | 16-row bands | 1 | 482 / 960 | 23,040 |"));
     assert!(text.contains("4 bytes (Rgba) a pixel"));
@@ -169,7 +248,10 @@ fn json_holds_the_same_numbers() {
     assert_eq!(rows[0]["lights"], f.lights);
     assert_eq!(rows[0]["total"], f.total);
     assert_eq!(rows[0]["config"]["band"], serde_json::Value::Null);
+    assert_eq!(rows[0]["config"]["bins"], false);
+    assert_eq!(rows[0]["bins"], 0);
     assert_eq!(v["type_sizes"]["rgbaz"], 6);
+    assert_eq!(v["type_sizes"]["row_span"], 4);
     assert_eq!(v["flash"], serde_json::Value::Null);
 
     let band = run([
@@ -179,6 +261,27 @@ fn json_holds_the_same_numbers() {
     let v: serde_json::Value = serde_json::from_str(&band.stdout).unwrap();
     assert_eq!(v["configurations"][0]["frame"], 30_720);
     assert_eq!(v["configurations"][0]["config"]["band"], 16);
+
+    let binned = run([
+        "--json",
+        "--width",
+        "320",
+        "--height",
+        "240",
+        "--band",
+        "2",
+        "--bins",
+        "--mesh-in-flash",
+    ]);
+    assert_eq!(binned.code, 0);
+    let v: serde_json::Value = serde_json::from_str(&binned.stdout).unwrap();
+    let row = &v["configurations"][0];
+    let f = footprint(&MICROBIT).unwrap();
+    assert_eq!(row["config"]["bins"], true);
+    assert_eq!(row["bins"], 3_840);
+    assert_eq!(row["frame"], 3_840);
+    assert_eq!(row["mesh"], 0);
+    assert_eq!(row["total"], f.total);
 
     let all = run(["--json"]);
     let v: serde_json::Value = serde_json::from_str(&all.stdout).unwrap();
@@ -191,8 +294,8 @@ fn json_holds_the_same_numbers() {
     assert_eq!(
         frames,
         [
-            49_152, 49_152, 12_288, 12_288, 345_600, 345_600, 23_040, 23_040, 460_800, 460_800,
-            30_720, 30_720
+            49_152, 49_152, 12_288, 12_288, 1_536, 345_600, 345_600, 23_040, 23_040, 2_880,
+            460_800, 460_800, 30_720, 30_720, 3_840
         ]
     );
 }
@@ -205,6 +308,8 @@ fn bad_arguments_exit_2_with_usage() {
         &["--height", "240"],
         &["--band", "16"],
         &["--cache"],
+        &["--bins"],
+        &["--width", "320", "--height", "240", "--bins"],
         &["--width", "abc", "--height", "240"],
         &["--width", "70000", "--height", "240"],
         &["--width", "320", "--height", "240", "--band", "0"],

@@ -1,4 +1,4 @@
-//! `fixel-footprint [--width W --height H [--band ROWS] [--cache]] [--json] [--elf FIRMWARE]`
+//! `fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]] [--json] [--elf FIRMWARE]`
 //!
 //! The RAM a fixel configuration needs and the flash of a built firmware;
 //! see `fixel-footprint --help` and [`fixel_examples::footprint`].
