@@ -10,6 +10,7 @@ pub mod harness;
 pub mod measure;
 pub mod oracle;
 pub mod oracle3d;
+pub mod report;
 pub mod scene3d;
 
 /// The README's example, compiled and run as a doctest so it cannot go stale.

@@ -1,0 +1,1 @@
+//! `report.json`, `report.md`, `pareto.svg` and `pareto.png`.
