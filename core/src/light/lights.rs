@@ -218,6 +218,20 @@ impl<const L: usize> Lights<L> {
         Shader::new(self, m)
     }
 
+    /// [`Lights::shader`] with the accuracy knobs `STEPS` (Newton steps of
+    /// the reciprocal square roots, `1..=3`) and `TABLE` (`0`, or the size
+    /// `2^B + 1` of a `cos^n` table): see [`Shader`].
+    ///
+    /// # Errors
+    ///
+    /// As [`Lights::shader`].
+    pub fn shader_tuned<const STEPS: u32, const TABLE: usize>(
+        &self,
+        m: &Material,
+    ) -> Result<Shader<'_, L, STEPS, TABLE>, LightError> {
+        Shader::new(self, m)
+    }
+
     /// The number of lights.
     pub fn len(&self) -> usize {
         self.lights.len()

@@ -4,6 +4,7 @@ use fixed::types::I16F16;
 use heapless::Vec;
 
 use super::{LightError, Lights, MAX_EXPONENT};
+use crate::num::PowTable;
 
 /// A material's coefficients and colors (the contract's `k_a`, `k_d`,
 /// `k_s`, `n`, `O_a`, `O_d`, `O_s`).
@@ -48,8 +49,21 @@ pub(super) struct Products {
 /// `I_p k_d O_d` and `I_p k_s O_s` per light and channel, in `U8F24`
 /// (range [0, 256), resolution 2^-24, each rounded to nearest once from
 /// its exact 48-fraction-bit value), ready for [`Shader::intensity`].
+///
+/// Two compile-time knobs trade accuracy for run time (the defaults are the
+/// accurate ends, and [`Lights::shader`] makes that shader):
+///
+/// - `STEPS`, the Newton steps (`1..=3`) of the reciprocal square roots of
+///   the model's unit vectors (`V_e` of a local viewer, `V_l` of a point
+///   light) and of the pipeline's per-sample normals in Phong shading (see
+///   [`crate::num::normalize_raw_steps`] for each bound);
+/// - `TABLE`, the `cos^n` method: `0` for square-and-multiply
+///   ([`crate::num::powi_unit`]), else a [`PowTable`] of `TABLE = 2^B + 1`
+///   entries built for the material's `n` (`4 TABLE` bytes in the shader).
+///
+/// Build one with [`Lights::shader_tuned`].
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Shader<'a, const L: usize> {
+pub struct Shader<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize = 0> {
     pub(super) lights: &'a Lights<L>,
     pub(super) ambient: [u32; 3],
     pub(super) products: Vec<Products, L>,
@@ -57,6 +71,8 @@ pub struct Shader<'a, const L: usize> {
     pub(super) alpha: u8,
     /// Whether some light has a specular term with this material.
     pub(super) any_specular: bool,
+    /// `cos^n` tabulated, when `TABLE > 0`.
+    pub(super) table: Option<PowTable<TABLE>>,
 }
 
 /// A coefficient or material color: `I16F16` raw in [0, 2^16].
@@ -78,8 +94,8 @@ fn product(a: u32, k: u32, o: u32) -> u32 {
     ((p + (1 << 23)) >> 24) as u32
 }
 
-impl<'a, const L: usize> Shader<'a, L> {
-    /// See [`Lights::shader`].
+impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> Shader<'a, L, STEPS, TABLE> {
+    /// See [`Lights::shader_tuned`].
     pub(super) fn new(lights: &'a Lights<L>, m: &Material) -> Result<Self, LightError> {
         if m.n > MAX_EXPONENT {
             return Err(LightError::ExponentTooLarge);
@@ -121,6 +137,8 @@ impl<'a, const L: usize> Shader<'a, L> {
             n: m.n,
             alpha: m.alpha,
             any_specular,
+            // A table only where some light has a specular term.
+            table: (TABLE > 0 && any_specular).then(|| PowTable::new(m.n)),
         })
     }
 

@@ -5,7 +5,7 @@ use fixed::types::I2F30;
 use super::attenuation::{Attenuation, ATT_ONE};
 use super::lights::ViewLight;
 use super::{dot60, fit_i32, norm2, round30, Shader, Viewer, ONE30};
-use crate::num::{normalize_raw, powi_unit, rsqrt};
+use crate::num::{normalize_raw_steps, powi_unit, rsqrt_steps};
 
 /// `1.0` of the `U9F24` sums.
 const SUM_ONE: u64 = 1 << 24;
@@ -14,7 +14,7 @@ const SUM_ONE: u64 = 1 << 24;
 /// view-space `I32F32` raw), `I2F30` raw, and `f_att` in `U1F31`; `None`
 /// when the light is at `p` or fully attenuated.
 #[inline]
-fn towards_point(
+fn towards_point<const STEPS: u32>(
     position: [i64; 3],
     attenuation: Attenuation,
     p: [i64; 3],
@@ -25,7 +25,7 @@ fn towards_point(
     let (v, k) = fit_i32(diff);
     let s = norm2(v);
     // s = 0: the light is at p and has no direction.
-    let r = rsqrt(s)?;
+    let r = rsqrt_steps::<STEPS>(s)?;
     let m = r.mantissa().to_bits(); // 1 / sqrt(s) = m 2^-31 2^e, m in [2^30, 2^31]
     let e = r.exp(); // in [-31, 0]
                      // V_l = v m 2^(e - 31); in I2F30 units v m 2^(e - 1): right shift 1 - e
@@ -59,7 +59,7 @@ fn towards_point(
     (f != 0).then_some((to_light, f))
 }
 
-impl<const L: usize> Shader<'_, L> {
+impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, TABLE> {
     /// The model at the unit normal `n` (`I2F30` raw, as
     /// [`crate::num::normalize_raw`] gives) and the view-space point `p`
     /// (`I32F32` raw), clamped to [0, 1] per channel R, G, B, as "8.8" of
@@ -79,7 +79,8 @@ impl<const L: usize> Shader<'_, L> {
         } else if !self.any_specular {
             [0; 3]
         } else {
-            normalize_raw(fit_i32(p.map(i128::from)).0).map_or([0; 3], |u| u.map(|c| -c))
+            normalize_raw_steps::<STEPS>(fit_i32(p.map(i128::from)).0)
+                .map_or([0; 3], |u| u.map(|c| -c))
         };
         // n . V_e in I2F30 units, clipped to [-2^31, 2^31] (|n . V_e| <= 1
         // for unit vectors, up to rounding).
@@ -97,7 +98,7 @@ impl<const L: usize> Shader<'_, L> {
                     position,
                     attenuation,
                     ..
-                } => match towards_point(position, attenuation, p) {
+                } => match towards_point::<STEPS>(position, attenuation, p) {
                     Some(t) => t,
                     None => continue,
                 },
@@ -127,7 +128,11 @@ impl<const L: usize> Shader<'_, L> {
                         0
                     } else {
                         let x = I2F30::from_bits(cpsi.min(i64::from(ONE30)) as i32);
-                        powi_unit(x, self.n).to_bits() as u64
+                        match &self.table {
+                            Some(t) => t.eval(x),
+                            None => powi_unit(x, self.n),
+                        }
+                        .to_bits() as u64
                     }
                 };
             }

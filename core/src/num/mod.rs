@@ -10,6 +10,7 @@
 //! | [`normalize`] / [`normalize_raw`] | three `I16F16` (or any common scale, raw `i32`) | unit vector, `I2F30` | 2 LSB (2^-29) per component |
 //! | [`normalize_wide`] / [`normalize_i64`] | three `i128` / `i64` (any common scale) | unit vector, `I2F30` | 3 LSB (3 x 2^-30) per component |
 //! | [`powi_unit`] | `I2F30` clipped to [0, 1], `n: u32` | `I2F30` in [0, 1] | `(n - 1) 2^-33 + 2^-31` |
+//! | [`PowTable`] | the same, `n` fixed per table of `2^B + 1` entries | `I2F30` in [0, 1] | `n (n - 1) 2^(-2B) / 8` plus [`powi_unit`]'s |
 //! | [`recip_u64`] | integer `w >= 1` | [`Recip`] | relative 2^-30 |
 //! | [`recip`] | `I16F16` `w > 0` | [`Recip`]: `U1F31` mantissa in (1/2, 1] x 2^exp | mantissa correctly rounded (relative 2^-31) |
 //! | [`sin_cos`] / [`sin_cos_frac`] | `u32` angle, `turns / 2^32` of a turn (or `num / den` of a turn, [`turn_fraction`]) | sine and cosine, `I2F30` in [-1, 1] | 2 LSB (2^-29); exact at quarter turns and under mirroring |
@@ -36,7 +37,10 @@ mod rsqrt;
 mod trig;
 mod wide;
 
-pub use pow::powi_unit;
+pub use pow::{powi_unit, PowTable};
 pub use recip::{recip, recip_u64, Recip};
-pub use rsqrt::{normalize, normalize_i64, normalize_raw, normalize_wide, rsqrt, Rsqrt};
+pub use rsqrt::{
+    normalize, normalize_i64, normalize_i64_steps, normalize_raw, normalize_raw_steps,
+    normalize_wide, rsqrt, rsqrt_steps, Rsqrt,
+};
 pub use trig::{sin_cos, sin_cos_frac, turn_fraction, HALF_TURN, QUARTER_TURN};

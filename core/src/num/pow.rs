@@ -98,9 +98,118 @@ fn mul_u0f32(a: u32, b: u32) -> u32 {
     ((mul_u32(a, b) + (1 << 31)) >> 32) as u32
 }
 
+/// `x^n` for one `n`, tabulated: `N = 2^B + 1` values of `x^n` at `x = i /
+/// 2^B` (`B` in `1..=16`), linearly interpolated. A table per material
+/// replaces [`powi_unit`]'s `bits(n) + ones(n) - 2` multiplies by one
+/// lookup and one multiply.
+///
+/// # Range and error bound
+///
+/// `x` is clipped to [0, 1] as in [`powi_unit`]; the result is an `I2F30`
+/// in [0, 1]. Linear interpolation between exact values is off by at most
+/// `h^2 max|f''| / 8 = n (n - 1) 2^(-2B) / 8` (`h = 2^-B`), plus the
+/// entries' own error ([`powi_unit`]'s bound) and one rounding: for `n =
+/// 32` and `B = 8`, `0.0019` (half an 8-bit step at full specular); for `n =
+/// 1024`, `B = 10` gives `0.125`. Good for low exponents and small tables;
+/// the report of the host tests measures each size.
+///
+/// `N` that is not `2^B + 1` for `B` in `1..=16` (or 0) fails to compile
+/// (a constant assertion evaluated when [`PowTable::new`] is instantiated).
+/// The empty `PowTable<0>` gives 1 everywhere.
+///
+/// ```
+/// use fixel::fixed::types::I2F30;
+/// use fixel::num::{powi_unit, PowTable};
+///
+/// let t = PowTable::<257>::new(32);
+/// let x = I2F30::from_bits(1 << 29); // 1/2, on the grid
+/// assert_eq!(t.eval(x), powi_unit(x, 32));
+/// let x = I2F30::from_bits(1_000_000_000); // 0.93, between entries
+/// let d = (t.eval(x).to_bits() - powi_unit(x, 32).to_bits()).abs();
+/// // The bound, in LSB: 32 * 31 * 2^(30 - 16) / 8, plus 32 / 8 + 2.
+/// assert!(d <= 32 * 31 * 16_384 / 8 + 6);
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PowTable<const N: usize> {
+    values: [i32; N],
+}
+
+impl<const N: usize> PowTable<N> {
+    /// `B`, checked when instantiated: `N = 2^B + 1`, `B` in `1..=16`
+    /// (or `N = 0`, the empty table that [`crate::light::Shader`]'s default
+    /// never builds).
+    const BITS: u32 = {
+        if N == 0 {
+            0
+        } else {
+            assert!(N >= 3 && N <= (1 << 16) + 1 && (N - 1).is_power_of_two());
+            (N - 1).trailing_zeros()
+        }
+    };
+    /// The `I2F30` fraction bits below the table index: `30 - B`.
+    const SHIFT: u32 = 30 - Self::BITS;
+
+    /// The table of `x^n`: `N` calls of [`powi_unit`].
+    pub fn new(n: u32) -> Self {
+        let mut values = [0; N];
+        for (i, v) in values.iter_mut().enumerate() {
+            // i <= 2^16, so i 2^SHIFT <= 2^30 fits an i32.
+            let x = I2F30::from_bits(((i as u32) << Self::SHIFT) as i32);
+            *v = powi_unit(x, n).to_bits();
+        }
+        Self { values }
+    }
+
+    /// `x^n` by linear interpolation between the two nearest entries.
+    pub fn eval(&self, x: I2F30) -> I2F30 {
+        let raw = x.to_bits().clamp(0, 1 << 30);
+        // raw <= 2^30: the index is at most 2^B = N - 1.
+        let i = (raw >> Self::SHIFT) as usize;
+        let frac = i64::from(raw & ((1 << Self::SHIFT) - 1));
+        let a = self.values.get(i).copied().unwrap_or(1 << 30);
+        let Some(&b) = self.values.get(i + 1) else {
+            return I2F30::from_bits(a);
+        };
+        // Entries in [0, 2^30]: |b - a| <= 2^30 and frac < 2^29, so the
+        // product is below 2^59; the result lies between a and b.
+        let step = (i64::from(b - a) * frac + (1 << (Self::SHIFT - 1))) >> Self::SHIFT;
+        I2F30::from_bits(a + step as i32)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tables_meet_their_bound() {
+        fn check<const N: usize>(n: u32) {
+            let t = PowTable::<N>::new(n);
+            let b = (N - 1).trailing_zeros() as i64;
+            // n (n - 1) 2^(-2B) / 8 in LSB of I2F30 (times 2^30), rounded
+            // up, plus the entries' error ((n - 1) / 8 + 1/2 LSB) and the
+            // rounding. n <= 1024 and 2^(30 - 2B) <= 2^28: below 2^48.
+            let n64 = i64::from(n);
+            let interp = ((n64 * (n64 - 1).max(0)) << (30 - 2 * b)) / 8 + 1;
+            let bound = interp + n64 / 8 + 2;
+            let mut worst = 0i64;
+            for k in 0..=4096i64 {
+                let x = fx(((1i64 << 30) * k / 4096) as i32);
+                let d = i64::from(t.eval(x).to_bits() - powi_unit(x, n).to_bits()).abs();
+                worst = worst.max(d);
+            }
+            assert!(worst <= bound, "N = {N}, n = {n}: {worst} > {bound}");
+            // Clipped as powi_unit: below 0 is 0 (1 for n = 0), above 1 is 1.
+            assert_eq!(t.eval(fx(-5)), powi_unit(fx(-5), n));
+            assert_eq!(t.eval(I2F30::MAX), I2F30::ONE);
+        }
+        for n in [0, 1, 2, 8, 32, 128, 1024] {
+            check::<3>(n);
+            check::<65>(n);
+            check::<257>(n);
+            check::<1025>(n);
+        }
+    }
 
     fn fx(raw: i32) -> I2F30 {
         I2F30::from_bits(raw)

@@ -54,6 +54,12 @@ impl Rsqrt {
 /// assert_eq!(rsqrt(0), None);
 /// ```
 pub fn rsqrt(s: u64) -> Option<Rsqrt> {
+    rsqrt_steps::<3>(s)
+}
+
+/// [`rsqrt`] with `STEPS` Newton steps (clamped to `1..=3`; relative error
+/// below 2^-11.4, 2^-21.8, 3 x 2^-31 for 1, 2, 3).
+pub fn rsqrt_steps<const STEPS: u32>(s: u64) -> Option<Rsqrt> {
     if s == 0 {
         return None;
     }
@@ -63,7 +69,7 @@ pub fn rsqrt(s: u64) -> Option<Rsqrt> {
     let k = s.leading_zeros() / 2;
     let m = s << (2 * k);
     Some(Rsqrt {
-        mantissa: U1F31::from_bits(rsqrt_mantissa(m)),
+        mantissa: U1F31::from_bits(rsqrt_mantissa_steps::<STEPS>(m)),
         exp: k as i32 - 31,
     })
 }
@@ -101,6 +107,15 @@ pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
 /// are clipped to [-1, 1] (which only moves them towards the exact value), so
 /// dot products of two results stay within [-3, 3] before any rounding.
 pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
+    normalize_raw_steps::<3>(v)
+}
+
+/// [`normalize_raw`] with `STEPS` Newton steps of the reciprocal square
+/// root (clamped to `1..=3`; 3 is [`normalize_raw`]): each component within
+/// 2 LSB of `I2F30` for 3 steps, `2^-21.8` (about 300 LSB) for 2 and
+/// `2^-11.4` (about 0.00037) for 1, plus the rounding. Fewer steps trade
+/// accuracy for 3 multiplies each (a knob of [`crate::precision`]).
+pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
     let s = v
         .iter()
@@ -110,7 +125,7 @@ pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
         return None;
     }
     let k = s.leading_zeros() / 2;
-    let r = rsqrt_mantissa(s << (2 * k));
+    let r = rsqrt_mantissa_steps::<STEPS>(s << (2 * k));
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;
@@ -149,6 +164,12 @@ pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
 /// [`normalize_wide`] for `i64` triples, without `i128` arithmetic: the
 /// per-sample normals of Phong shading. Same bound, 3 LSB per component.
 pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
+    normalize_i64_steps::<3>(v)
+}
+
+/// [`normalize_i64`] with `STEPS` Newton steps (see
+/// [`normalize_raw_steps`]; 1 LSB more than its bound).
+pub fn normalize_i64_steps<const STEPS: u32>(v: [i64; 3]) -> Option<[i32; 3]> {
     // The magnitude's bit length; |c| < 2^31 for every c after the shift.
     let bits = v
         .iter()
@@ -157,7 +178,7 @@ pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
         .unwrap_or(0);
     let k = bits.saturating_sub(31);
     // After the shift every component lies in [-2^31, 2^31): fits an i32.
-    normalize_raw(v.map(|c| (c >> k) as i32))
+    normalize_raw_steps::<STEPS>(v.map(|c| (c >> k) as i32))
 }
 
 /// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,
@@ -176,8 +197,10 @@ const GUESS: [u32; 48] = {
 };
 
 /// `1 / sqrt(M)` in `U1F31`, in [2^30, 2^31], for `m` in [2^62, 2^64), the
-/// `U2F62` value `M` in [1, 4).
-fn rsqrt_mantissa(m: u64) -> u32 {
+/// `U2F62` value `M` in [1, 4), with `STEPS` Newton steps (clamped to
+/// `1..=3`) after the table: relative error below 2^-11.4, 2^-21.8 and
+/// 2^-31 (the roundings) for 1, 2 and 3 steps.
+fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // M rounded to U2F30, in [2^30, 2^32); at the very top (m >= 2^64 - 2^31)
     // the rounding would give 2^32, kept at 2^32 - 1 (relative error 2^-32).
     let mm = ((m >> 32) as u32).saturating_add(((m >> 31) & 1) as u32);
@@ -190,8 +213,9 @@ fn rsqrt_mantissa(m: u64) -> u32 {
     // (1 + 2^-5) and mm < 2^32, so t < 2^32 (M r^2 is within 2^-4 of 1);
     // h > 0 and h < 2^31 (1 + 2^-5) < 2^32. Each product is a u32 x u32
     // below 2^64, and each rounding half (2^30) keeps the sum below 2^64.
+    let steps = STEPS.clamp(1, 3);
     let mut k = 0;
-    while k < 3 {
+    while k < steps {
         let r2 = ((mul_u32(r, r) + (1 << 30)) >> 31) as u32; // r^2 in U1F31
         let t = ((mul_u32(mm, r2) + (1 << 30)) >> 31) as u32; // M r^2 in U2F30
                                                               // (3 - M r^2) / 2 in U1F31 has the raw value of 3 - M r^2 in U2F30.

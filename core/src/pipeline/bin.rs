@@ -133,7 +133,7 @@ impl RowSpan {
     }
 }
 
-impl<const L: usize> MeshPass<'_, L> {
+impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS, TABLE> {
     /// Projects every triangle once and writes into `bins` (one entry a
     /// triangle; more are left alone) the rows of samples it can cover:
     /// [`RowSpan::EMPTY`] for a triangle rejected or culled, the union of

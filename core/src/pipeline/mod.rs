@@ -64,7 +64,7 @@ use crate::color::Rgba;
 use crate::geom::{cross_raw, Affine};
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
-use crate::num::{normalize_i64, normalize_wide, recip_u64};
+use crate::num::{normalize_i64_steps, normalize_wide, recip_u64};
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
 use crate::target::band::RowWindow;
 use crate::target::Target;
@@ -214,7 +214,10 @@ fn color(i: [u16; 3], alpha: u8) -> Rgba {
 /// The flat intensity of the triangle with view-space vertices `p`: the
 /// normal `normalize((p1 - p0) x (p2 - p0))` lit at the centroid. A
 /// degenerate triangle gets a zero normal (ambient only).
-fn flat_intensity<const L: usize>(shader: &Shader<'_, L>, p: [[i64; 3]; 3]) -> Option<[u16; 3]> {
+fn flat_intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
+    shader: &Shader<'_, L, STEPS, TABLE>,
+    p: [[i64; 3]; 3],
+) -> Option<[u16; 3]> {
     let mut e = [[0i64; 3]; 2];
     for k in 0..3 {
         e[0][k] = p[1][k].checked_sub(p[0][k])?;
@@ -250,9 +253,9 @@ pub struct Primitive {
 /// two steps are open so that a caller can sort, bin (strip rendering) or
 /// inspect the primitives between them.
 #[derive(Debug)]
-pub struct MeshPass<'a, const L: usize> {
+pub struct MeshPass<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize = 0> {
     draw: &'a MeshDraw<'a>,
-    shader: Shader<'a, L>,
+    shader: Shader<'a, L, STEPS, TABLE>,
     needs: Needs,
     tf: Transforms,
     planes: [clip::Plane; 4],
@@ -263,12 +266,34 @@ pub struct MeshPass<'a, const L: usize> {
 
 impl<'a, const L: usize> MeshPass<'a, L> {
     /// Prepares `draw` for a `width x height` target and the rasterizer
-    /// `Rasterizer<M, S>`.
+    /// `Rasterizer<M, S>`, with the accurate ends of the shader's knobs
+    /// (see [`MeshPass::new_tuned`]).
     ///
     /// # Errors
     ///
     /// [`DrawError`] except [`DrawError::OutOfRange`].
     pub fn new<M: Interpolation, const S: u32>(
+        raster: &Rasterizer<M, S>,
+        camera: &Camera,
+        lights: &'a Lights<L>,
+        draw: &'a MeshDraw<'a>,
+        width: u16,
+        height: u16,
+    ) -> Result<Self, DrawError> {
+        Self::new_tuned(raster, camera, lights, draw, width, height)
+    }
+}
+
+impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, STEPS, TABLE> {
+    /// [`MeshPass::new`] with a [`Shader`] of `STEPS` Newton steps for its
+    /// reciprocal square roots (also used for Phong's per-sample normals)
+    /// and a `cos^n` table of `TABLE` entries (`0`: none), the knobs that
+    /// trade accuracy for run time ([`Lights::shader_tuned`]).
+    ///
+    /// # Errors
+    ///
+    /// As [`MeshPass::new`].
+    pub fn new_tuned<M: Interpolation, const S: u32>(
         _raster: &Rasterizer<M, S>,
         camera: &Camera,
         lights: &'a Lights<L>,
@@ -280,7 +305,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
         if (i32::from(width) + 1) / 2 > band || (i32::from(height) + 1) / 2 > band {
             return Err(RasterError::TargetTooLarge.into());
         }
-        let shader = lights.shader(&draw.material)?;
+        let shader = lights.shader_tuned::<STEPS, TABLE>(&draw.material)?;
         let needs = match draw.method {
             Method::Flat => Needs::Position,
             Method::Gouraud => Needs::Intensity,
@@ -387,7 +412,7 @@ impl<'a, const L: usize> MeshPass<'a, L> {
     /// so it lights only its own).
     fn run(
         &self,
-        corners: &mut impl Corners<L>,
+        corners: &mut impl Corners<L, STEPS, TABLE>,
         skip: impl Fn(usize) -> bool,
         wanted: impl Fn(usize, &[Position; 3]) -> bool,
         mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
@@ -497,25 +522,29 @@ impl<'a, const L: usize> MeshPass<'a, L> {
 }
 
 /// Where [`MeshPass::run`] gets a triangle's vertices from.
-trait Corners<const L: usize> {
+trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
     /// The outcodes and snapped positions of mesh vertices `idx`.
     fn screen(
         &mut self,
-        pass: &MeshPass<'_, L>,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])>;
     /// The same vertices, lit; called after [`Corners::screen`] with the
     /// same `idx`.
-    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]>;
+    fn lit(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]>;
 }
 
 /// Every triangle's vertices computed afresh (no storage).
 struct Uncached([Option<Corner>; 3]);
 
-impl<const L: usize> Corners<L> for Uncached {
+impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TABLE> for Uncached {
     fn screen(
         &mut self,
-        pass: &MeshPass<'_, L>,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
         self.0 = idx.map(|i| pass.corner(i));
@@ -523,7 +552,11 @@ impl<const L: usize> Corners<L> for Uncached {
         Some((c.map(|c| c.out), c.map(|c| c.pos)))
     }
 
-    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
+    fn lit(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]> {
         let corners = &mut self.0;
         all3(core::array::from_fn(|k| {
             let c = corners[k].as_mut()?;
@@ -536,10 +569,10 @@ impl<const L: usize> Corners<L> for Uncached {
 /// Vertices kept in caller storage, one slot a mesh vertex.
 struct Cached<'c>(&'c mut [VertexSlot]);
 
-impl<const L: usize> Corners<L> for Cached<'_> {
+impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TABLE> for Cached<'_> {
     fn screen(
         &mut self,
-        pass: &MeshPass<'_, L>,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
         let slots = &mut self.0;
@@ -553,7 +586,11 @@ impl<const L: usize> Corners<L> for Cached<'_> {
         Some((c.map(|c| c.out), c.map(|c| c.pos)))
     }
 
-    fn lit(&mut self, pass: &MeshPass<'_, L>, idx: [usize; 3]) -> Option<[ClipVertex; 3]> {
+    fn lit(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]> {
         let slots = &mut self.0;
         all3(core::array::from_fn(|k| {
             let c = slots.get_mut(idx[k])?.0.as_mut()?;
@@ -637,12 +674,12 @@ where
 }
 
 /// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.
-fn shade_primitive<T, M, const S: u32, const L: usize>(
+fn shade_primitive<T, M, const S: u32, const L: usize, const STEPS: u32, const TABLE: usize>(
     raster: &Rasterizer<M, S>,
     target: &mut T,
     prim: &Primitive,
     draw: &MeshDraw<'_>,
-    shader: &Shader<'_, L>,
+    shader: &Shader<'_, L, STEPS, TABLE>,
 ) -> Result<bool, RasterError>
 where
     T: RowWindow + ?Sized,
@@ -660,7 +697,7 @@ where
             let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
             raster.draw_linear(target, pos, cull, values, |_| {
                 move |l: &[i64; 3]| {
-                    let n = normalize_i64(*l).unwrap_or([0; 3]);
+                    let n = normalize_i64_steps::<STEPS>(*l).unwrap_or([0; 3]);
                     color(shader.intensity(n, [0; 3]), alpha)
                 }
             })
@@ -672,7 +709,7 @@ where
                 // turn the offsets' numerators into view-space positions.
                 let map = recip_u64(d.unsigned_abs()).map(|r| PositionMap::new(r, shift));
                 move |l: &[i64; 6]| {
-                    let n = normalize_i64([l[0], l[1], l[2]]).unwrap_or([0; 3]);
+                    let n = normalize_i64_steps::<STEPS>([l[0], l[1], l[2]]).unwrap_or([0; 3]);
                     let p = match &map {
                         Some(map) => map.at(origin, [l[3], l[4], l[5]]),
                         None => origin,

@@ -132,7 +132,7 @@ fn touches(positions: &[Position; 3], window: (u16, u16), s: u32) -> bool {
     RowSpan::of(positions, s).meets(window)
 }
 
-impl<const L: usize> MeshPass<'_, L> {
+impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS, TABLE> {
     /// [`MeshPass::for_each_cached`] without clearing `cache`: vertices
     /// left in it by earlier calls of this same pass are used as they are.
     ///

@@ -109,12 +109,12 @@ impl Transforms {
 
     /// The view-space unit normal of `v` from its mesh normal `n`, and its
     /// intensity when `needs` says so.
-    pub fn light<const L: usize>(
+    pub fn light<const L: usize, const STEPS: u32, const TABLE: usize>(
         &self,
         v: &mut ClipVertex,
         n: Option<[I2F30; 3]>,
         needs: Needs,
-        shader: &Shader<'_, L>,
+        shader: &Shader<'_, L, STEPS, TABLE>,
     ) {
         if needs == Needs::Position {
             return;
