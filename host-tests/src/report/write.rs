@@ -600,13 +600,6 @@ where
         .draw()?;
 
     let point = |r: &&Record| (r.median_ms, r.max_error);
-    let front: Vec<(f64, f64)> = records.iter().filter(|r| r.pareto).map(point).collect();
-    if !front.is_empty() {
-        chart
-            .draw_series(LineSeries::new(front, FRONT.stroke_width(2)))?
-            .label("Pareto front")
-            .legend(|(x, y)| PathElement::new([(x - 10, y), (x + 10, y)], FRONT.stroke_width(2)));
-    }
     let fixel: Vec<(f64, f64)> = records
         .iter()
         .filter(|r| r.renderer == "fixel")
@@ -617,7 +610,7 @@ where
             .draw_series(
                 fixel
                     .into_iter()
-                    .map(|p| Circle::new(p, 5, FIXEL.mix(0.85).filled())),
+                    .map(|p| Circle::new(p, 5, FIXEL.mix(0.75).filled())),
             )?
             .label("fixel")
             .legend(|(x, y)| Circle::new((x, y), 5, FIXEL.filled()));
@@ -640,6 +633,19 @@ where
             .label(*name)
             .legend(move |(x, y)| TriangleMarker::new((x, y), 7, colour.filled()));
     }
+    // The front above the points it joins, each of them ringed.
+    let front: Vec<(f64, f64)> = records.iter().filter(|r| r.pareto).map(point).collect();
+    if !front.is_empty() {
+        chart
+            .draw_series(LineSeries::new(front.clone(), FRONT.stroke_width(2)))?
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new([(x - 10, y), (x + 10, y)], FRONT.stroke_width(2)));
+        chart.draw_series(
+            front
+                .into_iter()
+                .map(|p| Circle::new(p, 6, FRONT.stroke_width(2))),
+        )?;
+    }
     let defaults: Vec<(f64, f64)> = records.iter().filter(|r| r.default).map(point).collect();
     if !defaults.is_empty() {
         chart
@@ -647,7 +653,10 @@ where
                 EmptyElement::at(p)
                     + Circle::new((0, 0), 10, DEFAULT.stroke_width(3))
                     + Circle::new((0, 0), 4, DEFAULT.filled())
-                    + Text::new("default", (12, -24), ("sans-serif", 17).into_font())
+                    // A white box keeps the label readable among points.
+                    + Rectangle::new([(10, -28), (74, -9)], WHITE.mix(0.85).filled())
+                    + Rectangle::new([(10, -28), (74, -9)], DEFAULT.stroke_width(1))
+                    + Text::new("default", (14, -26), ("sans-serif", 17).into_font())
             }))?
             .label("fixel default")
             .legend(|(x, y)| Circle::new((x, y), 7, DEFAULT.stroke_width(3)));
