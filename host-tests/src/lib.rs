@@ -5,6 +5,7 @@
 //! [`measure`]ments of the error bounds.
 
 pub mod compare;
+pub mod f32raster;
 pub mod generate;
 pub mod harness;
 pub mod measure;
