@@ -114,7 +114,7 @@ pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
 /// root (clamped to `1..=3`; 3 is [`normalize_raw`]): each component within
 /// 2 LSB of `I2F30` for 3 steps, `2^-21.8` (about 300 LSB) for 2 and
 /// `2^-11.4` (about 0.00037) for 1, plus the rounding. Fewer steps trade
-/// accuracy for 3 multiplies each (a knob of [`crate::precision`]).
+/// accuracy for 3 multiplies each (a knob of [`crate::light::Shader`]).
 pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
     let s = v

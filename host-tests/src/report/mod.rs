@@ -8,6 +8,8 @@
 
 use serde::Serialize;
 
+pub mod measure;
+pub mod scenes;
 pub mod side;
 pub mod write;
 

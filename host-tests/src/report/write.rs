@@ -475,15 +475,19 @@ fn plot<DB: DrawingBackend>(
     }
     for (area, method) in panels.iter().zip(methods) {
         let of = of_method(records, method);
-        let (x, log) = time_range(&of);
-        let y = 0.0..error_top(&of);
-        if log {
-            let (bold, light) = log_ticks(&x);
-            let x = x.log_scale().with_key_points(bold).with_light_points(light);
-            panel(area, method, &of, &others, x, y).map_err(err)?;
-        } else {
-            panel(area, method, &of, &others, x, y).map_err(err)?;
+        let (x, x_log) = time_range(&of);
+        let (y, y_log) = error_range(&of);
+        let logged = |r: Range<f64>| {
+            let (bold, light) = log_ticks(&r);
+            r.log_scale().with_key_points(bold).with_light_points(light)
+        };
+        match (x_log, y_log) {
+            (false, false) => panel(area, method, &of, &others, x, y),
+            (true, false) => panel(area, method, &of, &others, logged(x), y),
+            (false, true) => panel(area, method, &of, &others, x, logged(y)),
+            (true, true) => panel(area, method, &of, &others, logged(x), logged(y)),
         }
+        .map_err(err)?;
     }
     root.present().map_err(err)
 }
@@ -547,34 +551,42 @@ fn tick(v: f64) -> String {
     }
 }
 
-/// The top of the y axis: room above the largest error for the legend.
-fn error_top(records: &[&Record]) -> f64 {
-    let top = records
+/// The y range of `records`' max errors, and whether it is drawn on a log
+/// scale (when the largest is more than 10 times the smallest nonzero
+/// one); room above the largest for the legend either way.
+fn error_range(records: &[&Record]) -> (Range<f64>, bool) {
+    let errors = records
         .iter()
         .map(|r| r.max_error)
-        .filter(|e| e.is_finite())
-        .fold(0.0, f64::max);
-    if top > 0.0 {
-        top * 1.45
-    } else {
-        1.0
+        .filter(|e| e.is_finite() && *e > 0.0);
+    let (lo, hi) = errors.fold((f64::INFINITY, 0.0_f64), |(lo, hi), e| {
+        (lo.min(e), hi.max(e))
+    });
+    if hi == 0.0 {
+        return (0.0..1.0, false);
     }
+    if hi > 10.0 * lo {
+        return (lo / 1.5..hi * 4.0, true);
+    }
+    (0.0..hi * 1.45, false)
 }
 
 /// One method's panel: its records' (time, max error), the Pareto front
 /// joined, the default marked, the other renderers in their colours.
-fn panel<DB, X>(
+fn panel<DB, X, Y>(
     area: &DrawingArea<DB, Shift>,
     method: &str,
     records: &[&Record],
     others: &[&str],
     x: X,
-    y: Range<f64>,
+    y: Y,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
 where
     DB: DrawingBackend,
     X: AsRangedCoord<Value = f64>,
     X::CoordDescType: ValueFormatter<f64>,
+    Y: AsRangedCoord<Value = f64>,
+    Y::CoordDescType: ValueFormatter<f64>,
 {
     let caption = if records.is_empty() {
         format!("{}: no records", title(method))
@@ -634,7 +646,8 @@ where
             .legend(move |(x, y)| TriangleMarker::new((x, y), 7, colour.filled()));
     }
     // The front above the points it joins, each of them ringed.
-    let front: Vec<(f64, f64)> = records.iter().filter(|r| r.pareto).map(point).collect();
+    let mut front: Vec<(f64, f64)> = records.iter().filter(|r| r.pareto).map(point).collect();
+    front.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.total_cmp(&a.1)));
     if !front.is_empty() {
         chart
             .draw_series(LineSeries::new(front.clone(), FRONT.stroke_width(2)))?

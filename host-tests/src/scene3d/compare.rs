@@ -11,7 +11,7 @@ use fixel::pipeline::{DrawStats, MeshPass, Primitive};
 use fixel::{FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target, Z_FAR};
 use glam::DVec2;
 
-use super::Scene3d;
+use super::{Scene3d, LIGHTS};
 use crate::oracle3d::{project, shade, Fragment, Shader, Shading};
 
 /// Errors of one shading method's colors at the pixels both frames cover
@@ -113,6 +113,19 @@ pub fn compare<M: Interpolation>(s: &Scene3d) -> Comparison {
 }
 
 fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
+    compare_tuned::<M, S, 3, 0>(s)
+}
+
+/// [`compare`] at `S` subpixel bits (the scene's own are not read), the
+/// core's shader tuned to `STEPS` Newton steps and a `cos^n` table of
+/// `TABLE` entries (`0`: none), as [`MeshPass::new_tuned`] takes them.
+///
+/// # Panics
+///
+/// If the core refuses the scene.
+pub fn compare_tuned<M: Interpolation, const S: u32, const STEPS: u32, const TABLE: usize>(
+    s: &Scene3d,
+) -> Comparison {
     let scene = &s.scene;
     let cfg = scene.config();
     let (w, h) = (scene.width, scene.height);
@@ -129,7 +142,9 @@ fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
     for (k, spec) in s.meshes.iter().enumerate() {
         let storage = spec.storage();
         let draw = s.draw(k, &storage).expect("valid mesh");
-        let pass = MeshPass::new(&raster, &camera, &lights, &draw, w, h).expect("valid draw");
+        let pass =
+            MeshPass::<'_, LIGHTS, STEPS, TABLE>::new_tuned(&raster, &camera, &lights, &draw, w, h)
+                .expect("valid draw");
         let mut prims: Vec<Primitive> = Vec::new();
         let stats = pass
             .for_each(|p| {
