@@ -8,7 +8,7 @@
 # - every board must print the same `checksum=` (the 2D scene and the small
 #   3D sphere, pinned in scene.rs and scene3d.rs: the firmware exits 1 when
 #   they differ from the pins);
-# - each `reference-*=` hash must equal `fixel-render --hash` of the scene
+# - each `reference-*=` hash must equal `fixel-render --hash --mode exact` of the scene
 #   file of that name in examples/scenes (full frames on the host; bands on
 #   the micro:bit and the LM3S6965, a full frame on the AN386);
 # - on lm3s6965evb the firmware shows examples/scenes/oled.json on the
@@ -56,7 +56,7 @@ render=$host_target/release/fixel-render
 scenes=(reference-flat reference-gouraud reference-phong)
 declare -A host
 for name in "${scenes[@]}"; do
-  host[$name]=$("$render" "examples/scenes/$name.json" --hash | sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
+  host[$name]=$("$render" "examples/scenes/$name.json" --hash --mode exact | sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
   [ -n "${host[$name]}" ] || fail "fixel-render printed no hash for $name.json"
   echo "  $name=${host[$name]}"
 done
@@ -100,7 +100,7 @@ for board in "${boards[@]}"; do
   echo "$board: checksum=$sum; ${scenes[*]} equal to the host's"
   if [ "$board" = lm3s6965evb ]; then
     expected=$host_target/oled/expected.png
-    "$render" examples/scenes/oled.json --gray4 "$expected"
+    "$render" examples/scenes/oled.json --gray4 "$expected" --mode exact
     cargo run --release --locked -q -p fixel-host-tests --bin oled-check -- \
       "$capture" "$expected" --png "$host_target/oled/capture.png"
   fi

@@ -18,7 +18,7 @@ fn config(interpolation: &str, s: u32, steps: u32, table: usize) -> Config {
 
 #[test]
 fn the_default_meets_the_pipeline_bounds_on_every_scene() {
-    let default = config("exact", 4, 3, 0);
+    let default = config("fast", 4, 3, 0);
     assert!(default.is_default());
     assert_eq!(full_configs().iter().filter(|c| c.is_default()).count(), 1);
     assert_eq!(quick_configs().iter().filter(|c| c.is_default()).count(), 1);

@@ -226,7 +226,7 @@ mod tests {
         assert_eq!(o.depth, Some(PathBuf::from("d.png")));
         assert_eq!((o.gray4, o.hash), (None, false));
         assert_eq!(o.mode, Mode::Fast);
-        assert_eq!(options(&["s.json", "--color", "c.png"]).mode, Mode::Exact);
+        assert_eq!(options(&["s.json", "--color", "c.png"]).mode, Mode::Fast);
     }
 
     #[test]

@@ -43,7 +43,7 @@ Options:
   --hash                 print `fnv1a=xxxxxxxx`, the 32-bit FNV-1a of every
                          pixel, row after row, as R, G, B, A and Z (2 bytes,
                          little-endian): what the Cortex-M firmware prints
-  --mode exact|fast      attribute interpolation: exact (default) or fast
+  --mode exact|fast      attribute interpolation: fast (default) or exact
   -h, --help             print this help
 
 No two output files may be the same; the hash is printed after they are written.

@@ -24,12 +24,19 @@ pub const GUARD_BAND: i32 = Rasterizer::<Exact, SUBPIXEL_BITS>::GUARD_BAND;
 pub const MAX_SIDE: u16 = 2 * GUARD_BAND as u16;
 
 /// How attributes are interpolated: the core's two modes.
+///
+/// The default is `Fast`: the report of run time against error
+/// (`cargo run --release -p fixel-host-tests --bin report`, ARCHITECTURE.md)
+/// measures it 5 to 20% faster than `Exact` for flat and Gouraud shading
+/// at the same largest error against the f64 oracle. `Exact` is the
+/// reference the firmware's hashes and the oracle's rounding are compared
+/// with.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Mode {
     /// Correctly rounded interpolants ([`fixel::Exact`]).
-    #[default]
     Exact,
     /// Fixed-point stepping, within 1 of the exact value ([`fixel::Fast`]).
+    #[default]
     Fast,
 }
 

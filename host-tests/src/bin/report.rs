@@ -5,7 +5,7 @@
 //! `target/report`). See `fixel_host_tests::report`.
 //!
 //! `--quick` measures four configurations with three repeats (CI runs it);
-//! the full run 28 configurations with 15.
+//! the full run 28 configurations with 31.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -47,16 +47,16 @@ fn main() -> ExitCode {
     let (configs, repeats) = if quick {
         (quick_configs(), 3)
     } else {
-        (full_configs(), 15)
+        (full_configs(), 31)
     };
     let start = std::time::Instant::now();
-    let mut records = measure_all(&configs, repeats, |i, n, c, m| {
+    let mut records = measure_all(&configs, repeats, |m, name, k, n| {
         eprintln!(
-            "[{:>3}/{n}] {:>6.1} s  {} {:?}",
-            i + 1,
+            "{:>6.1} s  {} {name} ({}/{n}): {} configurations x {repeats} rounds",
             start.elapsed().as_secs_f64(),
             method_name(m),
-            c.knobs()
+            k + 1,
+            configs.len()
         );
     });
     records.extend(others(repeats));

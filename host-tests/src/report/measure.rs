@@ -56,15 +56,16 @@ impl Config {
         }
     }
 
-    /// Whether this is fixel's default: `Exact`, 4 subpixel bits, three
-    /// Newton steps, `cos^n` by squaring (see ARCHITECTURE.md).
+    /// Whether this is fixel's default, chosen from this report's Pareto
+    /// fronts (ARCHITECTURE.md, "Run time against error"): `Fast`, 4
+    /// subpixel bits, three Newton steps, `cos^n` by squaring.
     pub fn is_default(&self) -> bool {
         (
             self.interpolation,
             self.subpixel_bits,
             self.rsqrt_steps,
             self.table,
-        ) == ("exact", 4, 3, 0)
+        ) == ("fast", 4, 3, 0)
     }
 }
 
@@ -194,7 +195,8 @@ pub fn method_name(method: Shading) -> &'static str {
 /// The three methods, in the report's order.
 pub const METHODS: [Shading; 3] = [Shading::Flat, Shading::Gouraud, Shading::Phong];
 
-/// `config` on one scene shaded with `method`.
+/// `config` on one scene shaded with `method`: timed over `repeats` runs
+/// (see [`measure_all`] for the interleaved timing of many) and judged.
 pub fn scene_result(
     config: &Config,
     name: &str,
@@ -202,7 +204,17 @@ pub fn scene_result(
     method: Shading,
     repeats: usize,
 ) -> SceneResult {
-    let median_ms = (config.time)(s, repeats);
+    judged(config, name, s, method, (config.time)(s, repeats))
+}
+
+/// `config` on one scene, judged against the oracle, with its median time.
+fn judged(
+    config: &Config,
+    name: &str,
+    s: &Scene3d,
+    method: Shading,
+    median_ms: f64,
+) -> SceneResult {
     let c = (config.judge)(s);
     let e = c.colors[method_index(method)];
     SceneResult {
@@ -218,28 +230,41 @@ pub fn scene_result(
 }
 
 /// Every configuration of `configs` in every method over the scene set,
-/// `progress` called before each record with its position and the count.
+/// `progress` called before each scene with the method, the scene's name
+/// and its position.
+///
+/// The timing is interleaved: for each scene, `repeats` rounds each time
+/// one frame of every configuration in turn (after its own warm-up), so
+/// the load of a shared machine falls on all configurations alike; each
+/// configuration's time is the median of its rounds.
 pub fn measure_all(
     configs: &[Config],
     repeats: usize,
-    mut progress: impl FnMut(usize, usize, &Config, Shading),
+    mut progress: impl FnMut(Shading, &str, usize, usize),
 ) -> Vec<Record> {
     let mut records = Vec::new();
-    let total = configs.len() * METHODS.len();
     for method in METHODS {
         let scenes = scene_set(method);
-        for config in configs {
-            progress(records.len(), total, config, method);
-            let results = scenes
-                .iter()
-                .map(|(name, s)| scene_result(config, name, s, method, repeats))
-                .collect();
+        let mut results: Vec<Vec<SceneResult>> = vec![Vec::new(); configs.len()];
+        for (k, (name, s)) in scenes.iter().enumerate() {
+            progress(method, name, k, scenes.len());
+            let mut times = vec![Vec::with_capacity(repeats); configs.len()];
+            for _ in 0..repeats.max(1) {
+                for (c, t) in configs.iter().zip(&mut times) {
+                    t.push((c.time)(s, 1));
+                }
+            }
+            for ((c, t), r) in configs.iter().zip(times).zip(&mut results) {
+                r.push(judged(c, name, s, method, median(t)));
+            }
+        }
+        for (c, r) in configs.iter().zip(results) {
             records.push(Record::new(
                 "fixel",
-                Some(config.knobs()),
-                config.is_default(),
+                Some(c.knobs()),
+                c.is_default(),
                 method_name(method),
-                results,
+                r,
             ));
         }
     }

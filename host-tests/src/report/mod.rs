@@ -119,8 +119,22 @@ impl Record {
     }
 }
 
+/// Relative time difference below which two records count as equally
+/// fast: within one run, configurations that do the same work (4 and 5
+/// subpixel bits on these scenes) differ by up to 4% in their interleaved
+/// medians on the shared 2-core machine of BENCHMARKS.md.
+pub const TIME_TOLERANCE: f64 = 0.05;
+
+/// Max-error difference, in 8-bit steps, below which two records count as
+/// equally accurate.
+pub const ERROR_TOLERANCE: f64 = 0.005;
+
 /// Marks the Pareto-optimal records of each method: those that no other
-/// record of the same method dominates in (median time, max error).
+/// record of the same method dominates in (median time, max error). A
+/// record dominates another when it is as fast and as accurate within the
+/// tolerances ([`TIME_TOLERANCE`], [`ERROR_TOLERANCE`]) and better than
+/// them in one of the two: a difference within the measurement noise
+/// decides nothing.
 pub fn mark_pareto(records: &mut [Record]) {
     let points: Vec<(String, f64, f64)> = records
         .iter()
@@ -128,10 +142,13 @@ pub fn mark_pareto(records: &mut [Record]) {
         .collect();
     for (i, r) in records.iter_mut().enumerate() {
         let (m, t, e) = &points[i];
-        r.pareto = !points
-            .iter()
-            .enumerate()
-            .any(|(j, (m2, t2, e2))| j != i && m2 == m && t2 <= t && e2 <= e && (t2 < t || e2 < e));
+        r.pareto = !points.iter().enumerate().any(|(j, (m2, t2, e2))| {
+            let as_fast = *t2 <= t * (1.0 + TIME_TOLERANCE);
+            let as_good = *e2 <= e + ERROR_TOLERANCE;
+            let faster = *t2 < t * (1.0 - TIME_TOLERANCE);
+            let better = *e2 < e - ERROR_TOLERANCE;
+            j != i && m2 == m && as_fast && as_good && (faster || better)
+        });
     }
 }
 
@@ -158,13 +175,15 @@ mod tests {
         let mut r = vec![
             rec("gouraud", 1.0, 0.5),
             rec("gouraud", 2.0, 0.4),
-            rec("gouraud", 2.0, 0.6), // dominated by the first
-            rec("gouraud", 1.0, 0.5), // ties the first: neither dominates
-            rec("phong", 5.0, 0.6),   // alone in its method
+            rec("gouraud", 2.0, 0.6),  // dominated by the first
+            rec("gouraud", 1.0, 0.5),  // ties the first: neither dominates
+            rec("phong", 5.0, 0.6),    // alone in its method
+            rec("gouraud", 1.02, 0.5), // within the time tolerance: kept
+            rec("gouraud", 1.1, 0.5),  // 10% slower than the first
         ];
         mark_pareto(&mut r);
         let front: Vec<bool> = r.iter().map(|r| r.pareto).collect();
-        assert_eq!(front, [true, true, false, true, true]);
+        assert_eq!(front, [true, true, false, true, true, true, false]);
     }
 
     #[test]
