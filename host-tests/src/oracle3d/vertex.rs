@@ -63,7 +63,9 @@ impl Transforms {
     pub fn vertex(&self, mesh: &Mesh, lights: &ViewLights, i: u32) -> ClipVertex {
         let i = i as usize;
         let view = self.model_view.transform_point3(mesh.positions[i]);
-        let normal = (self.normal * mesh.normals[i]).normalize();
+        // A zero normal (or one a singular transform maps to zero) stays
+        // zero and is lit by the ambient term only, as in the core.
+        let normal = (self.normal * mesh.normals[i]).normalize_or_zero();
         let intensity = match mesh.shading {
             Shading::Gouraud => lights.intensity(&mesh.material, normal, view),
             Shading::Flat | Shading::Phong => DVec3::ZERO,
