@@ -21,7 +21,9 @@ use fixel::light::{
     MAX_EXPONENT,
 };
 use fixel::mesh::{Mesh as CoreMesh, MeshError, MAX_VERTICES};
-use fixel::pipeline::{draw_mesh, Camera as CoreCamera, DrawError, MeshDraw, Method};
+use fixel::pipeline::{
+    draw_mesh, draw_mesh_cached, Camera as CoreCamera, DrawError, MeshDraw, MeshPass, Method,
+};
 use fixel::{
     Cull as CoreCull, Exact, Fast, FrameBuf, RasterError, Rasterizer, Rgba, RgbaZ, ScreenVertex,
     Shading as Shading2d,
@@ -49,6 +51,18 @@ fn scene(width: u16, height: u16, projection: Projection, lights: Vec<Light>) ->
         viewer: Viewer::Local,
     }
 }
+
+/// A scene of one mesh (see [`scene`]).
+fn one(width: u16, height: u16, projection: Projection, lights: Vec<Light>, mesh: Mesh) -> Scene3d {
+    Scene3d::new(scene(width, height, projection, lights), vec![mesh])
+}
+
+/// Vertex normals tilted apart, for the triangles of several cases.
+const TILTED: [DVec3; 3] = [
+    DVec3::Z,
+    DVec3::new(0.6, 0.0, 0.8),
+    DVec3::new(0.0, 0.6, 0.8),
+];
 
 fn perspective(near: f64, far: f64) -> Projection {
     Projection::Perspective {
@@ -134,19 +148,13 @@ fn slivers_and_needles_with_area_tending_to_zero() {
                 DVec3::new(3.0, -0.125, -5.0),
                 DVec3::new(0.0, h, -5.0),
             ];
-            let n = vec![
-                DVec3::Z,
-                DVec3::new(0.6, 0.0, 0.8),
-                DVec3::new(0.0, 0.6, 0.8),
-            ];
-            let s = Scene3d::new(
-                scene(
-                    64,
-                    48,
-                    perspective(1.0, 20.0),
-                    vec![sun(), lamp(DVec3::new(0.0, 0.0, -4.0), [1.0, 0.1, 0.1])],
-                ),
-                vec![mesh(p, n, vec![[0, 1, 2]], shading, 32)],
+            let n = TILTED.to_vec();
+            let s = one(
+                64,
+                48,
+                perspective(1.0, 20.0),
+                vec![sun(), lamp(DVec3::new(0.0, 0.0, -4.0), [1.0, 0.1, 0.1])],
+                mesh(p, n, vec![[0, 1, 2]], shading, 32),
             );
             let (_, seen) = check(&format!("sliver 2^-{k} {shading:?}"), &s);
             covered.push(seen.covered);
@@ -188,15 +196,12 @@ fn collinear_and_coincident_vertices_cover_nothing() {
     ];
     for (name, p) in cases {
         for shading in METHODS {
-            let s = Scene3d::new(
-                scene(32, 24, perspective(1.0, 20.0), vec![sun()]),
-                vec![mesh(
-                    p.to_vec(),
-                    vec![DVec3::Z; 3],
-                    vec![[0, 1, 2]],
-                    shading,
-                    8,
-                )],
+            let s = one(
+                32,
+                24,
+                perspective(1.0, 20.0),
+                vec![sun()],
+                mesh(p.to_vec(), vec![DVec3::Z; 3], vec![[0, 1, 2]], shading, 8),
             );
             let (c, _) = check(&format!("{name} {shading:?}"), &s);
             assert_eq!(c.covered, 0, "{name}");
@@ -232,14 +237,12 @@ fn triangles_as_large_as_the_guard_band_and_spans_of_2048_pixels() {
             DVec3::new(0.3, 0.3, 0.9),
             DVec3::new(-0.5, 0.1, 0.8),
         ];
-        let s = Scene3d::new(
-            scene(
-                w,
-                h,
-                pixel_camera(w, h),
-                vec![sun(), lamp(DVec3::new(100.0, 2.0, -5.0), [1.0, 0.0, 1e-4])],
-            ),
-            vec![mesh(p, n, vec![[0, 1, 2]], shading, 16)],
+        let s = one(
+            w,
+            h,
+            pixel_camera(w, h),
+            vec![sun(), lamp(DVec3::new(100.0, 2.0, -5.0), [1.0, 0.0, 1e-4])],
+            mesh(p, n, vec![[0, 1, 2]], shading, 16),
         );
         let (c, _) = check(&format!("beyond the band {shading:?}"), &s);
         assert_eq!(c.stats.clipped, 1);
@@ -261,9 +264,12 @@ fn triangles_as_large_as_the_guard_band_and_spans_of_2048_pixels() {
             DVec3::new(-0.5, 0.1, 0.8),
             DVec3::Y,
         ];
-        let s = Scene3d::new(
-            scene(w, h, pixel_camera(w, h), vec![sun()]),
-            vec![mesh(p, n, vec![[0, 1, 2], [1, 3, 2]], shading, 64)],
+        let s = one(
+            w,
+            h,
+            pixel_camera(w, h),
+            vec![sun()],
+            mesh(p, n, vec![[0, 1, 2], [1, 3, 2]], shading, 64),
         );
         let (c, _) = check(&format!("the band itself {shading:?}"), &s);
         assert_eq!(c.covered, usize::from(w) * usize::from(h));
@@ -380,14 +386,12 @@ fn near_plane_crossings_with_w_tending_to_zero() {
                     DVec3::new(0.0, 0.6, 0.8),
                     DVec3::new(0.6, 0.0, 0.8),
                 ];
-                let s = Scene3d::new(
-                    scene(
-                        48,
-                        32,
-                        perspective(near, 50.0),
-                        vec![sun(), lamp(DVec3::new(0.0, 1.0, -1.0), [1.0, 0.5, 0.0])],
-                    ),
-                    vec![mesh(p, n, vec![[0, 1, 2]], shading, 20)],
+                let s = one(
+                    48,
+                    32,
+                    perspective(near, 50.0),
+                    vec![sun(), lamp(DVec3::new(0.0, 1.0, -1.0), [1.0, 0.5, 0.0])],
+                    mesh(p, n, vec![[0, 1, 2]], shading, 20),
                 );
                 let (c, _) = check(&format!("w 2^-{k} z {wz:e} {shading:?}"), &s);
                 // Behind the near plane (z = -0.5 is on it, inside).
@@ -401,7 +405,7 @@ fn near_plane_crossings_with_w_tending_to_zero() {
 #[test]
 fn near_close_to_far_and_far_over_near_up_to_100000() {
     // (near, far, depth of the triangle's vertices)
-    let ranges: [(f64, f64, [f64; 3]); 6] = [
+    let ranges: [(f64, f64, [f64; 3]); 7] = [
         (
             1.0,
             1.0 + (-20f64).exp2(),
@@ -416,6 +420,8 @@ fn near_close_to_far_and_far_over_near_up_to_100000() {
         (1.0, 100_000.0, [1.5, 1000.0, 90_000.0]),
         (0.001, 100.0, [0.002, 1.0, 99.0]),
         (1.0, 100_000.0, [2.0, 2.0, 99_999.0]),
+        // Across the far plane, which is not clipped: Z saturates at 65535.
+        (1.0, 10.0, [2.0, 5.0, 30.0]),
     ];
     for (near, far, d) in ranges {
         for shading in METHODS {
@@ -426,19 +432,12 @@ fn near_close_to_far_and_far_over_near_up_to_100000() {
                 DVec3::new(0.5 * d[1], -0.2 * d[1], -d[1]) / 4.0,
                 DVec3::new(0.0, 0.4 * d[2], -d[2]) / 4.0,
             ];
-            let n = vec![
-                DVec3::Z,
-                DVec3::new(0.6, 0.0, 0.8),
-                DVec3::new(0.0, 0.6, 0.8),
-            ];
+            let n = TILTED.to_vec();
             // A quarter of the size and a model scaling by 4, so that
             // depths to 10^5 fit I16F16.
             let mut tri = mesh(p, n, vec![[0, 1, 2]], shading, 4);
             tri.model = glam::DMat4::from_scale(DVec3::splat(4.0));
-            let s = Scene3d::new(
-                scene(64, 48, perspective(near, far), vec![sun()]),
-                vec![tri],
-            );
+            let s = one(64, 48, perspective(near, far), vec![sun()], tri);
             let (c, _) = check(&format!("near {near} far {far} {shading:?}"), &s);
             assert!(c.covered > 100, "{}", c.covered);
         }
@@ -501,14 +500,12 @@ fn zero_tiny_and_opposite_normals() {
     ];
     for (name, n) in cases {
         for shading in METHODS {
-            let s = Scene3d::new(
-                scene(
-                    48,
-                    32,
-                    perspective(1.0, 20.0),
-                    vec![sun(), lamp(DVec3::new(0.5, 0.5, -3.0), [1.0, 0.0, 0.2])],
-                ),
-                vec![mesh(p.clone(), n.to_vec(), vec![[0, 1, 2]], shading, 50)],
+            let s = one(
+                48,
+                32,
+                perspective(1.0, 20.0),
+                vec![sun(), lamp(DVec3::new(0.5, 0.5, -3.0), [1.0, 0.0, 0.2])],
+                mesh(p.clone(), n.to_vec(), vec![[0, 1, 2]], shading, 50),
             );
             let (c, _) = check(&format!("{name} normals {shading:?}"), &s);
             assert!(c.covered > 100, "{}", c.covered);
@@ -534,20 +531,18 @@ fn averages_that_cancel_and_normals_across_opposite_directions() {
             let a = DVec3::new(e, 0.0, 1.0).normalize();
             let b = DVec3::new(e, 0.0, -1.0).normalize();
             let n = vec![a, b, a, b];
-            let s = Scene3d::new(
-                scene(
-                    48,
-                    32,
-                    perspective(1.0, 20.0),
-                    vec![
-                        sun(),
-                        Light::Directional {
-                            direction: DVec3::new(1.0, 0.0, -0.2),
-                            color: DVec3::ONE,
-                        },
-                    ],
-                ),
-                vec![mesh(p, n, vec![[0, 1, 2], [1, 3, 2]], shading, 200)],
+            let s = one(
+                48,
+                32,
+                perspective(1.0, 20.0),
+                vec![
+                    sun(),
+                    Light::Directional {
+                        direction: DVec3::new(1.0, 0.0, -0.2),
+                        color: DVec3::ONE,
+                    },
+                ],
+                mesh(p, n, vec![[0, 1, 2], [1, 3, 2]], shading, 200),
             );
             let (c, _) = check(&format!("opposite 2^-{k} {shading:?}"), &s);
             assert!(c.covered > 200, "{}", c.covered);
@@ -579,20 +574,18 @@ fn exponents_zero_one_and_the_maximum() {
     for nexp in [0, 1, 2, MAX_EXPONENT - 1, MAX_EXPONENT] {
         for shading in METHODS {
             let m = material(0.1, 0.5, 1.0, nexp, DVec3::new(0.4, 0.6, 0.9));
-            let s = Scene3d::new(
-                scene(
-                    48,
-                    32,
-                    perspective(1.0, 20.0),
-                    vec![
-                        Light::Directional {
-                            direction: DVec3::new(0.0, 0.0, -1.0),
-                            color: DVec3::ONE,
-                        },
-                        lamp(DVec3::new(0.3, 0.2, -1.0), [1.0, 0.0, 0.0]),
-                    ],
-                ),
-                vec![quad(shading, m)],
+            let s = one(
+                48,
+                32,
+                perspective(1.0, 20.0),
+                vec![
+                    Light::Directional {
+                        direction: DVec3::new(0.0, 0.0, -1.0),
+                        color: DVec3::ONE,
+                    },
+                    lamp(DVec3::new(0.3, 0.2, -1.0), [1.0, 0.0, 0.0]),
+                ],
+                quad(shading, m),
             );
             check(&format!("n = {nexp} {shading:?}"), &s);
         }
@@ -613,14 +606,12 @@ fn lights_on_the_surface() {
     for at in lamps {
         for shading in METHODS {
             let m = material(0.1, 0.7, 0.6, 30, DVec3::new(0.8, 0.6, 0.4));
-            let s = Scene3d::new(
-                scene(
-                    48,
-                    32,
-                    perspective(1.0, 20.0),
-                    vec![lamp(at, [1.0, 0.0, 0.0]), lamp(at, [0.0, 0.0, 0.0])],
-                ),
-                vec![quad(shading, m)],
+            let s = one(
+                48,
+                32,
+                perspective(1.0, 20.0),
+                vec![lamp(at, [1.0, 0.0, 0.0]), lamp(at, [0.0, 0.0, 0.0])],
+                quad(shading, m),
             );
             check(&format!("light at {at} {shading:?}"), &s);
         }
@@ -694,9 +685,12 @@ fn the_full_capacity_of_lights() {
     assert_eq!(lights.len(), LIGHTS);
     for shading in METHODS {
         let m = material(0.1, 0.6, 0.5, 40, DVec3::new(0.8, 0.6, 0.4));
-        let s = Scene3d::new(
-            scene(48, 32, perspective(1.0, 20.0), lights.clone()),
-            vec![quad(shading, m)],
+        let s = one(
+            48,
+            32,
+            perspective(1.0, 20.0),
+            lights.clone(),
+            quad(shading, m),
         );
         check(&format!("{LIGHTS} lights {shading:?}"), &s);
     }
@@ -932,6 +926,18 @@ fn every_range_limit_is_a_typed_error() {
         )
         .map(|s| s.drawn),
         Ok(0)
+    );
+    // The vertex cache and the row bins: one entry a vertex, a triangle.
+    let raster = Rasterizer::<Fast, 4>::new();
+    let mut frame = FrameBuf::new(&mut px, 4, 2).unwrap();
+    assert_eq!(
+        draw_mesh_cached(&raster, &mut frame, &camera, &lights, &draw, &mut []),
+        Err(DrawError::CacheTooSmall { needed: 3 })
+    );
+    let pass = MeshPass::new(&raster, &camera, &lights, &draw, 4, 2).unwrap();
+    assert_eq!(
+        pass.bin(&mut []),
+        Err(DrawError::BinsTooSmall { needed: 1 })
     );
     // Gouraud and Phong need normals.
     let gouraud = MeshDraw {
