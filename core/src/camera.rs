@@ -148,11 +148,15 @@ pub struct ClipMap {
     pub(crate) perspective: bool,
 }
 
-/// `round(n 2^32 / d)` for `d > 0`, or `None` outside `i64`.
+/// `round(n 2^32 / d)` for `d > 0` (ties up), or `None` outside `i64`.
 fn ratio(n: i128, d: i128) -> Option<i64> {
-    // n is below 2^100 wherever this is called; n 2^32 below 2^127.
+    // |n| reaches 2^127 / 2 (2 far near, each below 2^63), so n 2^32 is
+    // checked, and the rounding avoids doubling n or d: with n 2^32 = q d + r,
+    // 0 <= r < d, round(n 2^32 / d) = q + [r >= d - r].
     let n = n.checked_mul(1 << 32)?;
-    i64::try_from((2 * n + d).div_euclid(2 * d)).ok()
+    let (q, r) = (n.div_euclid(d), n.rem_euclid(d));
+    let q = if r >= d - r { q.checked_add(1)? } else { q };
+    i64::try_from(q).ok()
 }
 
 impl Projection {
@@ -184,7 +188,8 @@ impl Projection {
                     return Err(CameraError::DepthRange);
                 }
                 // sx = focal / aspect = focal h / w; a = (f + n) / (n - f);
-                // b = 2 f n / (n - f), all raw I32F32 (numerators below 2^97).
+                // b = 2 f n / (n - f), all raw I32F32 (numerators below 2^127:
+                // 2 f n with f and n below 2^63; denominators below 2^96).
                 Ok(ClipMap {
                     sx: ratio(f * h, w * one).ok_or(range)?,
                     sy: focal.to_bits(),
