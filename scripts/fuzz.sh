@@ -52,8 +52,10 @@ for t in "${targets[@]}"; do
     -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 >"$log" 2>&1; then
     tail -n 60 "$log"
     crash=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
-    echo "fuzz.sh: FAILED: target $t crashed; reproducer: $root/fuzz/${crash:-artifacts/$t/}" >&2
-    echo "fuzz.sh: replay with: cd fuzz && cargo +nightly fuzz run $t ${crash:-artifacts/$t/<file>}" >&2
+    # libFuzzer names the reproducer with cargo-fuzz's absolute artifact prefix.
+    crash=${crash:-$root/fuzz/artifacts/$t/}
+    echo "fuzz.sh: FAILED: target $t crashed; reproducer: $crash" >&2
+    echo "fuzz.sh: replay with: (cd fuzz && cargo +nightly fuzz run $t $crash)" >&2
     exit 1
   fi
   grep -E '^Done [0-9]+ runs' "$log" || tail -n 2 "$log"
