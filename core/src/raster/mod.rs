@@ -235,6 +235,20 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     pub const GUARD_BAND: i32 = 1 << (14 - S);
 
     /// The rasterizer.
+    ///
+    /// `S` outside `4..=8` does not compile:
+    ///
+    /// ```compile_fail,E0080
+    /// let _ = fixel::Rasterizer::<fixel::Exact, 9>::new();
+    /// ```
+    ///
+    /// ```compile_fail,E0080
+    /// let _ = fixel::Rasterizer::<fixel::Fast, 3>::new();
+    /// ```
+    ///
+    /// ```
+    /// let _ = fixel::Rasterizer::<fixel::Exact, 8>::new();
+    /// ```
     pub const fn new() -> Self {
         let () = Self::VALID;
         Self { mode: PhantomData }
