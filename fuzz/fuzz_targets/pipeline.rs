@@ -209,10 +209,13 @@ fn run<M: Interpolation, const S: u32>(
         }
         Err(DrawError::Camera(_) | DrawError::Light(_) | DrawError::Raster(_)) => {
             // Checked before any triangle: nothing written.
-            assert!(frame
-                .pixels
-                .iter()
-                .all(|p| *p == RgbaZ::cleared(background)));
+            assert!(
+                frame
+                    .pixels
+                    .iter()
+                    .all(|p| *p == RgbaZ::cleared(background)),
+                "{result:?} after pixels were written"
+            );
         }
         Ok(stats) => {
             assert!(stats.triangles <= draw.mesh.len() && stats.drawn <= 8 * draw.mesh.len());
