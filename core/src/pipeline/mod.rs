@@ -73,7 +73,7 @@ pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
 use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
-use screen::snap;
+use screen::snap_in_band;
 pub use strip::{draw_band, sample_rows, BandStats};
 use vertex::{ClipVertex, Needs, Transforms};
 
@@ -471,8 +471,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             let poly = clip_polygon_to(v, &self.planes);
             for j in 1..poly.len().saturating_sub(1) {
                 let vertices = [poly[0], poly[j], poly[j + 1]];
-                let snapped =
-                    vertices.map(|v| snap(&v.clip, self.width, self.height, self.subpixel_bits));
+                let snapped = vertices
+                    .map(|v| snap_in_band(&v.clip, self.width, self.height, self.subpixel_bits));
                 let [Some(p0), Some(p1), Some(p2)] = snapped else {
                     // w <= 0 cannot survive near-plane clipping; a piece
                     // that somehow does is dropped rather than drawn wrapped.

@@ -63,3 +63,62 @@ pub(crate) fn snap(c: &[i64; 4], width: u16, height: u16, s: u32) -> Option<Posi
         zs.clamp(0, 65535) as u16,
     ))
 }
+
+/// [`snap`] for a vertex made by guard-band or near-plane clipping, its
+/// position then clamped into the guard band's grid range: `floor(W/2) -
+/// 2^(14-s)` to `floor(W/2) + 2^(14-s) - 2^-s` pixels in x (the same in y),
+/// the planes [`super::clip::guard_band_planes`] clip to.
+///
+/// The exact crossing lies inside that range (on a plane, for a vertex the
+/// clipping made); the rounding of its clip coordinates, divided by a small
+/// `w`, can carry the snapped position past the plane, where the
+/// rasterizer would refuse the whole triangle (`OutsideGuardBand`).
+/// Clamping moves it back towards its exact position, by at most that
+/// rounding, far outside every sample centre of the target.
+pub(crate) fn snap_in_band(c: &[i64; 4], width: u16, height: u16, s: u32) -> Option<Position> {
+    let p = snap(c, width, height, s)?;
+    // In I16F16 raw units: the band's edges are integers of pixels times
+    // 2^16 (below 2^31: 2^(14-s) + 2^15 pixels at most), the grid step 2^(16-s).
+    let band = |side: u16| {
+        let centre = i32::from(side / 2);
+        let g = 1i32 << (14 - s);
+        ((centre - g) << 16, ((centre + g) << 16) - (1 << (16 - s)))
+    };
+    let (xl, xh) = band(width);
+    let (yl, yh) = band(height);
+    let x = I16F16::from_bits(p.x.to_bits().clamp(xl, xh));
+    let y = I16F16::from_bits(p.y.to_bits().clamp(yl, yh));
+    Some(Position::new(x, y, p.z))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A vertex a little past the right guard-band plane of a 320 x 240
+    /// target at 4 subpixel bits (its last grid column: 160 + 1024 - 1/16 =
+    /// 1183.9375 px) snaps one unit past it; clamped, it lies on it.
+    #[test]
+    fn clipped_vertices_are_clamped_into_the_band() {
+        // X = K (x / w + 1) with K = 2560 units; X = 18943.75 units is
+        // x / w = 65535 / 10240 for w = 1 (I32F32 raw 2^32).
+        let w = 1i64 << 32;
+        let x = ((65_535i128 << 32) / 10_240) as i64;
+        let c = [x, 0, 0, w];
+        let plain = snap(&c, 320, 240, 4).unwrap();
+        assert_eq!(plain.x, I16F16::from_bits(1184 << 16));
+        let clamped = snap_in_band(&c, 320, 240, 4).unwrap();
+        assert_eq!(clamped.x, I16F16::from_bits((1184 << 16) - (1 << 12)));
+        assert_eq!((clamped.y, clamped.z), (plain.y, plain.z));
+        // The left edge: 160 - 1024 = -864 px, included; y / w = -9 is
+        // Y = K_y (1 + 9) = 19,200 units, past the bottom edge 120 + 1024 -
+        // 1/16 px (screen y runs down).
+        let c = [-x, -9 * w, 0, w];
+        let clamped = snap_in_band(&c, 320, 240, 4).unwrap();
+        assert!(clamped.x >= I16F16::from_bits(-864 << 16));
+        assert_eq!(clamped.y, I16F16::from_bits((1144 << 16) - (1 << 12)));
+        // Inside the band nothing moves.
+        let c = [w / 2, w / 3, 0, w];
+        assert_eq!(snap_in_band(&c, 320, 240, 4), snap(&c, 320, 240, 4));
+    }
+}
