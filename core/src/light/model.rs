@@ -128,9 +128,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
                         0
                     } else {
                         let x = I2F30::from_bits(cpsi.min(i64::from(ONE30)) as i32);
+                        // TABLE is a constant: the untaken branch is
+                        // compiled out of every shader.
                         match &self.table {
-                            Some(t) => t.eval(x),
-                            None => powi_unit(x, self.n),
+                            Some(t) if TABLE > 0 => t.eval(x),
+                            _ => powi_unit(x, self.n),
                         }
                         .to_bits() as u64
                     }

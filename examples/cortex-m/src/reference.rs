@@ -23,14 +23,13 @@
 
 use fixel::camera::{look_at, Projection};
 use fixel::fixed::types::{I16F16, I32F32};
-use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
 use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, RowSpan, VertexSlot};
-use fixel::{Cull, Exact, FrameBuf, Rasterizer, Rgba, RgbaZ, Target};
+use fixel::{FrameBuf, Rgba, RgbaZ, Target};
 
 use crate::scene::Fnv1a;
-use crate::scene3d::{BandedScene, SceneError};
+use crate::scene3d::{sphere_draw, BandedScene, SceneError, RASTER};
 
 /// Width of the reference frame in pixels.
 pub const WIDTH: u16 = 320;
@@ -130,18 +129,8 @@ pub fn lights(camera: &Camera) -> Result<Lights<1>, SceneError> {
 
 /// The sphere drawn with `method`: no model transform, back faces culled.
 pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
-    MeshDraw {
-        mesh,
-        model: Affine::IDENTITY,
-        material: MATERIAL,
-        method,
-        cull: Cull::Back,
-    }
+    sphere_draw(mesh, MATERIAL, method)
 }
-
-/// The rasterizer: exact interpolation, 1/16 pixel subpixel grid
-/// (`fixel-render --mode exact`).
-pub const RASTER: Rasterizer<Exact, 4> = Rasterizer::<Exact, 4>::new();
 
 /// The `width x height` frame (the aspect ratio follows) drawn with
 /// `method`, for [`BandedScene::draw_bands`] and

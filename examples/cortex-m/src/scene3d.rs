@@ -208,10 +208,16 @@ pub const MATERIAL: Material = Material {
 
 /// The draw of `mesh` with `method`: no model transform, back faces culled.
 pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
+    sphere_draw(mesh, MATERIAL, method)
+}
+
+/// A sphere's draw in `material` with `method`, as every firmware scene
+/// draws one: no model transform, back faces culled.
+pub fn sphere_draw(mesh: Mesh<'_>, material: Material, method: Method) -> MeshDraw<'_> {
     MeshDraw {
         mesh,
         model: Affine::IDENTITY,
-        material: MATERIAL,
+        material,
         method,
         cull: Cull::Back,
     }
