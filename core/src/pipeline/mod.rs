@@ -55,17 +55,18 @@
 mod bin;
 mod clip;
 mod corner;
+mod options;
 mod screen;
+mod shade;
 mod strip;
 mod vertex;
 
 use crate::camera::{CameraError, Projection};
-use crate::color::Rgba;
 use crate::geom::{cross_raw, Affine};
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
-use crate::num::{normalize_i64_steps, normalize_wide, recip_u64};
-use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer, LINEAR_MAX};
+use crate::num::normalize_wide;
+use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
@@ -73,7 +74,9 @@ pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
 use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
+pub use options::{DrawOptions, Skips};
 use screen::snap_in_band;
+use shade::shade_primitive;
 pub use strip::{draw_band, sample_rows, BandStats};
 use vertex::{ClipVertex, Needs, Transforms};
 
@@ -99,6 +102,18 @@ pub enum Method {
     /// need them) interpolated, the normal renormalized and the model
     /// evaluated per sample.
     Phong,
+}
+
+impl Method {
+    /// Whether this build carries the method (its cargo feature, `flat`,
+    /// `gouraud` or `phong`, is on).
+    pub const fn is_enabled(self) -> bool {
+        match self {
+            Self::Flat => cfg!(feature = "flat"),
+            Self::Gouraud => cfg!(feature = "gouraud"),
+            Self::Phong => cfg!(feature = "phong"),
+        }
+    }
 }
 
 /// One mesh to draw, with everything that says how.
@@ -128,6 +143,9 @@ pub enum DrawError {
     Raster(RasterError),
     /// Gouraud and Phong shading need vertex normals; the mesh has none.
     MissingNormals,
+    /// This build does not carry the shading method (its cargo feature
+    /// is off).
+    MethodDisabled(Method),
     /// The vertex cache has fewer slots than the mesh has vertices.
     CacheTooSmall {
         /// The slots needed.
@@ -153,6 +171,7 @@ impl core::fmt::Display for DrawError {
             Self::Light(e) => write!(f, "lighting: {e}"),
             Self::Raster(e) => write!(f, "rasterizer: {e}"),
             Self::MissingNormals => f.write_str("the shading method needs vertex normals"),
+            Self::MethodDisabled(m) => write!(f, "this build has no {m:?} shading"),
             Self::CacheTooSmall { needed } => {
                 write!(f, "the vertex cache needs {needed} slots")
             }
@@ -201,22 +220,12 @@ pub struct DrawStats {
     pub drawn: usize,
 }
 
-/// The 8-bit channel of an 8.8 intensity: `(v + 128) >> 8`, at most 255.
-fn byte(v: u16) -> u8 {
-    // v <= 65280, so (v + 128) >> 8 <= 255.
-    ((u32::from(v) + 128) >> 8).min(255) as u8
-}
-
-fn color(i: [u16; 3], alpha: u8) -> Rgba {
-    Rgba::new(byte(i[0]), byte(i[1]), byte(i[2]), alpha)
-}
-
 /// The flat intensity of the triangle with view-space vertices `p`: the
 /// normal `normalize((p1 - p0) x (p2 - p0))` lit at the centroid. A
 /// degenerate triangle gets a zero normal (ambient only).
-fn flat_intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
-    shader: &Shader<'_, L, STEPS, TABLE>,
+fn flat_intensity(
     p: [[i64; 3]; 3],
+    model: impl Fn([i32; 3], [i64; 3]) -> [u16; 3],
 ) -> Option<[u16; 3]> {
     let mut e = [[0i64; 3]; 2];
     for k in 0..3 {
@@ -229,7 +238,7 @@ fn flat_intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
         let s = i128::from(p[0][k]) + i128::from(p[1][k]) + i128::from(p[2][k]);
         (2 * s + 3).div_euclid(6) as i64
     });
-    Some(shader.intensity(n, c))
+    Some(model(n, c))
 }
 
 /// One primitive ready for the rasterizer: a mesh triangle, or a piece of
@@ -244,6 +253,9 @@ pub struct Primitive {
     vertices: [ClipVertex; 3],
     /// Flat shading: the mesh triangle's intensity, shared by its pieces.
     flat: [u16; 3],
+    /// Whether it is a piece of a clipped triangle (its normals are
+    /// interpolants, not unit).
+    clipped: bool,
 }
 
 /// One mesh prepared for one target: its transforms, its material's
@@ -262,6 +274,7 @@ pub struct MeshPass<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize
     width: u16,
     height: u16,
     subpixel_bits: u32,
+    options: DrawOptions,
 }
 
 impl<'a, const L: usize> MeshPass<'a, L> {
@@ -305,6 +318,9 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         if (i32::from(width) + 1) / 2 > band || (i32::from(height) + 1) / 2 > band {
             return Err(RasterError::TargetTooLarge.into());
         }
+        if !draw.method.is_enabled() {
+            return Err(DrawError::MethodDisabled(draw.method));
+        }
         let shader = lights.shader_tuned::<STEPS, TABLE>(&draw.material)?;
         let needs = match draw.method {
             Method::Flat => Needs::Position,
@@ -328,7 +344,18 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             width,
             height,
             subpixel_bits: S,
+            options: DrawOptions::DEFAULT,
         })
+    }
+
+    /// The pass drawing with `options` instead of [`DrawOptions::DEFAULT`].
+    pub fn with_options(self, options: DrawOptions) -> Self {
+        Self { options, ..self }
+    }
+
+    /// The options the pass draws with.
+    pub fn options(&self) -> &DrawOptions {
+        &self.options
     }
 
     /// Calls `visit` with every primitive of the mesh that can show, in
@@ -396,7 +423,10 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             return;
         }
         let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
-        self.tf.light(&mut c.v, n, self.needs, &self.shader);
+        let k = shade::kernel(&self.shader, self.options.skips.kernels);
+        self.tf.light(&mut c.v, n, self.needs, |n, p| {
+            shade::intensity(&self.shader, k, n, p)
+        });
         c.lit = true;
     }
 
@@ -430,14 +460,17 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             let idx = idx.map(usize::from);
             let (out, pos) = corners.screen(self, idx).ok_or(out_of_range)?;
             let [a, b, c] = out;
-            if a & b & c & VIEW_MASK != 0 {
+            let early = self.options.skips.early_reject;
+            if early && a & b & c & VIEW_MASK != 0 {
                 stats.rejected += 1;
                 continue;
             }
-            let clipped = (a | b | c) & CLIP_MASK != 0;
+            // Without the early rejection a triangle wholly outside goes
+            // through the clipper, which leaves nothing of it.
+            let clipped = (a | b | c) & CLIP_MASK != 0 || (!early && a & b & c & VIEW_MASK != 0);
             if !clipped {
                 let d = area2(&pos, self.subpixel_bits);
-                if d == 0 || self.draw.cull.drops_area(d) {
+                if early && (d == 0 || self.draw.cull.drops_area(d)) {
                     stats.culled += 1;
                     continue;
                 }
@@ -449,7 +482,11 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             let v = corners.lit(self, idx).ok_or(out_of_range)?;
             let flat = match self.draw.method {
                 Method::Flat => {
-                    flat_intensity(&self.shader, v.map(|v| v.view)).ok_or(out_of_range)?
+                    let k = shade::kernel(&self.shader, self.options.skips.kernels);
+                    flat_intensity(v.map(|v| v.view), |n, p| {
+                        shade::intensity(&self.shader, k, n, p)
+                    })
+                    .ok_or(out_of_range)?
                 }
                 _ => [0; 3],
             };
@@ -459,6 +496,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     positions: pos,
                     vertices: v,
                     flat,
+                    clipped: false,
                 };
                 if visit(&prim)? {
                     stats.drawn += 1;
@@ -484,6 +522,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     positions: [p0, p1, p2],
                     vertices,
                     flat,
+                    clipped: true,
                 };
                 if visit(&prim)? {
                     stats.drawn += 1;
@@ -517,6 +556,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             prim,
             self.draw,
             &self.shader,
+            &self.options,
         )?)
     }
 }
@@ -671,111 +711,4 @@ where
         target.height(),
     )?;
     pass.for_each_cached(cache, |prim| pass.draw(raster, target, prim))
-}
-
-/// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.
-fn shade_primitive<T, M, const S: u32, const L: usize, const STEPS: u32, const TABLE: usize>(
-    raster: &Rasterizer<M, S>,
-    target: &mut T,
-    prim: &Primitive,
-    draw: &MeshDraw<'_>,
-    shader: &Shader<'_, L, STEPS, TABLE>,
-) -> Result<bool, RasterError>
-where
-    T: RowWindow + ?Sized,
-    M: Interpolation,
-{
-    let alpha = shader.alpha();
-    let cull = draw.cull;
-    let (pos, piece) = (&prim.positions, &prim.vertices);
-    match draw.method {
-        Method::Flat => raster.draw_flat(target, pos, cull, color(prim.flat, alpha)),
-        Method::Gouraud => {
-            raster.draw_intensity(target, pos, cull, piece.map(|v| v.intensity), alpha)
-        }
-        Method::Phong if !shader.needs_position() => {
-            let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
-            raster.draw_linear(target, pos, cull, values, |_| {
-                move |l: &[i64; 3]| {
-                    let n = normalize_i64_steps::<STEPS>(*l).unwrap_or([0; 3]);
-                    color(shader.intensity(n, [0; 3]), alpha)
-                }
-            })
-        }
-        Method::Phong => {
-            let (values, origin, shift) = phong_values(piece);
-            raster.draw_linear(target, pos, cull, values, |d| {
-                // Per primitive: the reciprocal of D and the shift that
-                // turn the offsets' numerators into view-space positions.
-                let map = recip_u64(d.unsigned_abs()).map(|r| PositionMap::new(r, shift));
-                move |l: &[i64; 6]| {
-                    let n = normalize_i64_steps::<STEPS>([l[0], l[1], l[2]]).unwrap_or([0; 3]);
-                    let p = match &map {
-                        Some(map) => map.at(origin, [l[3], l[4], l[5]]),
-                        None => origin,
-                    };
-                    color(shader.intensity(n, p), alpha)
-                }
-            })
-        }
-    }
-}
-
-/// `origin + (L / D) 2^shift` for one primitive, with `1 / D = m 2^(exp -
-/// 31)` from [`recip_u64`]: the multiplier and the shift are fixed per
-/// primitive, so a sample costs three products and shifts.
-struct PositionMap {
-    m: i128,
-    right: i32,
-}
-
-impl PositionMap {
-    fn new(r: crate::num::Recip, shift: u32) -> Self {
-        Self {
-            m: i128::from(r.mantissa().to_bits()),
-            right: 31 - r.exp() - shift as i32,
-        }
-    }
-
-    /// The view-space position at a sample with offset numerators `l`.
-    #[inline(always)]
-    fn at(&self, origin: [i64; 3], l: [i64; 3]) -> [i64; 3] {
-        let right = self.right;
-        core::array::from_fn(|k| {
-            // |L| < 2^63 and m < 2^32: the product is below 2^95.
-            let q = i128::from(l[k]) * self.m;
-            let q = if right > 0 {
-                (q + (1 << (right - 1))) >> right
-            } else {
-                q << (-right).min(32)
-            };
-            // The sample's position lies between the primitive's vertices,
-            // within I32F32 (up to the rounding of the offsets).
-            (i128::from(origin[k]) + q).clamp(i64::MIN.into(), i64::MAX.into()) as i64
-        })
-    }
-}
-
-/// Phong's per-vertex values with positions: the normal, then the view
-/// position less vertex 0's, shifted right by `shift` so every component
-/// is within [`LINEAR_MAX`]; also vertex 0's position and the shift.
-fn phong_values(piece: &[ClipVertex; 3]) -> ([[i32; 6]; 3], [i64; 3], u32) {
-    let origin = piece[0].view;
-    let off = piece.map(|v| {
-        core::array::from_fn::<i128, 3, _>(|k| i128::from(v.view[k]) - i128::from(origin[k]))
-    });
-    let bits = off
-        .iter()
-        .flatten()
-        .map(|c| 128 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
-    let shift = bits.saturating_sub(29);
-    let values = core::array::from_fn(|j| {
-        let n = piece[j].normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX));
-        // After the shift every offset is below 2^29 in magnitude.
-        let o = off[j].map(|c| (c >> shift) as i32);
-        [n[0], n[1], n[2], o[0], o[1], o[2]]
-    });
-    (values, origin, shift)
 }

@@ -5,7 +5,6 @@ use fixed::types::{I16F16, I2F30};
 
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::light::Shader;
 use crate::num::normalize_wide;
 
 /// A vertex after the vertex stage, with everything later stages
@@ -108,13 +107,14 @@ impl Transforms {
     }
 
     /// The view-space unit normal of `v` from its mesh normal `n`, and its
-    /// intensity when `needs` says so.
-    pub fn light<const L: usize, const STEPS: u32, const TABLE: usize>(
+    /// intensity by `model` (the illumination model at a unit normal and a
+    /// view-space point) when `needs` says so.
+    pub fn light(
         &self,
         v: &mut ClipVertex,
         n: Option<[I2F30; 3]>,
         needs: Needs,
-        shader: &Shader<'_, L, STEPS, TABLE>,
+        model: impl Fn([i32; 3], [i64; 3]) -> [u16; 3],
     ) {
         if needs == Needs::Position {
             return;
@@ -129,7 +129,7 @@ impl Transforms {
         // the ambient term only.
         v.normal = normalize_wide(m).unwrap_or([0; 3]);
         if needs == Needs::Intensity {
-            v.intensity = shader.intensity(v.normal, v.view);
+            v.intensity = model(v.normal, v.view);
         }
     }
 }

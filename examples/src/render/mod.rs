@@ -9,6 +9,8 @@ use fixel::{Exact, Fast, FrameBuf, Interpolation, RasterError, Rasterizer, RgbaZ
 
 mod world;
 
+pub use world::draw_options;
+
 use crate::scene::{AnyScene, Scene, SceneError, World};
 
 /// Subpixel bits of the grid vertices snap to: 1/16 pixel, the minimum of the
@@ -146,9 +148,25 @@ pub fn render_any(scene: &AnyScene, mode: Mode) -> Result<Rendered, SceneError> 
 /// # Ok::<(), fixel_examples::scene::SceneError>(())
 /// ```
 pub fn render_world(world: &World, mode: Mode) -> Result<Rendered, SceneError> {
+    render_world_with(world, mode, |i| draw_options(world, i))
+}
+
+/// [`render_world`] with mesh `i` drawn with `options(i)` instead of the
+/// options [`draw_options`] picks from the scene (for comparing them with
+/// the general path, [`fixel::pipeline::DrawOptions::DEFAULT`] without
+/// skips).
+///
+/// # Errors
+///
+/// As [`render_world`].
+pub fn render_world_with(
+    world: &World,
+    mode: Mode,
+    options: impl Fn(usize) -> fixel::pipeline::DrawOptions,
+) -> Result<Rendered, SceneError> {
     match mode {
-        Mode::Exact => world::render_world_with::<Exact>(world),
-        Mode::Fast => world::render_world_with::<Fast>(world),
+        Mode::Exact => world::render_world_with::<Exact>(world, options),
+        Mode::Fast => world::render_world_with::<Fast>(world, options),
     }
 }
 

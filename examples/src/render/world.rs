@@ -1,14 +1,41 @@
 //! Rendering a checked [`World`] with the core's 3D pipeline.
 
-use fixel::pipeline::{draw_mesh, MeshDraw};
-use fixel::{FrameBuf, Interpolation, Rasterizer, RgbaZ};
+use fixel::pipeline::{DrawOptions, MeshDraw, MeshPass};
+use fixel::raster::DepthMode;
+use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ};
 
 use super::{Rendered, SUBPIXEL_BITS};
 use crate::scene::{SceneError, World};
 
+/// The pixel operations mesh `i` of `world` needs, chosen from the scene:
+/// no depth test for a convex mesh drawn alone with its back faces culled
+/// (its kept triangles do not overlap, so each sample is written once,
+/// as the test would), no alpha writes where the background and the
+/// material are opaque (255 would be written over 255). The image is the
+/// one [`DrawOptions::DEFAULT`] draws, bit for bit.
+pub fn draw_options(world: &World, i: usize) -> DrawOptions {
+    let Some(m) = world.meshes.get(i) else {
+        return DrawOptions::DEFAULT;
+    };
+    let alone = world.meshes.len() == 1 && m.convex && m.cull == Cull::Back;
+    DrawOptions {
+        depth: if alone {
+            DepthMode::Write
+        } else {
+            DepthMode::Test
+        },
+        write_alpha: !(world.background.a == 255 && m.material.core().alpha == 255),
+        ..DrawOptions::DEFAULT
+    }
+}
+
 /// Draws every mesh of `world`, in order, with the depth test, into a frame
-/// cleared to its background.
-pub(super) fn render_world_with<M: Interpolation>(world: &World) -> Result<Rendered, SceneError> {
+/// cleared to its background; `options` gives each mesh's draw options
+/// (from its index).
+pub(super) fn render_world_with<M: Interpolation>(
+    world: &World,
+    options: impl Fn(usize) -> DrawOptions,
+) -> Result<Rendered, SceneError> {
     let (width, height) = (world.width, world.height);
     let mut pixels =
         vec![RgbaZ::cleared(world.background); usize::from(width) * usize::from(height)];
@@ -37,7 +64,10 @@ pub(super) fn render_world_with<M: Interpolation>(world: &World) -> Result<Rende
             method: m.method.core(),
             cull: m.cull,
         };
-        draw_mesh(&raster, &mut frame, &camera, &lights, &draw)
+        let pass = MeshPass::new(&raster, &camera, &lights, &draw, width, height)
+            .map_err(|e| SceneError::new(path(), e.to_string()))?
+            .with_options(options(i));
+        pass.for_each(|prim| pass.draw(&raster, &mut frame, prim))
             .map_err(|e| SceneError::new(path(), e.to_string()))?;
     }
     Ok(Rendered {

@@ -446,36 +446,47 @@ fn mesh(
             ))
         }
     };
-    let (data, closed) = match kind {
+    // Closed surfaces are culled by default; the convex ones among them
+    // need no depth test when drawn alone.
+    let (data, closed, convex) = match kind {
         Some((key, Kind::Sphere(s))) => (
             surface::sphere(&format!("{path}.{key}"), s, m.normals)?,
+            true,
             true,
         ),
         Some((key, Kind::Triangles(t))) => (
             triangles(&format!("{path}.{key}"), t, path, m.normals)?,
             false,
+            false,
         ),
-        Some((key, Kind::Obj(o))) => (obj(&format!("{path}.{key}"), o, m.normals, base)?, false),
+        Some((key, Kind::Obj(o))) => (
+            obj(&format!("{path}.{key}"), o, m.normals, base)?,
+            false,
+            false,
+        ),
         Some((key, Kind::Cylinder(c))) => {
             let closed = c.caps;
             let data = surface::cylinder_mesh(&format!("{path}.{key}"), c, m.normals)?;
-            (data, closed)
+            (data, closed, closed)
         }
         Some((key, Kind::Cone(c))) => {
             let closed = c.caps;
             (
                 surface::cone_mesh(&format!("{path}.{key}"), c, m.normals)?,
                 closed,
+                closed,
             )
         }
         Some((key, Kind::Torus(t))) => (
             surface::torus_mesh(&format!("{path}.{key}"), t, m.normals)?,
             true,
+            false,
         ),
         // Not closed: the lid sits inside the rim, the spout and handle are
         // open at their ends.
         Some((key, Kind::Teapot(t))) => (
             surface::teapot_mesh(&format!("{path}.{key}"), t, m.normals)?,
+            false,
             false,
         ),
         None => return Err(SceneError::new(path, "no mesh")),
@@ -517,6 +528,7 @@ fn mesh(
         material,
         method,
         cull,
+        convex,
     })
 }
 

@@ -168,6 +168,10 @@ pub struct MeshSpec {
     pub method: MethodSpec,
     /// Which faces are dropped.
     pub cull: Cull,
+    /// Whether the surface bounds a convex solid (a sphere, a capped
+    /// cylinder or cone): with back faces culled its kept triangles do not
+    /// overlap, so it needs no depth test when it is drawn alone.
+    pub convex: bool,
 }
 
 /// A mesh's model transform, `p -> translate + R (scale p)`: a uniform

@@ -10,6 +10,7 @@
 mod compare;
 mod random;
 mod reference;
+mod render;
 mod sphere;
 
 use fixel::camera::{look_at, CameraError, Projection as CoreProjection};
@@ -26,6 +27,7 @@ use crate::oracle3d::{self, Camera, Cull, Light, Material, Mesh, Projection, Sce
 pub use compare::{compare, compare_tuned, method_index, Comparison, MethodErrors};
 pub use random::random_scene;
 pub use reference::{design_scene, reference_scene};
+pub use render::{render, Rendered};
 pub use sphere::uv_sphere;
 
 /// The light capacity the host tests build the core's lights with.

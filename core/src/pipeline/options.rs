@@ -1,0 +1,115 @@
+//! How a mesh pass draws: the pixel operations the scene allows and the
+//! skips of work the scene does not need.
+//!
+//! Every skip is exact (the image is the one the general path draws, bit
+//! for bit) except [`Skips::phong_to_gouraud`], which stays within the
+//! Phong error bound; each can be turned off, so tests compare a draw with
+//! and without it and the benchmarks time the difference.
+
+use crate::raster::{DepthMode, PixelOps};
+
+/// The skips a pass may take where the scene allows them; all on by
+/// default ([`Skips::ALL`]), all off for the general path ([`Skips::NONE`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Skips {
+    /// The illumination model evaluated by a kernel compiled for the
+    /// shader: no specular term where no light has one (`k_s = 0` or a
+    /// black specular color), no attenuation where every light is
+    /// directional, the constant eye vector `(0, 0, 1)` for the infinite
+    /// viewer. Exact.
+    pub kernels: bool,
+    /// Triangles wholly outside the view volume, back-facing (under the
+    /// cull rule) or of zero area after snapping are dropped before their
+    /// vertices are lit and before triangle setup; off, they are lit,
+    /// clipped and handed to the rasterizer, which draws nothing of them.
+    /// Exact.
+    pub early_reject: bool,
+    /// The pixel loop compiled for the draw's [`PixelOps`] instead of the
+    /// general loop that checks them per pixel. Exact.
+    pub pixel_loops: bool,
+    /// A Phong triangle on which the bound of
+    /// [`crate::light::Shader::gouraud_bound`] shows the interpolated
+    /// intensities within [`Skips::PHONG_TO_GOURAUD_BUDGET`] of per-pixel
+    /// lighting (no highlight on it, normals nearly parallel) is shaded
+    /// with Gouraud: within the Phong error bound, not exact.
+    pub phong_to_gouraud: bool,
+}
+
+impl Skips {
+    /// Every skip.
+    pub const ALL: Self = Self {
+        kernels: true,
+        early_reject: true,
+        pixel_loops: true,
+        phong_to_gouraud: true,
+    };
+
+    /// None: the general path, the reference of every skip.
+    pub const NONE: Self = Self {
+        kernels: false,
+        early_reject: false,
+        pixel_loops: false,
+        phong_to_gouraud: false,
+    };
+
+    /// The largest difference between Gouraud and per-pixel lighting,
+    /// in 8.8 units of the 8-bit scale (256 = one step), that
+    /// [`Skips::phong_to_gouraud`] accepts on a triangle. With the
+    /// rasterizer's own rounding (at most 0.504 of a step for Gouraud) a
+    /// swapped triangle stays within 1.51 steps of the oracle's Phong
+    /// value, inside Phong's bound of 2.
+    pub const PHONG_TO_GOURAUD_BUDGET: u32 = 256;
+}
+
+impl Default for Skips {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+/// What a pass may do at the pixels and which skips it takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawOptions {
+    /// The depth test and Z writes ([`DepthMode::Test`] by default).
+    /// [`DepthMode::Write`] gives the image of `Test` when no two kept
+    /// primitives cover a sample and the target was cleared to the far
+    /// plane: one convex mesh with back faces culled, drawn first. The
+    /// pass keeps `Test` for a primitive with a vertex at the far plane.
+    pub depth: DepthMode,
+    /// Whether A is written; `false` for an opaque target, where the
+    /// material's alpha equals the stored one (255).
+    pub write_alpha: bool,
+    /// The skips.
+    pub skips: Skips,
+}
+
+impl DrawOptions {
+    /// The contract's pixel stage (depth test, every channel written)
+    /// with every skip.
+    pub const DEFAULT: Self = Self {
+        depth: DepthMode::Test,
+        write_alpha: true,
+        skips: Skips::ALL,
+    };
+
+    /// The pixel operations for one primitive whose vertex depths are `z`.
+    pub(super) fn pixel_ops(&self, z: [u16; 3]) -> PixelOps {
+        // A sample at the far plane fails the test against the clear value;
+        // only the test draws such a primitive as the contract does.
+        let depth = match self.depth {
+            DepthMode::Write if z.contains(&u16::MAX) => DepthMode::Test,
+            d => d,
+        };
+        PixelOps {
+            depth,
+            write_alpha: self.write_alpha,
+            specialized: self.skips.pixel_loops,
+        }
+    }
+}
+
+impl Default for DrawOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
