@@ -1,11 +1,14 @@
 //! Lights as a scene gives them, and one frame's lights moved to view space.
 
 use fixed::types::{I16F16, I32F32};
+#[cfg(feature = "lighting")]
 use heapless::Vec;
 
+#[cfg(feature = "lighting")]
 use super::attenuation::Attenuation;
 use super::{LightError, Material, Shader};
 use crate::geom::Affine;
+#[cfg(feature = "lighting")]
 use crate::num::normalize_wide;
 
 /// A light as a scene gives it, in world space.
@@ -42,6 +45,7 @@ pub enum Viewer {
 }
 
 /// A light in view space.
+#[cfg(feature = "lighting")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum ViewLight {
     /// `to_light`: the unit vector `V_l`, `I2F30` raw.
@@ -54,6 +58,7 @@ pub(super) enum ViewLight {
     },
 }
 
+#[cfg(feature = "lighting")]
 impl ViewLight {
     /// `I_p` per channel, `I16F16` raw in [0, 2^24).
     pub(super) fn color(&self) -> [u32; 3] {
@@ -65,14 +70,17 @@ impl ViewLight {
 
 /// The lights of one frame moved to view space, with the ambient light and
 /// the viewer: everything [`Shader::intensity`] needs besides the material
-/// and the surface. At most `L` lights (a `heapless::Vec`).
+/// and the surface. At most `L` lights (a `heapless::Vec`; none without
+/// the `lighting` feature).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Lights<const L: usize> {
     /// `I_a` per channel, `I16F16` raw in [0, 2^24).
     pub(super) ambient: [u32; 3],
+    #[cfg(feature = "lighting")]
     pub(super) lights: Vec<ViewLight, L>,
     pub(super) viewer: Viewer,
     /// Whether some light is a point light.
+    #[cfg(feature = "lighting")]
     pub(super) any_point: bool,
 }
 
@@ -95,6 +103,7 @@ fn color(c: [I16F16; 3]) -> Result<[u32; 3], LightError> {
 /// Each product of two raw `I32F32` values is below 2^126 in magnitude;
 /// the sums and the negation are checked (a view with entries near 2^31
 /// could leave `i128`): [`LightError::OutOfRange`] then.
+#[cfg(feature = "lighting")]
 fn to_light(view: &Affine, d: [I32F32; 3]) -> Result<[i128; 3], LightError> {
     let mut out = [0i128; 3];
     for (o, row) in out.iter_mut().zip(view.rows()) {
@@ -122,7 +131,9 @@ impl<const L: usize> Lights<L> {
     /// [`LightError::ZeroDirection`] for a directional light of zero
     /// direction (or one a singular view maps to zero),
     /// [`LightError::OutOfRange`] for a color or attenuation coefficient
-    /// outside its range or a moved position outside `I32F32`.
+    /// outside its range or a moved position outside `I32F32`;
+    /// [`LightError::LightingDisabled`] for any light in a build without
+    /// the `lighting` feature (its model is the ambient term alone).
     ///
     /// Directions are moved exactly (in `i128`) and then normalized (3 LSB
     /// of `I2F30` per component); positions are moved and rounded to
@@ -164,47 +175,61 @@ impl<const L: usize> Lights<L> {
         viewer: Viewer,
         view: &Affine,
     ) -> Result<Self, LightError> {
-        if lights.len() > L {
-            return Err(LightError::TooManyLights);
+        #[cfg(not(feature = "lighting"))]
+        {
+            let _ = view;
+            if !lights.is_empty() {
+                return Err(LightError::LightingDisabled);
+            }
+            Ok(Self {
+                ambient: color(ambient)?,
+                viewer,
+            })
         }
-        let mut out = Vec::new();
-        let mut any_point = false;
-        for l in lights {
-            let v = match *l {
-                Light::Directional {
-                    direction,
-                    color: c,
-                } => {
-                    let to_light = normalize_wide(to_light(view, direction)?)
-                        .ok_or(LightError::ZeroDirection)?;
-                    ViewLight::Directional {
-                        to_light,
-                        color: color(c)?,
+        #[cfg(feature = "lighting")]
+        {
+            if lights.len() > L {
+                return Err(LightError::TooManyLights);
+            }
+            let mut out = Vec::new();
+            let mut any_point = false;
+            for l in lights {
+                let v = match *l {
+                    Light::Directional {
+                        direction,
+                        color: c,
+                    } => {
+                        let to_light = normalize_wide(to_light(view, direction)?)
+                            .ok_or(LightError::ZeroDirection)?;
+                        ViewLight::Directional {
+                            to_light,
+                            color: color(c)?,
+                        }
                     }
-                }
-                Light::Point {
-                    position,
-                    color: c,
-                    attenuation,
-                } => {
-                    any_point = true;
-                    let p = view.point(position).ok_or(LightError::OutOfRange)?;
-                    ViewLight::Point {
-                        position: p.map(I32F32::to_bits),
-                        color: color(c)?,
-                        attenuation: Attenuation::new(attenuation)?,
+                    Light::Point {
+                        position,
+                        color: c,
+                        attenuation,
+                    } => {
+                        any_point = true;
+                        let p = view.point(position).ok_or(LightError::OutOfRange)?;
+                        ViewLight::Point {
+                            position: p.map(I32F32::to_bits),
+                            color: color(c)?,
+                            attenuation: Attenuation::new(attenuation)?,
+                        }
                     }
-                }
-            };
-            // lights.len() <= L was checked, so this cannot fail.
-            out.push(v).map_err(|_| LightError::TooManyLights)?;
+                };
+                // lights.len() <= L was checked, so this cannot fail.
+                out.push(v).map_err(|_| LightError::TooManyLights)?;
+            }
+            Ok(Self {
+                ambient: color(ambient)?,
+                lights: out,
+                viewer,
+                any_point,
+            })
         }
-        Ok(Self {
-            ambient: color(ambient)?,
-            lights: out,
-            viewer,
-            any_point,
-        })
     }
 
     /// The material's products per light and channel (see
@@ -232,14 +257,34 @@ impl<const L: usize> Lights<L> {
         Shader::new(self, m)
     }
 
-    /// The number of lights.
+    /// The number of lights (0 without the `lighting` feature).
     pub fn len(&self) -> usize {
-        self.lights.len()
+        #[cfg(feature = "lighting")]
+        {
+            self.lights.len()
+        }
+        #[cfg(not(feature = "lighting"))]
+        {
+            0
+        }
     }
 
     /// Whether there are no lights (only the ambient term).
     pub fn is_empty(&self) -> bool {
-        self.lights.is_empty()
+        self.len() == 0
+    }
+
+    /// Whether some light is a point light (never without the `lighting`
+    /// feature).
+    pub fn has_point_lights(&self) -> bool {
+        #[cfg(feature = "lighting")]
+        {
+            self.any_point
+        }
+        #[cfg(not(feature = "lighting"))]
+        {
+            false
+        }
     }
 
     /// The viewer.

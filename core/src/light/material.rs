@@ -1,9 +1,11 @@
 //! Materials, and their products with one frame's lights.
 
 use fixed::types::I16F16;
+#[cfg(feature = "lighting")]
 use heapless::Vec;
 
-use super::{LightError, Lights, MAX_EXPONENT};
+use super::{LightError, Lights, Viewer, MAX_EXPONENT};
+#[cfg(feature = "lighting")]
 use crate::num::PowTable;
 
 /// A material's coefficients and colors (the contract's `k_a`, `k_d`,
@@ -35,6 +37,7 @@ pub struct Material {
 
 /// One light's products with a material, per channel: `U8F24` raw, in
 /// [0, 2^32).
+#[cfg(feature = "lighting")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct Products {
     /// `I_p k_d O_d`.
@@ -61,17 +64,23 @@ pub(super) struct Products {
 ///   ([`crate::num::powi_unit`]), else a [`PowTable`] of `TABLE = 2^B + 1`
 ///   entries built for the material's `n` (`4 TABLE` bytes in the shader).
 ///
-/// Build one with [`Lights::shader_tuned`].
+/// Build one with [`Lights::shader_tuned`]. Without the `lighting`
+/// feature a shader holds the ambient product alone (and the knobs have
+/// nothing to tune).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Shader<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize = 0> {
     pub(super) lights: &'a Lights<L>,
     pub(super) ambient: [u32; 3],
+    #[cfg(feature = "lighting")]
     pub(super) products: Vec<Products, L>,
+    #[cfg(feature = "lighting")]
     pub(super) n: u32,
     pub(super) alpha: u8,
     /// Whether some light has a specular term with this material.
+    #[cfg(feature = "lighting")]
     pub(super) any_specular: bool,
     /// `cos^n` tabulated, when `TABLE > 0`.
+    #[cfg(feature = "lighting")]
     pub(super) table: Option<PowTable<TABLE>>,
 }
 
@@ -113,33 +122,47 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> Shader<'a, L, STE
         for c in 0..3 {
             ambient[c] = product(lights.ambient[c], ka, oa[c]);
         }
-        let mut products = Vec::new();
-        for l in &lights.lights {
-            let ip = l.color();
-            let mut p = Products {
-                diffuse: [0; 3],
-                specular: [0; 3],
-                has_specular: false,
-            };
-            for c in 0..3 {
-                p.diffuse[c] = product(ip[c], kd, od[c]);
-                p.specular[c] = product(ip[c], ks, os[c]);
-            }
-            p.has_specular = p.specular != [0; 3];
-            // As many products as lights, at most L: cannot fail.
-            products.push(p).map_err(|_| LightError::TooManyLights)?;
+        #[cfg(not(feature = "lighting"))]
+        {
+            // Validated as with lighting, so a material means the same in
+            // both builds; only the ambient product is kept.
+            let _ = (kd, ks, od, os);
+            Ok(Self {
+                lights,
+                ambient,
+                alpha: m.alpha,
+            })
         }
-        let any_specular = products.iter().any(|p| p.has_specular);
-        Ok(Self {
-            lights,
-            ambient,
-            products,
-            n: m.n,
-            alpha: m.alpha,
-            any_specular,
-            // A table only where some light has a specular term.
-            table: (TABLE > 0 && any_specular).then(|| PowTable::new(m.n)),
-        })
+        #[cfg(feature = "lighting")]
+        {
+            let mut products = Vec::new();
+            for l in &lights.lights {
+                let ip = l.color();
+                let mut p = Products {
+                    diffuse: [0; 3],
+                    specular: [0; 3],
+                    has_specular: false,
+                };
+                for c in 0..3 {
+                    p.diffuse[c] = product(ip[c], kd, od[c]);
+                    p.specular[c] = product(ip[c], ks, os[c]);
+                }
+                p.has_specular = p.specular != [0; 3];
+                // As many products as lights, at most L: cannot fail.
+                products.push(p).map_err(|_| LightError::TooManyLights)?;
+            }
+            let any_specular = products.iter().any(|p| p.has_specular);
+            Ok(Self {
+                lights,
+                ambient,
+                products,
+                n: m.n,
+                alpha: m.alpha,
+                any_specular,
+                // A table only where some light has a specular term.
+                table: (TABLE > 0 && any_specular).then(|| PowTable::new(m.n)),
+            })
+        }
     }
 
     /// Whether [`Shader::intensity`] reads its point `p` at all: true with
@@ -147,7 +170,36 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> Shader<'a, L, STE
     /// (`I_p k_s O_s` nonzero for some light and channel). When false, a
     /// Phong pixel stage need not interpolate view-space positions.
     pub fn needs_position(&self) -> bool {
-        self.lights.any_point || (self.lights.viewer == super::Viewer::Local && self.any_specular)
+        self.has_point_lights() || (self.is_local() && self.has_specular())
+    }
+
+    /// Whether some light has a specular term with this material: a
+    /// nonzero `I_p k_s O_s` (rounded to `U8F24`) for some light and
+    /// channel. When false, [`Shader::intensity_with`] may skip the term
+    /// (`SPEC = false`). Never without the `lighting` feature.
+    pub fn has_specular(&self) -> bool {
+        #[cfg(feature = "lighting")]
+        {
+            self.any_specular
+        }
+        #[cfg(not(feature = "lighting"))]
+        {
+            false
+        }
+    }
+
+    /// Whether some light is a point light. When false,
+    /// [`Shader::intensity_with`] may skip the point-light code
+    /// (`POINT = false`).
+    pub fn has_point_lights(&self) -> bool {
+        self.lights.has_point_lights()
+    }
+
+    /// Whether the viewer is [`Viewer::Local`]. When false,
+    /// [`Shader::intensity_with`] may take `V_e = (0, 0, 1)`
+    /// (`LOCAL = false`).
+    pub fn is_local(&self) -> bool {
+        self.lights.viewer == Viewer::Local
     }
 
     /// The material's opacity byte.

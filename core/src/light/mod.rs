@@ -77,8 +77,49 @@
 //! term is skipped when `k_s O_s I_p = 0` or `cos(alpha) = 0`, and the
 //! infinite viewer's `V_e = (0, 0, 1)` turns its dot products into a
 //! component read.
+//!
+//! # Specialized evaluation
+//!
+//! [`Shader::intensity_with`] takes three flags, each the promise that a
+//! term is absent, so that its code is compiled out of the per-pixel loop
+//! rather than tested per light and pixel. A flag set to `true` leaves the
+//! term to the run-time tests above ([`Shader::intensity`] is
+//! `intensity_with::<true, true, true>`); one set to `false` skips:
+//!
+//! | flag `= false` | skips | valid when |
+//! |---|---|---|
+//! | `SPEC` | `V_e`, `n . V_e`, `cos(psi)`, `cos(psi)^n` and the `S cos(psi)^n` products: each light adds `D cos(alpha)` alone | `!`[`Shader::has_specular`] (`I_p k_s O_s = 0` for every light and channel) |
+//! | `POINT` | `V_l` from the point, the distance, `f_att` and its multiply: every light is directional (a point light is skipped) | `!`[`Shader::has_point_lights`] |
+//! | `LOCAL` | the normalization of `-p` and the dot products with `V_e`: `V_e = (0, 0, 1)` | `!`[`Shader::is_local`] |
+//!
+//! With valid flags the arithmetic is that of [`Shader::intensity`], step
+//! for step, so the result is the same bit for bit (the unit tests check
+//! every valid combination on random shaders). With invalid ones the result
+//! misses the skipped terms but is computed without panic or overflow.
+//! A Phong pixel lit by one directional light with `k_s = 0`
+//! (`intensity_with::<false, false, false>`) costs one dot product, three
+//! `32 x 32 -> 64`-bit products and the final rounding.
+//!
+//! # Gouraud for a Phong triangle
+//!
+//! [`Shader::gouraud_bound`] bounds, for one triangle's three vertex
+//! normals, how far Gouraud shading (the model at the vertices,
+//! interpolated) can be from Phong shading (the model at the renormalized
+//! interpolated normal), so that a draw may shade a Phong triangle the
+//! cheaper way where the two cannot differ visibly. Its doc comment
+//! derives the bound.
+//!
+//! # The `lighting` feature
+//!
+//! Without it the model is its ambient term `I_a k_a O_a` alone:
+//! [`Lights::new`] rejects a non-empty light list with
+//! [`LightError::LightingDisabled`], [`Shader::intensity_with`] returns the
+//! ambient term (the value a build with the feature gives without lights),
+//! and no diffuse, specular, attenuation or `cos^n` code is compiled in.
 
+#[cfg(feature = "lighting")]
 mod attenuation;
+mod bound;
 mod lights;
 mod material;
 mod model;
@@ -107,6 +148,9 @@ pub enum LightError {
     /// range of the module docs' table, or a moved direction or position
     /// leaves `I32F32`.
     OutOfRange,
+    /// Lights given to a build without the `lighting` feature, whose model
+    /// is its ambient term alone.
+    LightingDisabled,
 }
 
 impl core::fmt::Display for LightError {
@@ -116,12 +160,14 @@ impl core::fmt::Display for LightError {
             Self::ZeroDirection => "a directional light has a zero direction",
             Self::ExponentTooLarge => "the specular exponent exceeds MAX_EXPONENT",
             Self::OutOfRange => "a light or material value is outside its documented range",
+            Self::LightingDisabled => "lights given to a build without the lighting feature",
         })
     }
 }
 
 impl core::error::Error for LightError {}
 
+#[cfg(feature = "lighting")]
 /// `I2F30` one, the length of a unit vector's component along an axis.
 const ONE30: i32 = 1 << 30;
 
@@ -130,6 +176,7 @@ const ONE30: i32 = 1 << 30;
 ///
 /// Each component moves by less than `2^k`, at most `2^-30` of the largest
 /// one (which has at least 31 bits when `k > 0`).
+#[cfg(feature = "lighting")]
 fn fit_i32(v: [i128; 3]) -> ([i32; 3], u32) {
     let bits = v
         .iter()
@@ -141,14 +188,16 @@ fn fit_i32(v: [i128; 3]) -> ([i32; 3], u32) {
     (v.map(|c| (c >> k) as i32), k)
 }
 
+#[cfg(feature = "lighting")]
 /// The squared length of an `i32` triple: each square at most 2^62, the
 /// sum at most `3 * 2^62 < 2^64`.
 fn norm2(v: [i32; 3]) -> u64 {
     v.iter()
-        .map(|&c| u64::from(c.unsigned_abs()) * u64::from(c.unsigned_abs()))
+        .map(|&c| mul_u32(c.unsigned_abs(), c.unsigned_abs()))
         .sum()
 }
 
+#[cfg(feature = "lighting")]
 /// `sum a_i b_i` of two `I2F30`-scale raw triples, exact, in 60 fraction
 /// bits (for unit vectors).
 ///
@@ -157,11 +206,10 @@ fn norm2(v: [i32; 3]) -> u64 {
 #[inline]
 fn dot60(a: [i32; 3], b: [i32; 3]) -> i64 {
     // Each i32 x i32 product is below 2^62 in magnitude; see above for the sum.
-    i64::from(a[0]) * i64::from(b[0])
-        + i64::from(a[1]) * i64::from(b[1])
-        + i64::from(a[2]) * i64::from(b[2])
+    mul_i32(a[0], b[0]) + mul_i32(a[1], b[1]) + mul_i32(a[2], b[2])
 }
 
+#[cfg(feature = "lighting")]
 /// A 60-fraction-bit value rounded to 30 fraction bits (half up).
 ///
 /// `x + 2^29` cannot overflow for `|x| < 2^63 - 2^29`, which every dot
@@ -169,6 +217,67 @@ fn dot60(a: [i32; 3], b: [i32; 3]) -> i64 {
 #[inline]
 fn round30(x: i64) -> i64 {
     (x + (1 << 29)) >> 30
+}
+
+/// Whether the target is ARMv6-M (a Cortex-M0), which has no
+/// `32 x 32 -> 64`-bit multiply: a `u64` product there is a call of the
+/// full `64 x 64`-bit `__aeabi_lmul`. ARMv6-M is told apart by
+/// `target_has_atomic = "32"`, which it lacks (as in `crate::num`).
+#[cfg(feature = "lighting")]
+const SPLIT_MUL: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
+
+/// `a b` exactly, as a `u64` (at most `(2^32 - 1)^2 < 2^64`): on ARMv6-M
+/// from four `16 x 16 -> 32`-bit products, elsewhere the native widening
+/// multiply.
+#[cfg(feature = "lighting")]
+#[inline(always)]
+fn mul_u32(a: u32, b: u32) -> u64 {
+    mul_u32_with(SPLIT_MUL, a, b)
+}
+
+/// `a b` exactly, as an `i64` (`|a b| <= 2^62` for `i32` factors), the
+/// way [`mul_u32`] multiplies.
+#[cfg(feature = "lighting")]
+#[inline(always)]
+fn mul_i32(a: i32, b: i32) -> i64 {
+    mul_i32_with(SPLIT_MUL, a, b)
+}
+
+/// [`mul_u32`], split into 16-bit halves when `split` (a constant where
+/// inlined; both ways are tested on the host).
+#[cfg(feature = "lighting")]
+#[inline(always)]
+fn mul_u32_with(split: bool, a: u32, b: u32) -> u64 {
+    if split {
+        let (al, ah) = (a & 0xffff, a >> 16);
+        let (bl, bh) = (b & 0xffff, b >> 16);
+        // Each product of two 16-bit halves is below 2^32.
+        let (mid, mid_carry) = (al * bh).overflowing_add(ah * bl);
+        let (lo, lo_carry) = (al * bl).overflowing_add(mid << 16);
+        // The high word is floor(a b / 2^32) < 2^32: these adds cannot
+        // overflow.
+        let hi = ah * bh + (mid >> 16) + (u32::from(mid_carry) << 16) + u32::from(lo_carry);
+        (u64::from(hi) << 32) | u64::from(lo)
+    } else {
+        u64::from(a) * u64::from(b)
+    }
+}
+
+/// [`mul_i32`], by [`mul_u32_with`] on the magnitudes when `split`.
+#[cfg(feature = "lighting")]
+#[inline(always)]
+fn mul_i32_with(split: bool, a: i32, b: i32) -> i64 {
+    if split {
+        // |a|, |b| <= 2^31: the magnitude is at most 2^62, fits an i64.
+        let m = mul_u32_with(true, a.unsigned_abs(), b.unsigned_abs()) as i64;
+        if (a ^ b) < 0 {
+            -m
+        } else {
+            m
+        }
+    } else {
+        i64::from(a) * i64::from(b)
+    }
 }
 
 #[cfg(test)]

@@ -1,18 +1,36 @@
-//! The evaluation of the model at one normal and point.
+//! The evaluation of the model at one normal and point, in the general
+//! form and in the specialized forms of [`Shader::intensity_with`].
 
+#[cfg(feature = "lighting")]
 use fixed::types::I2F30;
 
+#[cfg(feature = "lighting")]
 use super::attenuation::{Attenuation, ATT_ONE};
+#[cfg(feature = "lighting")]
 use super::lights::ViewLight;
-use super::{dot60, fit_i32, norm2, round30, Shader, Viewer, ONE30};
+use super::Shader;
+#[cfg(feature = "lighting")]
+use super::{dot60, fit_i32, mul_u32, norm2, round30, Viewer, ONE30};
+#[cfg(feature = "lighting")]
 use crate::num::{normalize_raw_steps, powi_unit, rsqrt_steps};
 
 /// `1.0` of the `U9F24` sums.
 const SUM_ONE: u64 = 1 << 24;
 
+/// `round(min(I, 1) 255 * 256)` of the `U9F24` sums (24 fraction bits),
+/// half up: the "8.8" result.
+///
+/// `min(I, 1) 255 * 256 = min(I, 1) 65280`: at most `2^24 * 65280 < 2^40`,
+/// plus the half; the result is at most 65280.
+#[inline]
+fn to_8_8(acc: [u64; 3]) -> [u16; 3] {
+    acc.map(|a| ((a.min(SUM_ONE) * 65280 + (1 << 23)) >> 24) as u16)
+}
+
 /// The unit vector from `p` towards the point light at `position` (both
 /// view-space `I32F32` raw), `I2F30` raw, and `f_att` in `U1F31`; `None`
 /// when the light is at `p` or fully attenuated.
+#[cfg(feature = "lighting")]
 #[inline]
 fn towards_point<const STEPS: u32>(
     position: [i64; 3],
@@ -68,28 +86,103 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
     /// `n` should be a unit vector (within a few LSB); for any other `n`
     /// the result is still computed without overflow, with the cosines
     /// clipped to [0, 1] and `n . V_e` to [-2, 2].
+    ///
+    /// This is the general evaluation, every term decided at run time:
+    /// [`Shader::intensity_with`]`::<true, true, true>`.
     pub fn intensity(&self, n: [i32; 3], p: [i64; 3]) -> [u16; 3] {
-        let lights = self.lights;
-        let infinite = lights.viewer == Viewer::Infinite;
-        // V_e, I2F30 raw: (0, 0, 1), or normalize(-p) (zero at the eye).
-        // `normalize_raw` clips to [-1, 1], so the negation cannot overflow.
-        // Without a specular term V_e is not needed (nor read from p).
-        let v_e = if infinite {
-            [0, 0, ONE30]
-        } else if !self.any_specular {
-            [0; 3]
-        } else {
-            normalize_raw_steps::<STEPS>(fit_i32(p.map(i128::from)).0)
-                .map_or([0; 3], |u| u.map(|c| -c))
-        };
-        // n . V_e in I2F30 units, clipped to [-2^31, 2^31] (|n . V_e| <= 1
-        // for unit vectors, up to rounding).
-        let ne = if infinite {
-            i64::from(n[2])
-        } else {
-            round30(dot60(n, v_e))
+        self.intensity_with::<true, true, true>(n, p)
+    }
+
+    /// [`Shader::intensity`] with the terms a flag marks absent compiled
+    /// out (see the module docs, "Specialized evaluation"):
+    ///
+    /// - `SPEC = false`: no specular term (no `V_e`, `cos(psi)` or
+    ///   `cos(psi)^n`); valid when `!`[`Shader::has_specular`];
+    /// - `POINT = false`: directional lights only (no `V_l` from the point,
+    ///   no distance, no `f_att` multiply; a point light is skipped); valid
+    ///   when `!`[`Shader::has_point_lights`];
+    /// - `LOCAL = false`: the infinite viewer's `V_e = (0, 0, 1)` (no
+    ///   normalization of `-p`); valid when `!`[`Shader::is_local`].
+    ///
+    /// A `true` flag leaves its term to be decided at run time as in
+    /// [`Shader::intensity`]. With flags valid for the shader the result
+    /// equals [`Shader::intensity`] bit for bit; with others it is still
+    /// computed without panic or overflow (but misses the terms skipped).
+    ///
+    /// Without the `lighting` feature the model is its ambient term: the
+    /// result is that of [`Shader::intensity`] with no lights, whatever
+    /// `n`, `p` and the flags.
+    ///
+    /// ```
+    /// use fixel::fixed::types::{I16F16, I32F32};
+    /// use fixel::geom::Affine;
+    /// use fixel::light::{Light, Lights, Material, Viewer};
+    ///
+    /// let o = I16F16::ONE;
+    /// let sun = Light::Directional { direction: [0, 0, -1].map(I32F32::from_num), color: [o; 3] };
+    /// let lights = Lights::<1>::new([o; 3], &[sun], Viewer::Infinite, &Affine::IDENTITY)?;
+    /// let m = Material {
+    ///     ka: o / 8,
+    ///     kd: o / 2,
+    ///     ks: I16F16::ZERO,
+    ///     n: 1,
+    ///     ambient_color: [o; 3],
+    ///     diffuse_color: [o; 3],
+    ///     specular_color: [o; 3],
+    ///     alpha: 255,
+    /// };
+    /// let s = lights.shader(&m)?;
+    /// // ks = 0, one directional light, infinite viewer: every skip is valid.
+    /// assert!(!s.has_specular() && !s.has_point_lights() && !s.is_local());
+    /// let n = [0, 1 << 29, 929_887_697]; // (0, 1/2, sqrt(3)/2)
+    /// assert_eq!(
+    ///     s.intensity_with::<false, false, false>(n, [0; 3]),
+    ///     s.intensity(n, [0; 3])
+    /// );
+    /// # Ok::<(), fixel::light::LightError>(())
+    /// ```
+    #[inline]
+    pub fn intensity_with<const SPEC: bool, const POINT: bool, const LOCAL: bool>(
+        &self,
+        n: [i32; 3],
+        p: [i64; 3],
+    ) -> [u16; 3] {
+        #[cfg(feature = "lighting")]
+        {
+            to_8_8(self.sum::<SPEC, POINT, LOCAL>(n, p))
         }
-        .clamp(-(1 << 31), 1 << 31);
+        #[cfg(not(feature = "lighting"))]
+        {
+            let _ = (n, p);
+            to_8_8(self.ambient.map(u64::from))
+        }
+    }
+
+    /// The unclamped sum `I_c` per channel, `U9F24`-scaled in a `u64`
+    /// (saturating): the ambient term plus every light's.
+    #[cfg(feature = "lighting")]
+    #[inline]
+    fn sum<const SPEC: bool, const POINT: bool, const LOCAL: bool>(
+        &self,
+        n: [i32; 3],
+        p: [i64; 3],
+    ) -> [u64; 3] {
+        let lights = self.lights;
+        let local = LOCAL && lights.viewer == Viewer::Local;
+        // V_e, I2F30 raw: (0, 0, 1), or normalize(-p) (zero at the eye),
+        // and n . V_e in I2F30 units, clipped to [-2^31, 2^31] (|n . V_e|
+        // <= 1 for unit vectors, up to rounding). Only the specular term
+        // reads them (nor is p read for them without one).
+        // `normalize_raw` clips to [-1, 1], so the negation cannot overflow.
+        let (v_e, ne) = if !(SPEC && self.any_specular) {
+            ([0; 3], 0)
+        } else if local {
+            let v_e = normalize_raw_steps::<STEPS>(fit_i32(p.map(i128::from)).0)
+                .map_or([0; 3], |u| u.map(|c| -c));
+            (v_e, round30(dot60(n, v_e)).clamp(-(1 << 31), 1 << 31))
+        } else {
+            ([0, 0, ONE30], i64::from(n[2]))
+        };
         let mut acc = self.ambient.map(u64::from);
         for (light, pr) in lights.lights.iter().zip(&self.products) {
             let (v_l, f) = match *light {
@@ -98,64 +191,76 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
                     position,
                     attenuation,
                     ..
-                } => match towards_point::<STEPS>(position, attenuation, p) {
-                    Some(t) => t,
-                    None => continue,
-                },
+                } => {
+                    if !POINT {
+                        continue;
+                    }
+                    match towards_point::<STEPS>(position, attenuation, p) {
+                        Some(t) => t,
+                        None => continue,
+                    }
+                }
             };
             // cos(alpha) in I2F30 units, clipped to [0, 1]; 0 adds nothing.
             let ca = round30(dot60(n, v_l));
             if ca <= 0 {
                 continue;
             }
-            let ca = ca.min(i64::from(ONE30)) as u64;
-            // cos(psi)^n, I2F30 raw in [0, 2^30].
-            let mut pow = 0u64;
-            if pr.has_specular {
-                pow = if self.n == 0 {
-                    // cos(psi)^0 = 1, also for cos(psi) = 0.
-                    ONE30 as u64
-                } else {
-                    let le = if infinite {
-                        i64::from(v_l[2]) << 30
-                    } else {
-                        dot60(v_l, v_e)
-                    };
-                    // 2 ca ne: ca <= 2^30 and |ne| <= 2^31, at most 2^62;
-                    // |le| <= 3 * 2^60: the difference is below 2^63.
-                    let cpsi = round30(2 * ca as i64 * ne - le);
-                    if cpsi <= 0 {
-                        0
-                    } else {
-                        let x = I2F30::from_bits(cpsi.min(i64::from(ONE30)) as i32);
-                        // TABLE is a constant: the untaken branch is
-                        // compiled out of every shader.
-                        match &self.table {
-                            Some(t) if TABLE > 0 => t.eval(x),
-                            _ => powi_unit(x, self.n),
-                        }
-                        .to_bits() as u64
-                    }
-                };
-            }
-            for ((a, &d), &sp) in acc.iter_mut().zip(&pr.diffuse).zip(&pr.specular) {
-                // D, S < 2^32 and ca, pow <= 2^30: each product below 2^62,
-                // the sum below 2^63 (54 fraction bits); t below 2^33 (U9F24).
-                let t = u64::from(d) * ca + u64::from(sp) * pow;
+            // In (0, 2^30]: fits a u32.
+            let ca = ca.min(i64::from(ONE30)) as u32;
+            // D, S < 2^32 and ca, pow <= 2^30: each product below 2^62, the
+            // sum below 2^63 (54 fraction bits); t below 2^33 (U9F24).
+            let t: [u64; 3] = if SPEC && pr.has_specular {
+                let pow = self.power(ca, ne, v_l, v_e, local);
+                [0, 1, 2].map(|c| mul_u32(pr.diffuse[c], ca) + mul_u32(pr.specular[c], pow))
+            } else {
+                pr.diffuse.map(|d| mul_u32(d, ca))
+            };
+            for (a, t) in acc.iter_mut().zip(t) {
                 let mut t = (t + (1 << 29)) >> 30;
-                if f != ATT_ONE {
+                if POINT && f != ATT_ONE {
                     // t < 2^33 and f < 2^31: t f + 2^30 < 2^64.
                     t = (t * u64::from(f) + (1 << 30)) >> 31;
                 }
                 *a = a.saturating_add(t);
             }
-            if acc.iter().all(|&a| a >= SUM_ONE) {
-                // Every channel saturates; further lights only add.
+            if SPEC && acc.iter().all(|&a| a >= SUM_ONE) {
+                // Every channel saturates; further lights only add (a
+                // shortcut worth its test where a light may cost a power).
                 break;
             }
         }
-        // min(I, 1) 255 * 256 = min(I, 1) 65280 in 8.8: at most 2^24 * 65280
-        // < 2^40, plus the half; the result is at most 65280.
-        acc.map(|a| ((a.min(SUM_ONE) * 65280 + (1 << 23)) >> 24) as u16)
+        acc
+    }
+
+    /// `cos(psi)^n`, `I2F30` raw in [0, 2^30], for `cos(alpha) = ca`
+    /// (`I2F30`, in (0, 2^30]) and `n . V_e = ne` (in [-2^31, 2^31]).
+    #[cfg(feature = "lighting")]
+    #[inline]
+    fn power(&self, ca: u32, ne: i64, v_l: [i32; 3], v_e: [i32; 3], local: bool) -> u32 {
+        if self.n == 0 {
+            // cos(psi)^0 = 1, also for cos(psi) = 0.
+            return ONE30 as u32;
+        }
+        let le = if local {
+            dot60(v_l, v_e)
+        } else {
+            i64::from(v_l[2]) << 30
+        };
+        // 2 ca ne: ca <= 2^30 and |ne| <= 2^31, at most 2^62; |le| <= 3 *
+        // 2^60: the difference is below 2^63.
+        let cpsi = round30(2 * i64::from(ca) * ne - le);
+        if cpsi <= 0 {
+            return 0;
+        }
+        let x = I2F30::from_bits(cpsi.min(i64::from(ONE30)) as i32);
+        // TABLE is a constant: the untaken branch is compiled out of every
+        // shader.
+        let pow = match &self.table {
+            Some(t) if TABLE > 0 => t.eval(x),
+            _ => powi_unit(x, self.n),
+        };
+        // In [0, 2^30].
+        pow.to_bits() as u32
     }
 }

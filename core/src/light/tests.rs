@@ -13,6 +13,7 @@ fn v(x: i32, y: i32, z: i32) -> [I32F32; 3] {
     [x, y, z].map(I32F32::from_num)
 }
 
+#[cfg(feature = "lighting")]
 fn raw(x: i32, y: i32, z: i32) -> [i64; 3] {
     v(x, y, z).map(I32F32::to_bits)
 }
@@ -30,6 +31,7 @@ fn white(kd: I16F16, ks: I16F16, n: u32) -> Material {
     }
 }
 
+#[cfg(feature = "lighting")]
 fn sun(direction: [I32F32; 3]) -> Light {
     Light::Directional {
         direction,
@@ -49,9 +51,19 @@ fn ambient_only() {
     let s = lights.shader(&m).unwrap();
     assert!(!s.needs_position());
     assert_eq!(s.alpha(), 200);
-    assert_eq!(s.intensity(UP, raw(1, 2, 3)), [65280, 32640, 0]);
+    assert_eq!(
+        s.intensity(UP, [1 << 32, 2 << 32, 3 << 32]),
+        [65280, 32640, 0]
+    );
+    assert_eq!(
+        s.intensity_with::<false, false, false>(UP, [0; 3]),
+        [65280, 32640, 0]
+    );
+    assert!(!s.has_specular() && !s.has_point_lights() && s.is_local());
+    assert_eq!(s.gouraud_bound(&[UP, [0; 3], [1 << 31; 3]]), Some(1));
 }
 
+#[cfg(feature = "lighting")]
 #[test]
 fn diffuse_and_specular_facing() {
     // Light from +z, normal +z, infinite viewer: cos(alpha) = cos(psi) = 1,
@@ -78,6 +90,7 @@ fn diffuse_and_specular_facing() {
     assert_eq!(lights.shader(&m).unwrap().intensity(UP, [0; 3]), [0; 3]);
 }
 
+#[cfg(feature = "lighting")]
 #[test]
 fn point_light_at_the_point_adds_nothing() {
     let l = Light::Point {
@@ -95,6 +108,7 @@ fn point_light_at_the_point_adds_nothing() {
     assert_eq!(s.intensity(UP, raw(1, 2, 2)), [65280; 3]);
 }
 
+#[cfg(feature = "lighting")]
 #[test]
 fn attenuation_quarter() {
     // c = (0, 0, 1) at d = 2: f_att = 1/4.
@@ -117,6 +131,7 @@ fn attenuation_quarter() {
     assert_eq!(s.intensity(UP, [0; 3]), [32640; 3]);
 }
 
+#[cfg(feature = "lighting")]
 #[test]
 fn saturation_and_exponent_zero() {
     let bright = Light::Directional {
@@ -145,6 +160,7 @@ fn saturation_and_exponent_zero() {
     assert_eq!(spec.intensity([1 << 30, 0, 0], [0; 3]), [32640; 3]);
 }
 
+#[cfg(feature = "lighting")]
 #[test]
 fn errors() {
     let lights = Lights::<1>::new(
@@ -202,4 +218,243 @@ fn errors() {
         Lights::<1>::new([ZERO; 3], &[l], Viewer::Local, &far),
         Err(LightError::OutOfRange)
     );
+}
+
+#[cfg(not(feature = "lighting"))]
+#[test]
+fn lights_need_the_lighting_feature() {
+    let sun = Light::Directional {
+        direction: v(0, 0, -1),
+        color: [ONE; 3],
+    };
+    assert_eq!(
+        Lights::<1>::new([ONE; 3], &[sun], Viewer::Infinite, &Affine::IDENTITY),
+        Err(LightError::LightingDisabled)
+    );
+    // Materials are checked as with lighting.
+    let lights = Lights::<1>::new([ONE; 3], &[], Viewer::Infinite, &Affine::IDENTITY).unwrap();
+    assert!(lights.is_empty());
+    let mut m = white(ONE, ONE, MAX_EXPONENT + 1);
+    assert_eq!(lights.shader(&m), Err(LightError::ExponentTooLarge));
+    m.n = 3;
+    m.ka = ONE / 2;
+    let s = lights.shader_tuned::<1, 257>(&m).unwrap();
+    assert_eq!(s.intensity([0; 3], [0; 3]), [32640; 3]);
+    assert_eq!(
+        s.intensity_with::<true, false, true>(UP, [7; 3]),
+        [32640; 3]
+    );
+    assert!(!s.needs_position());
+}
+
+#[cfg(feature = "lighting")]
+mod specialized {
+    //! Every valid choice of [`Shader::intensity_with`]'s flags against
+    //! [`Shader::intensity`], on pseudo-random shaders and inputs.
+
+    use super::*;
+    use crate::num::normalize_raw;
+
+    /// A 64-bit linear congruential generator (Knuth's MMIX constants),
+    /// the high half of each state as output.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 32) as u32
+        }
+
+        /// Uniform in `0..n` (up to the modulo bias, irrelevant here).
+        fn below(&mut self, n: u32) -> u32 {
+            self.next() % n
+        }
+
+        /// An `I16F16` in [0, 1].
+        fn unit(&mut self) -> I16F16 {
+            I16F16::from_bits(self.below((1 << 16) + 1) as i32)
+        }
+
+        /// An `I32F32` raw value in (-2^k, 2^k) units.
+        fn coord(&mut self, k: u32) -> i64 {
+            let r = (i64::from(self.next()) << 32) | i64::from(self.next());
+            r >> (31 - k)
+        }
+
+        fn unit_normal(&mut self) -> [i32; 3] {
+            loop {
+                let v = [0; 3].map(|_: i32| self.next() as i32 >> 2);
+                if let Some(n) = normalize_raw(v) {
+                    return n;
+                }
+            }
+        }
+
+        fn light(&mut self, point: bool) -> Light {
+            let color = [0; 3].map(|_: i32| match self.below(4) {
+                0 => ZERO,
+                1 => I16F16::from_bits(self.below(255 << 16) as i32),
+                _ => self.unit(),
+            });
+            if point {
+                let c = [0; 3].map(|_: i32| match self.below(3) {
+                    0 => ZERO,
+                    _ => I16F16::from_bits(self.below(1 << 17) as i32),
+                });
+                Light::Point {
+                    position: [0; 3].map(|_: i32| I32F32::from_bits(self.coord(5))),
+                    color,
+                    attenuation: c,
+                }
+            } else {
+                let mut d = [0; 3].map(|_: i32| I32F32::from_bits(self.coord(2)));
+                if d == [I32F32::ZERO; 3] {
+                    d[2] = I32F32::ONE;
+                }
+                Light::Directional {
+                    direction: d,
+                    color,
+                }
+            }
+        }
+
+        fn material(&mut self, ks_zero: bool) -> Material {
+            let n = match self.below(4) {
+                0 => [0, 1, 2, 1023, 1024][self.below(5) as usize],
+                _ => self.below(MAX_EXPONENT + 1),
+            };
+            let mut m = Material {
+                ka: self.unit(),
+                kd: self.unit(),
+                ks: if ks_zero { ZERO } else { self.unit() },
+                n,
+                ambient_color: [0; 3].map(|_: i32| self.unit()),
+                diffuse_color: [0; 3].map(|_: i32| self.unit()),
+                specular_color: [0; 3].map(|_: i32| self.unit()),
+                alpha: 255,
+            };
+            if !ks_zero && self.below(8) == 0 {
+                // ks > 0 but no specular color: still no specular term.
+                m.specular_color = [ZERO; 3];
+            }
+            m
+        }
+    }
+
+    /// Checks every flag combination at `cases` inputs; returns how many
+    /// evaluations compared (valid combinations) and ran (all).
+    fn check<const STEPS: u32, const TABLE: usize>(
+        s: &Shader<'_, 4, STEPS, TABLE>,
+        rng: &mut Rng,
+        cases: usize,
+    ) -> usize {
+        let mut compared = 0;
+        for _ in 0..cases {
+            let n = rng.unit_normal();
+            let p = [0; 3].map(|_: i32| rng.coord(4));
+            let want = s.intensity(n, p);
+            let spec_ok = !s.has_specular();
+            let point_ok = !s.has_point_lights();
+            let local_ok = !s.is_local();
+            macro_rules! flags {
+                ($($sp:literal $pt:literal $lo:literal),*) => {$(
+                    let got = s.intensity_with::<$sp, $pt, $lo>(n, p);
+                    if ($sp || spec_ok) && ($pt || point_ok) && ($lo || local_ok) {
+                        assert_eq!(got, want, "flags {} {} {}, n {n:?}, p {p:?}, {s:?}", $sp, $pt, $lo);
+                        compared += 1;
+                    }
+                )*};
+            }
+            flags!(
+                true true true, true true false, true false true, true false false,
+                false true true, false true false, false false true, false false false
+            );
+        }
+        compared
+    }
+
+    #[test]
+    fn every_valid_flag_choice_is_exact() {
+        let mut rng = Rng(0x5eed_0008);
+        let mut compared = 0;
+        let mut all_skips = 0;
+        for _ in 0..600 {
+            let points = rng.below(3) == 0;
+            let count = rng.below(5) as usize;
+            let lights: heapless::Vec<Light, 4> = (0..count)
+                .map(|_| {
+                    let point = points && rng.below(2) == 0;
+                    rng.light(point)
+                })
+                .collect();
+            let viewer = if rng.below(2) == 0 {
+                Viewer::Local
+            } else {
+                Viewer::Infinite
+            };
+            let ambient = [0; 3].map(|_: i32| rng.unit());
+            let lights = Lights::<4>::new(ambient, &lights, viewer, &Affine::IDENTITY).unwrap();
+            let ks_zero = rng.below(2) == 0;
+            let m = rng.material(ks_zero);
+            let s = lights.shader(&m).unwrap();
+            assert_eq!(
+                s.needs_position(),
+                s.has_point_lights() || (s.is_local() && s.has_specular())
+            );
+            if !s.has_specular() && !s.has_point_lights() && !s.is_local() {
+                all_skips += 1;
+            }
+            compared += check(&s, &mut rng, 40);
+            compared += check(&lights.shader_tuned::<2, 257>(&m).unwrap(), &mut rng, 10);
+            compared += check(&lights.shader_tuned::<1, 0>(&m).unwrap(), &mut rng, 10);
+        }
+        // Every kind of shader came up, and most choices compared.
+        assert!(all_skips > 30, "{all_skips}");
+        assert!(compared > 600 * 60 * 2, "{compared}");
+    }
+
+    #[test]
+    fn flags_report_the_shader() {
+        let l = Light::Point {
+            position: v(0, 0, 3),
+            color: [ONE; 3],
+            attenuation: [ZERO; 3],
+        };
+        let lights =
+            Lights::<2>::new([ZERO; 3], &[l], Viewer::Infinite, &Affine::IDENTITY).unwrap();
+        let s = lights.shader(&white(ONE, ZERO, 8)).unwrap();
+        assert!(s.has_point_lights() && !s.has_specular() && !s.is_local());
+        // Skipping the point light leaves the ambient term (0) only.
+        assert_eq!(s.intensity(UP, [0; 3]), [65280; 3]);
+        assert_eq!(s.intensity_with::<false, false, false>(UP, [0; 3]), [0; 3]);
+        // ks > 0 with a black specular color has no specular term.
+        let mut m = white(ONE, ONE, 8);
+        m.specular_color = [ZERO; 3];
+        assert!(!lights.shader(&m).unwrap().has_specular());
+    }
+
+    #[test]
+    fn split_products_are_exact() {
+        let mut rng = Rng(17);
+        let edges = [0, 1, 0xffff, 0x1_0000, 0x8000_0000, u32::MAX];
+        for i in 0..4000 {
+            let (a, b) = if i < 36 {
+                (edges[i % 6], edges[i / 6])
+            } else {
+                (rng.next(), rng.next() >> (i % 32))
+            };
+            assert_eq!(mul_u32_with(true, a, b), u64::from(a) * u64::from(b));
+            assert_eq!(mul_u32_with(false, a, b), u64::from(a) * u64::from(b));
+            let (x, y) = (a as i32, b as i32);
+            assert_eq!(mul_i32_with(true, x, y), i64::from(x) * i64::from(y));
+        }
+        assert_eq!(
+            mul_i32_with(true, i32::MIN, i32::MIN),
+            1 << 62,
+            "the largest magnitude"
+        );
+    }
 }
