@@ -67,7 +67,9 @@ pub use fixed;
 
 pub use color::Rgba;
 pub use raster::{Cull, Position};
-pub use raster::{Exact, Fast, Interpolation, RasterError, Rasterizer, ScreenVertex, Shading};
+pub use raster::{
+    DepthMode, Exact, Fast, Interpolation, PixelOps, RasterError, Rasterizer, ScreenVertex, Shading,
+};
 pub use target::{
     flush, flush_as, flush_at, Band, BandError, Conversion, DoubleBuffer, Frame, FrameBuf, RgbaZ,
     SizeError, Target, Z_FAR,

@@ -4,12 +4,15 @@
 //!
 //! The formats and bounds are documented on the [`raster`](super) module.
 
+use core::marker::PhantomData;
+
 use fixed::types::I16F16;
 
 use super::interp::{Interpolation, Stepper};
 use super::linear::Linear;
+use super::ops::{dispatch, Pass, PixelOps, Writer, DEFAULT_WRITER};
 use super::traverse::traverse;
-use super::{PixelShader, Prepared, RasterError, Rasterizer, Setup};
+use super::{run, FlatShader, PixelShader, Plane, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
@@ -96,7 +99,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     }
 
     /// Draws one triangle in one color, depth interpolated, unless `cull`
-    /// drops it.
+    /// drops it, with the contract's depth test: the pixels of
+    /// [`draw_flat_ops`](Self::draw_flat_ops) with [`PixelOps::DEFAULT`],
+    /// compiling that loop alone.
     ///
     /// Returns `Ok(false)` when culled (or of zero area), `Ok(true)`
     /// otherwise; see the [module docs](crate::raster) for facing.
@@ -123,17 +128,51 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         cull: Cull,
         color: Rgba,
     ) -> Result<bool, RasterError> {
-        let setup = match Self::prepare(target, pos, cull)? {
-            Ok(setup) => setup,
-            Err(kept) => return Ok(kept),
-        };
-        let z = setup.plane(pos.map(|p| p.z));
-        Self::run::<_, _, 0, 8>(target, &setup, z, [], super::FlatShader(color));
-        Ok(true)
+        Ok(match Self::flat_pass(target, pos, cull, color)? {
+            Ok(pass) => pass.run(DEFAULT_WRITER),
+            Err(kept) => kept,
+        })
+    }
+
+    /// [`draw_flat`](Self::draw_flat) with the pixel operations `ops`.
+    pub fn draw_flat_ops<T: RowWindow + ?Sized>(
+        &self,
+        target: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        color: Rgba,
+        ops: PixelOps,
+    ) -> Result<bool, RasterError> {
+        Ok(match Self::flat_pass(target, pos, cull, color)? {
+            Ok(pass) => dispatch(ops, pass),
+            Err(kept) => kept,
+        })
+    }
+
+    /// Set up for [`draw_flat`](Self::draw_flat); `Err(kept)` when there is
+    /// nothing to draw.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn flat_pass<'a, T: RowWindow + ?Sized>(
+        target: &'a mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        color: Rgba,
+    ) -> Result<Result<Planes<'a, M, T, FlatShader, 0, 8>, bool>, RasterError> {
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| Planes {
+            z: setup.plane(pos.map(|p| p.z)),
+            colors: [],
+            setup,
+            target,
+            shader: FlatShader(color),
+            mode: PhantomData,
+        }))
     }
 
     /// Draws one triangle with Gouraud-interpolated 8.8 intensities, unless
-    /// `cull` drops it.
+    /// `cull` drops it, with the contract's depth test (the pixels of
+    /// [`draw_intensity_ops`](Self::draw_intensity_ops) with
+    /// [`PixelOps::DEFAULT`]).
     ///
     /// `intensity[k]` holds vertex `k`'s R, G, B in the 8.8 format of the
     /// [module docs](crate::raster) (clipped to [`INTENSITY_MAX`]); `alpha` is written
@@ -146,19 +185,60 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         intensity: [[u16; 3]; 3],
         alpha: u8,
     ) -> Result<bool, RasterError> {
-        let setup = match Self::prepare(target, pos, cull)? {
-            Ok(setup) => setup,
-            Err(kept) => return Ok(kept),
-        };
-        let z = setup.plane(pos.map(|p| p.z));
-        let channel = |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX)));
-        let planes = [channel(0), channel(1), channel(2)];
-        Self::run::<_, _, 3, 16>(target, &setup, z, planes, IntensityShader(alpha));
-        Ok(true)
+        Ok(
+            match Self::intensity_pass(target, pos, cull, intensity, alpha)? {
+                Ok(pass) => pass.run(DEFAULT_WRITER),
+                Err(kept) => kept,
+            },
+        )
+    }
+
+    /// [`draw_intensity`](Self::draw_intensity) with the pixel operations
+    /// `ops`.
+    pub fn draw_intensity_ops<T: RowWindow + ?Sized>(
+        &self,
+        target: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        intensity: [[u16; 3]; 3],
+        alpha: u8,
+        ops: PixelOps,
+    ) -> Result<bool, RasterError> {
+        Ok(
+            match Self::intensity_pass(target, pos, cull, intensity, alpha)? {
+                Ok(pass) => dispatch(ops, pass),
+                Err(kept) => kept,
+            },
+        )
+    }
+
+    /// Set up for [`draw_intensity`](Self::draw_intensity); `Err(kept)`
+    /// when there is nothing to draw.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn intensity_pass<'a, T: RowWindow + ?Sized>(
+        target: &'a mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        intensity: [[u16; 3]; 3],
+        alpha: u8,
+    ) -> Result<Result<Planes<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| {
+            let channel = |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX)));
+            Planes {
+                z: setup.plane(pos.map(|p| p.z)),
+                colors: [channel(0), channel(1), channel(2)],
+                setup,
+                target,
+                shader: IntensityShader(alpha),
+                mode: PhantomData,
+            }
+        }))
     }
 
     /// Draws one triangle shaded per sample from exact linear numerators,
-    /// unless `cull` drops it.
+    /// unless `cull` drops it, with the contract's depth test (the pixels of
+    /// [`draw_linear_ops`](Self::draw_linear_ops) with [`PixelOps::DEFAULT`]).
     ///
     /// `values[k]` holds vertex `k`'s `N` components (clipped to
     /// `±`[`LINEAR_MAX`]). `shader` is called once, with `D` (twice the
@@ -199,45 +279,145 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         T: RowWindow + ?Sized,
         F: FnMut(&[i64; N]) -> Rgba,
     {
-        let setup = match Self::prepare(target, pos, cull)? {
-            Ok(setup) => setup,
-            Err(kept) => return Ok(kept),
-        };
-        let z = setup.plane(pos.map(|p| p.z));
-        let lin = Linear::new(&setup, &values);
-        let mut shade = shader(setup.d);
+        Ok(
+            match Self::linear_pass(target, pos, cull, &values, shader)? {
+                Ok(pass) => pass.run(DEFAULT_WRITER),
+                Err(kept) => kept,
+            },
+        )
+    }
+
+    /// [`draw_linear`](Self::draw_linear) with the pixel operations `ops`.
+    ///
+    /// The per-sample shader is called at each covered sample whose
+    /// fragment is written: those that pass the test with
+    /// [`DepthMode::Test`](super::DepthMode::Test), every covered sample
+    /// otherwise.
+    pub fn draw_linear_ops<T, F, const N: usize>(
+        &self,
+        target: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        values: [[i32; N]; 3],
+        shader: impl FnOnce(i64) -> F,
+        ops: PixelOps,
+    ) -> Result<bool, RasterError>
+    where
+        T: RowWindow + ?Sized,
+        F: FnMut(&[i64; N]) -> Rgba,
+    {
+        Ok(
+            match Self::linear_pass(target, pos, cull, &values, shader)? {
+                Ok(pass) => dispatch(ops, pass),
+                Err(kept) => kept,
+            },
+        )
+    }
+
+    /// Set up for [`draw_linear`](Self::draw_linear); `Err(kept)` when
+    /// there is nothing to draw (and `shader` not called).
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn linear_pass<'a, T, F, const N: usize>(
+        target: &'a mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        values: &[[i32; N]; 3],
+        shader: impl FnOnce(i64) -> F,
+    ) -> Result<Result<LinearPass<'a, M, T, F, N>, bool>, RasterError>
+    where
+        T: RowWindow + ?Sized,
+        F: FnMut(&[i64; N]) -> Rgba,
+    {
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| LinearPass {
+            z: setup.plane(pos.map(|p| p.z)),
+            lin: Linear::new(&setup, values),
+            shade: shader(setup.d),
+            setup,
+            target,
+            mode: PhantomData,
+        }))
+    }
+}
+
+/// A triangle set up with its depth and `N` color planes of `CB`-bit
+/// values, waiting for its writer.
+pub(super) struct Planes<'a, M, T: ?Sized, P, const N: usize, const CB: u32> {
+    target: &'a mut T,
+    setup: Setup,
+    z: Plane,
+    colors: [Plane; N],
+    shader: P,
+    mode: PhantomData<M>,
+}
+
+impl<M, T, P, const N: usize, const CB: u32> Pass for Planes<'_, M, T, P, N, CB>
+where
+    M: Interpolation,
+    T: RowWindow + ?Sized,
+    P: PixelShader<N>,
+{
+    /// Always `true`: the triangle was kept.
+    type Output = bool;
+
+    #[inline(always)]
+    fn run<W: Writer>(self, w: W) -> bool {
+        run::<M, T, P, W, N, CB>(
+            self.target,
+            &self.setup,
+            self.z,
+            self.colors,
+            self.shader,
+            w,
+        );
+        true
+    }
+}
+
+/// A triangle set up with its depth plane and linear numerators, waiting
+/// for its writer.
+pub(super) struct LinearPass<'a, M, T: ?Sized, F, const N: usize> {
+    target: &'a mut T,
+    setup: Setup,
+    z: Plane,
+    lin: Linear<N>,
+    shade: F,
+    mode: PhantomData<M>,
+}
+
+impl<M, T, F, const N: usize> Pass for LinearPass<'_, M, T, F, N>
+where
+    M: Interpolation,
+    T: RowWindow + ?Sized,
+    F: FnMut(&[i64; N]) -> Rgba,
+{
+    /// Always `true`: the triangle was kept.
+    type Output = bool;
+
+    fn run<W: Writer>(self, w: W) -> bool {
+        let Self {
+            target,
+            setup,
+            z,
+            lin,
+            mut shade,
+            ..
+        } = self;
         let (cols, rows) = setup.cols_rows();
+        // The writer calls the shader only for the fragments it writes:
+        // with the depth test, hidden samples cost no lighting.
         if M::fits::<i32, 16>(&z, cols, rows) {
             let attrs = (M::stepper_down::<i32, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
-                write_lit(px, &a.0, &a.1, &mut shade)
+                w.put(px, a.0.value(), || shade(&a.1.v))
             });
         } else {
             let attrs = (M::stepper_down::<i64, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
-                write_lit(px, &a.0, &a.1, &mut shade)
+                w.put(px, a.0.value(), || shade(&a.1.v))
             });
         }
-        Ok(true)
-    }
-}
-
-/// The per-pixel stage of [`Rasterizer::draw_linear`]: depth test first, so
-/// hidden samples cost no lighting.
-#[inline(always)]
-fn write_lit<Z: Stepper, const N: usize>(
-    px: &mut RgbaZ,
-    z: &Z,
-    lin: &Linear<N>,
-    shade: &mut impl FnMut(&[i64; N]) -> Rgba,
-) {
-    // Covered samples interpolate 16-bit vertex depths convexly: 0..=65535.
-    let z = z.value() as u16;
-    if z < px.z {
-        *px = RgbaZ {
-            color: shade(&lin.v),
-            z,
-        };
+        true
     }
 }
 
@@ -247,12 +427,19 @@ struct IntensityShader(u8);
 
 impl PixelShader<3> for IntensityShader {
     #[inline(always)]
-    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, (z, [r, g, b]): &(Z, [C; 3])) {
+    fn shade<Z: Stepper, C: Stepper, W: Writer>(
+        &self,
+        px: &mut RgbaZ,
+        (z, [r, g, b]): &(Z, [C; 3]),
+        w: W,
+    ) {
         // At covered samples each channel lies in 0..=INTENSITY_MAX (exact:
         // a rounded convex combination; fast: below the exact value plus 1,
         // an integer, so at most INTENSITY_MAX, and above -1), and
         // (65280 + 128) >> 8 = 255: the byte fits.
         let byte = |c: &C| ((c.value() + 128) >> 8) as u8;
-        super::write(px, z.value(), Rgba::new(byte(r), byte(g), byte(b), self.0));
+        w.put(px, z.value(), || {
+            Rgba::new(byte(r), byte(g), byte(b), self.0)
+        });
     }
 }

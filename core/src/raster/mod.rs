@@ -57,6 +57,7 @@ mod edge;
 mod interp;
 mod linear;
 mod lit;
+mod ops;
 mod snap;
 #[cfg(test)]
 mod tests;
@@ -68,12 +69,14 @@ use fixed::types::I16F16;
 
 pub use interp::{Exact, Fast, Interpolation};
 pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
+pub use ops::{DepthMode, PixelOps};
 
 use crate::color::Rgba;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
 use edge::{eval, Edge};
 use interp::{Plane, Stepper};
+use ops::{dispatch, Pass, Writer, DEFAULT_WRITER};
 use snap::{snap_point, SubPoint};
 use traverse::{traverse, Rect};
 
@@ -103,6 +106,10 @@ impl ScreenVertex {
 }
 
 /// How a triangle's color varies across it. Depth is interpolated either way.
+///
+/// Each method is compiled only with its cargo feature (`flat`,
+/// `gouraud`); a draw with a method the build leaves out draws nothing and
+/// returns [`RasterError::ShadingDisabled`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Shading {
     /// The first vertex's color everywhere.
@@ -122,6 +129,9 @@ pub enum RasterError {
     /// The target is larger than the guard band admits:
     /// `2 * Rasterizer::GUARD_BAND` pixels on either side.
     TargetTooLarge,
+    /// The [`Shading`] method asked for is not compiled into this build
+    /// (cargo features `flat`, `gouraud`).
+    ShadingDisabled,
 }
 
 impl core::fmt::Display for RasterError {
@@ -129,6 +139,7 @@ impl core::fmt::Display for RasterError {
         f.write_str(match self {
             Self::OutsideGuardBand => "a vertex lies outside the guard band",
             Self::TargetTooLarge => "the target is larger than the guard band",
+            Self::ShadingDisabled => "the shading method is not compiled into this build",
         })
     }
 }
@@ -142,6 +153,7 @@ impl core::error::Error for RasterError {}
 /// subpixel bits, `4..=8`; both are fixed at compile time, so a program pays
 /// for the one it uses. The depth test passes when the fragment's Z is
 /// strictly less than the stored Z; a passing fragment writes R, G, B, A and Z.
+/// The `_ops` entry points take other [`PixelOps`] (no test, no Z, no alpha).
 ///
 /// ```
 /// use fixel::{fixed::types::I16F16, Exact, Frame, Rasterizer, Rgba, ScreenVertex, Shading, Target};
@@ -254,75 +266,83 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         Self { mode: PhantomData }
     }
 
-    /// Draws one triangle, either winding, clipped to the target.
+    /// Draws one triangle, either winding, clipped to the target, with the
+    /// contract's depth test ([`PixelOps::DEFAULT`]).
     ///
     /// A zero-area triangle, or one whose samples all lie outside the target,
     /// draws nothing and is not an error.
+    ///
+    /// With [`Shading::Gouraud`] and one alpha at all three vertices, three
+    /// channels are stepped and the alpha written as it is (the value the
+    /// four-channel loop interpolates there, so the same pixels, bit for
+    /// bit); with the `specialize` feature off, all four are stepped.
     pub fn draw<T: RowWindow + ?Sized>(
         &self,
         target: &mut T,
         vertices: &[ScreenVertex; 3],
         shading: Shading,
     ) -> Result<(), RasterError> {
-        let xy = vertices.map(|v| (v.x, v.y));
-        let Prepared::Ready(setup) = Self::setup(target, xy, Cull::None)? else {
-            return Ok(());
-        };
-        let z = setup.plane(vertices.map(|v| v.z));
-        match shading {
-            Shading::Flat => {
-                Self::run::<_, _, 0, 8>(target, &setup, z, [], FlatShader(vertices[0].color));
-            }
-            Shading::Gouraud => {
-                let channel =
-                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
-                let colors = [
-                    channel(|c| c.r),
-                    channel(|c| c.g),
-                    channel(|c| c.b),
-                    channel(|c| c.a),
-                ];
-                Self::run::<_, _, 4, 8>(target, &setup, z, colors, GouraudShader);
-            }
+        let constant_alpha = cfg!(feature = "specialize");
+        if let Some(pass) = Self::draw_pass(target, vertices, shading, constant_alpha)? {
+            pass.run(DEFAULT_WRITER);
         }
         Ok(())
     }
 
-    /// Steps depth and `N` color planes of `CB`-bit values in i32 where they
-    /// all fit, in i64 otherwise.
-    fn run<T, P, const N: usize, const CB: u32>(
+    /// [`draw`](Self::draw) with the pixel operations `ops`.
+    ///
+    /// With `ops.specialized` false, the general loop, which also steps all
+    /// four channels of a Gouraud triangle whatever its alphas: the
+    /// reference of the specialized loops. A specialized Gouraud draw that
+    /// does not write alpha steps three channels.
+    pub fn draw_ops<T: RowWindow + ?Sized>(
+        &self,
         target: &mut T,
-        setup: &Setup,
-        z: Plane,
-        colors: [Plane; N],
-        shader: P,
-    ) where
-        T: RowWindow + ?Sized,
-        P: PixelShader<N>,
-    {
-        let (cols, rows) = setup.cols_rows();
-        let narrow = M::fits::<i32, 16>(&z, cols, rows)
-            && colors.iter().all(|c| M::fits::<i32, CB>(c, cols, rows));
-        // The closures take the shader by value: its state (a flat color, an
-        // alpha) then lies in the closure the span loop borrows, loaded once
-        // per span instead of through a second reference at every pixel.
-        if narrow {
-            let attrs = (
-                M::stepper_down::<i32, 16>(&z, setup.skip),
-                steppers::<M, i32, CB, N>(&colors, setup.skip),
-            );
-            traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
-                shader.shade(px, a)
-            });
-        } else {
-            let attrs = (
-                M::stepper_down::<i64, 16>(&z, setup.skip),
-                steppers::<M, i64, CB, N>(&colors, setup.skip),
-            );
-            traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
-                shader.shade(px, a)
-            });
+        vertices: &[ScreenVertex; 3],
+        shading: Shading,
+        ops: PixelOps,
+    ) -> Result<(), RasterError> {
+        let specialized = ops.specialized && cfg!(feature = "specialize");
+        if let Some(mut pass) = Self::draw_pass(target, vertices, shading, specialized)? {
+            if specialized && !ops.write_alpha {
+                // The alpha is not written: its value does not matter.
+                pass.alpha = Some(0);
+            }
+            dispatch(ops, pass);
         }
+        Ok(())
+    }
+
+    /// Set up for [`draw`](Self::draw): `None` when nothing is to be drawn.
+    /// `constant_alpha` allows the three-channel Gouraud loop.
+    #[inline(always)]
+    fn draw_pass<'a, T: RowWindow + ?Sized>(
+        target: &'a mut T,
+        vertices: &[ScreenVertex; 3],
+        shading: Shading,
+        constant_alpha: bool,
+    ) -> Result<Option<Draw2d<'a, M, T>>, RasterError> {
+        let enabled = match shading {
+            Shading::Flat => cfg!(feature = "flat"),
+            Shading::Gouraud => cfg!(feature = "gouraud"),
+        };
+        if !enabled {
+            return Err(RasterError::ShadingDisabled);
+        }
+        let xy = vertices.map(|v| (v.x, v.y));
+        let Prepared::Ready(setup) = Self::setup(target, xy, Cull::None)? else {
+            return Ok(None);
+        };
+        let [a0, a1, a2] = vertices.map(|v| v.color.a);
+        let alpha = (constant_alpha && a0 == a1 && a1 == a2).then_some(a0);
+        Ok(Some(Draw2d {
+            target,
+            setup,
+            vertices: *vertices,
+            shading,
+            alpha,
+            mode: PhantomData,
+        }))
     }
 
     /// Snaps the vertices, applies the cull rule to the snapped triangle,
@@ -432,6 +452,111 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     }
 }
 
+/// The screen-space draw of one triangle, set up, waiting for its writer.
+struct Draw2d<'a, M, T: ?Sized> {
+    target: &'a mut T,
+    setup: Setup,
+    vertices: [ScreenVertex; 3],
+    shading: Shading,
+    /// The alpha of every vertex, when the three-channel Gouraud loop may
+    /// run (one alpha at all three vertices, or alpha not written).
+    alpha: Option<u8>,
+    mode: PhantomData<M>,
+}
+
+impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
+    type Output = ();
+
+    #[inline(always)]
+    #[cfg_attr(
+        not(all(feature = "flat", feature = "gouraud")),
+        allow(unused_variables)
+    )]
+    fn run<W: Writer>(self, w: W) {
+        let Self {
+            target,
+            setup,
+            vertices,
+            shading,
+            alpha,
+            ..
+        } = self;
+        let z = setup.plane(vertices.map(|v| v.z));
+        match shading {
+            #[cfg(feature = "flat")]
+            Shading::Flat => {
+                let shader = FlatShader(vertices[0].color);
+                run::<M, _, _, _, 0, 8>(target, &setup, z, [], shader, w);
+            }
+            #[cfg(feature = "gouraud")]
+            Shading::Gouraud => {
+                let channel =
+                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
+                let rgb = [channel(|c| c.r), channel(|c| c.g), channel(|c| c.b)];
+                match alpha {
+                    // A constant plane's value is the constant itself at
+                    // every sample in both modes, and it fits the 32-bit
+                    // word whatever the rectangle (`|N| = a D`, no step):
+                    // the loop and its word are the four-channel loop's,
+                    // less one channel.
+                    Some(a) => {
+                        run::<M, _, _, _, 3, 8>(target, &setup, z, rgb, GouraudShader3(a), w);
+                    }
+                    None => {
+                        let [r, g, b] = rgb;
+                        let colors = [r, g, b, channel(|c| c.a)];
+                        run::<M, _, _, _, 4, 8>(target, &setup, z, colors, GouraudShader, w);
+                    }
+                }
+            }
+            // Refused by `draw_pass` before setup.
+            #[allow(unreachable_patterns)]
+            _ => {}
+        }
+    }
+}
+
+/// Steps depth and `N` color planes of `CB`-bit values in i32 where they
+/// all fit, in i64 otherwise, and writes with `w`.
+fn run<M, T, P, W, const N: usize, const CB: u32>(
+    target: &mut T,
+    setup: &Setup,
+    z: Plane,
+    colors: [Plane; N],
+    shader: P,
+    w: W,
+) where
+    M: Interpolation,
+    T: RowWindow + ?Sized,
+    P: PixelShader<N>,
+    W: Writer,
+{
+    let (cols, rows) = setup.cols_rows();
+    let narrow = M::fits::<i32, 16>(&z, cols, rows)
+        && colors.iter().all(|c| M::fits::<i32, CB>(c, cols, rows));
+    // The closures take the shader and the writer by value: their state (a
+    // flat color, an alpha, the general writer's flags) then lies in the
+    // closure the span loop borrows, loaded once per span instead of
+    // through a second reference at every pixel.
+    if narrow {
+        let attrs = (
+            M::stepper_down::<i32, 16>(&z, setup.skip),
+            steppers::<M, i32, CB, N>(&colors, setup.skip),
+        );
+        traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
+            shader.shade(px, a, w)
+        });
+    } else {
+        let attrs = (
+            M::stepper_down::<i64, 16>(&z, setup.skip),
+            steppers::<M, i64, CB, N>(&colors, setup.skip),
+        );
+        traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
+            shader.shade(px, a, w)
+        });
+    }
+}
+
 /// The steppers of `N` color planes, built in place (an array `map` is an
 /// out-of-line call per triangle).
 #[inline(always)]
@@ -444,9 +569,9 @@ fn steppers<M: Interpolation, Q: interp::Word, const BITS: u32, const N: usize>(
 }
 
 /// The pixel stage of a shading mode, given depth and `N` colors at a
-/// covered sample.
+/// covered sample, written by `w`.
 trait PixelShader<const N: usize> {
-    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, attrs: &(Z, [C; N]));
+    fn shade<Z: Stepper, C: Stepper, W: Writer>(&self, px: &mut RgbaZ, attrs: &(Z, [C; N]), w: W);
 }
 
 /// Flat shading: depth interpolated, one color.
@@ -454,35 +579,54 @@ struct FlatShader(Rgba);
 
 impl PixelShader<0> for FlatShader {
     #[inline(always)]
-    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, (z, _): &(Z, [C; 0])) {
-        write(px, z.value(), self.0);
+    fn shade<Z: Stepper, C: Stepper, W: Writer>(&self, px: &mut RgbaZ, (z, _): &(Z, [C; 0]), w: W) {
+        w.put(px, z.value(), || self.0);
     }
 }
 
 /// Gouraud shading: depth and R, G, B, A interpolated.
+#[cfg(feature = "gouraud")]
 struct GouraudShader;
 
+#[cfg(feature = "gouraud")]
 impl PixelShader<4> for GouraudShader {
     #[inline(always)]
-    fn shade<Z: Stepper, C: Stepper>(&self, px: &mut RgbaZ, (z, [r, g, b, a]): &(Z, [C; 4])) {
+    fn shade<Z: Stepper, C: Stepper, W: Writer>(
+        &self,
+        px: &mut RgbaZ,
+        (z, [r, g, b, a]): &(Z, [C; 4]),
+        w: W,
+    ) {
         // At covered samples each channel is a convex combination of 8-bit
         // vertex values, rounded: it lies in 0..=255.
-        let color = Rgba::new(
-            r.value() as u8,
-            g.value() as u8,
-            b.value() as u8,
-            a.value() as u8,
-        );
-        write(px, z.value(), color);
+        w.put(px, z.value(), || {
+            Rgba::new(
+                r.value() as u8,
+                g.value() as u8,
+                b.value() as u8,
+                a.value() as u8,
+            )
+        });
     }
 }
 
-/// The pixel stage: depth test, then write color and depth.
-#[inline(always)]
-fn write(px: &mut RgbaZ, z: i32, color: Rgba) {
-    // Covered samples interpolate 16-bit vertex depths convexly: 0..=65535.
-    let z = z as u16;
-    if z < px.z {
-        *px = RgbaZ { color, z };
+/// Gouraud shading with one alpha: depth and R, G, B interpolated, alpha
+/// constant.
+#[cfg(feature = "gouraud")]
+struct GouraudShader3(u8);
+
+#[cfg(feature = "gouraud")]
+impl PixelShader<3> for GouraudShader3 {
+    #[inline(always)]
+    fn shade<Z: Stepper, C: Stepper, W: Writer>(
+        &self,
+        px: &mut RgbaZ,
+        (z, [r, g, b]): &(Z, [C; 3]),
+        w: W,
+    ) {
+        // As GouraudShader: each channel lies in 0..=255 at covered samples.
+        w.put(px, z.value(), || {
+            Rgba::new(r.value() as u8, g.value() as u8, b.value() as u8, self.0)
+        });
     }
 }

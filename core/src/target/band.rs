@@ -222,6 +222,16 @@ impl<'a> Band<'a> {
         self.pixels.fill(RgbaZ::cleared(color));
     }
 
+    /// Sets every pixel's R, G, B and A of the band to `color`, leaving Z as
+    /// it is: valid when every draw into the band uses
+    /// [`DepthMode::Off`](crate::DepthMode::Off), as
+    /// [`Target::clear_color`].
+    pub fn clear_color(&mut self, color: Rgba) {
+        for px in self.pixels.iter_mut() {
+            px.color = color;
+        }
+    }
+
     /// The band as a [`Target`] of its own rows, row 0 being the band's
     /// first: what a display flush takes, e.g. `flush_at(&band.local(),
     /// display, (0, y0), conversion)` with `y0 = band.rows().start`.

@@ -198,6 +198,14 @@ impl<'a, F: FrontPixel> DoubleBuffer<'a, F> {
         self.back.clear(background);
     }
 
+    /// Sets the back frame's R, G, B and A to `background`, leaving its Z:
+    /// valid when every draw of the frame uses
+    /// [`DepthMode::Off`](crate::DepthMode::Off), as
+    /// [`Target::clear_color`]; the front is left as presented.
+    pub fn clear_color(&mut self, background: Rgba) {
+        self.back.clear_color(background);
+    }
+
     /// Sets every pixel of the front plane to `color` (e.g. before the first
     /// frame is presented).
     pub fn fill_front(&mut self, color: F) {

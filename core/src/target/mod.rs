@@ -54,6 +54,35 @@ pub trait Target {
         }
     }
 
+    /// Sets every pixel's R, G, B and A to `color`, leaving Z as it is: the
+    /// clear of a frame whose depth is never read.
+    ///
+    /// Valid (the same pixels as [`clear`](Self::clear) wherever they are
+    /// shown) when every draw of the frame uses
+    /// [`DepthMode::Off`](crate::DepthMode::Off): no draw reads or writes Z,
+    /// so its old values cannot hide anything. With any draw that tests depth
+    /// (the default) the stale Z of the last frame would reject fragments:
+    /// use [`clear`](Self::clear). A [`DepthMode::Write`](crate::DepthMode::Write)
+    /// draw does not read Z either, but a later `Test` draw would read what
+    /// it left. It writes 4 bytes a pixel instead of 6.
+    ///
+    /// ```
+    /// use fixel::{Frame, Rgba, Target};
+    ///
+    /// let mut frame = Frame::<2, 2>::new(Rgba::BLACK);
+    /// frame.row_mut(0)[0].z = 7;
+    /// frame.clear_color(Rgba::new(1, 2, 3, 4));
+    /// assert_eq!(frame.pixel(0, 0).unwrap().color, Rgba::new(1, 2, 3, 4));
+    /// assert_eq!(frame.pixel(0, 0).unwrap().z, 7);
+    /// ```
+    fn clear_color(&mut self, color: Rgba) {
+        for y in 0..self.height() {
+            for px in self.row_mut(y) {
+                px.color = color;
+            }
+        }
+    }
+
     /// The pixel at column `x`, row `y`, or `None` outside the target.
     fn pixel(&self, x: u16, y: u16) -> Option<RgbaZ> {
         if y < self.height() {
