@@ -32,10 +32,12 @@ fn margin(k: usize) -> u64 {
 const L_ERR: i64 = 6;
 
 /// The error of the fixed-point model's `cos(psi)`, `34 * 2^-30` (module
-/// docs), rounded up: added to the largest `cos(psi)` so that the
-/// specular bound covers the core's evaluation too.
+/// docs), plus that of a Phong pixel's renormalized normal (3 LSB per
+/// component, 5.2 in length, moving `cos(psi)` by at most `4 * 5.2`),
+/// rounded up: added to the largest `cos(psi)` so that the specular bound
+/// covers the core's evaluation too.
 #[cfg(feature = "lighting")]
-const COS_PSI_ERR: i64 = 40;
+const COS_PSI_ERR: i64 = 64;
 
 /// Normals whose squared length is farther than this (`2^-20`, in
 /// `2^-60`) from 1 are not unit vectors: [`Shader::gouraud_bound`] gives
@@ -118,9 +120,15 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
     /// over all barycentric weights `w` (`w_i >= 0`, `sum w_i = 1`), where
     /// `I` is the model before the clamp to 1, plus `1 + k` units for `k`
     /// lights for the fixed-point evaluations' own rounding (the two final
-    /// roundings, the diffuse terms' error, the products'). Clamping to
-    /// [0, 1] is 1-Lipschitz and the ambient term cancels, so the bound
-    /// also holds for the clamped model and for either fixed-point side.
+    /// roundings, the diffuse terms' error, the products'). The ambient
+    /// term cancels.
+    ///
+    /// The bound also covers the clamp of the contract's shading (Gouraud
+    /// clamps each vertex's `I` to 1 before interpolating, Phong the
+    /// pixel's): for a channel whose `I` may exceed 1 somewhere on the
+    /// triangle it adds the most by which it may (see the derivation), so
+    /// it bounds the clamped difference, and the core's fixed-point
+    /// [`Shader::intensity`] on either side, as well as the unclamped one.
     ///
     /// `None` where it cannot bound: a point light or a local viewer (then
     /// `I` depends on the point as well), normals not of unit length
@@ -168,12 +176,19 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
     ///   `cos(alpha) > 0`: 0 when the whole cap is lit (`cos(phi + rho) >
     ///   0`, with a margin), else `S`.
     ///
+    /// - The clamp `f(x) = min(x, 1)` is 1-Lipschitz, and for vertex
+    ///   values `I_i` with `G = sum w_i I_i`, `f(G) - sum w_i f(I_i) = sum
+    ///   w_i max(0, I_i - 1) - (G - f(G))` lies in `[0, max_i max(0, I_i -
+    ///   1)]`; so `|f(P) - sum w_i f(I_i)| <= |P - G| + max(0, I_max - 1)`
+    ///   with `I_max` the largest `I` over the cap (the ambient term plus
+    ///   `D g_max + S` times the largest specular factor, per light).
+    ///
     /// Every step rounds towards a larger bound: lower bounds of `c`, `q`
     /// and `cos(rho)`, upper bounds of the sines and cosines (integer
     /// square roots rounded up), `x^n` by [`crate::num::powi_unit`] plus its
     /// error bound, the products in 8.8 units rounded up. The largest
-    /// `cos(psi)` also gets the core's own `cos(psi)` error (`34 * 2^-30`)
-    /// and that of `V_l` (`6 * 2^-30`, so the bound holds for the exact
+    /// `cos(psi)` also gets the core's own `cos(psi)` error (`34 * 2^-30`,
+    /// and 21 more for a pixel's renormalized normal) and that of `V_l` (`6 * 2^-30`, so the bound holds for the exact
     /// light direction too), and the vertex normals' length error: so the
     /// specular bound covers the fixed-point evaluations as well, except a
     /// `TABLE` shader's tabulated `cos^n` (its own error, see
@@ -302,6 +317,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
         let sin_2rho = 2 * cos_rho * sin_rho;
 
         let mut bound = [margin(lights.lights.len()); 3];
+        // The largest intensity over the cap, for the clamp: the ambient
+        // term (U8F24, below 2^32) in 8.8 units, rounded up, and each
+        // light's below.
+        let mut high = self.ambient.map(|a| units(a, 1 << 30));
         for (light, pr) in lights.lights.iter().zip(&self.products) {
             let ViewLight::Directional { to_light: l, .. } = *light else {
                 // No point lights (checked above).
@@ -361,10 +380,31 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
                     (i64::from(powi_unit(x, self.n).to_bits()) + ((n + 7) >> 3) + 1) as u64
                 }
             };
+            // The largest specular factor: cos(psi)^0 = 1 where lit.
+            let s_high = if self.n == 0 {
+                u64::from(ONE30 as u32)
+            } else {
+                s_max
+            };
+            // The largest diffuse factor, also at the vertex normals (not
+            // quite unit: eta more).
+            let g_high = (g_max + eta) as u64;
             let d_term = d_term as u64;
-            for ((b, &d), &sp) in bound.iter_mut().zip(&pr.diffuse).zip(&pr.specular) {
-                *b = b.saturating_add(units(d, d_term) + units(sp, s_max));
+            for (c, (&d, &sp)) in pr.diffuse.iter().zip(&pr.specular).enumerate() {
+                if let (Some(b), Some(h)) = (bound.get_mut(c), high.get_mut(c)) {
+                    *b = b.saturating_add(units(d, d_term) + units(sp, s_max));
+                    *h = h.saturating_add(units(d, g_high) + units(sp, s_high));
+                }
             }
+        }
+        // The clamp: Phong clamps at the pixel, Gouraud at the vertices.
+        // min(x, 1) is 1-Lipschitz, and for vertex values I_i and G = sum
+        // w_i I_i, min(G, 1) - sum w_i min(I_i, 1) lies in [0, max_i
+        // max(0, I_i - 1)]: the clamped difference is within the
+        // unclamped one plus max(0, high - 1) (0 where the channel cannot
+        // exceed 1).
+        for (b, h) in bound.iter_mut().zip(high) {
+            *b = b.saturating_add(h.saturating_sub(65280));
         }
         let worst = bound.iter().copied().max().unwrap_or(0);
         Some(u32::try_from(worst).unwrap_or(u32::MAX))

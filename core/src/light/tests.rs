@@ -417,6 +417,60 @@ mod specialized {
     }
 
     #[test]
+    fn gouraud_bound_takes_any_input() {
+        // Arbitrary integers, near-unit normals and the brightest lights:
+        // no panic or overflow (debug builds check), and a bound only for
+        // unit normals of directional lights with the infinite viewer.
+        let mut rng = Rng(0x60_0bad);
+        for i in 0..3000 {
+            let bright = Light::Directional {
+                direction: [0; 3].map(|_: i32| I32F32::from_bits(rng.coord(3) | 1)),
+                color: [I16F16::from_bits((255 << 16) + 0xffff); 3],
+            };
+            let mut list: heapless::Vec<Light, 4> = heapless::Vec::new();
+            for _ in 0..=rng.below(4) {
+                let l = if rng.below(3) == 0 {
+                    bright
+                } else {
+                    rng.light(i % 7 == 0)
+                };
+                list.push(l).unwrap();
+            }
+            let viewer = if i % 5 == 0 {
+                Viewer::Local
+            } else {
+                Viewer::Infinite
+            };
+            let lights =
+                Lights::<4>::new([ONE * 255; 3], &list, viewer, &Affine::IDENTITY).unwrap();
+            let mut m = rng.material(false);
+            if i % 3 == 0 {
+                m = white(ONE, ONE, m.n);
+            }
+            let s = lights.shader(&m).unwrap();
+            let centre = rng.unit_normal();
+            let normals: [[i32; 3]; 3] = match i % 4 {
+                0 => [0; 3].map(|_: i32| [0; 3].map(|_: i32| rng.next() as i32)),
+                1 => [[i32::MIN; 3], [i32::MAX; 3], centre],
+                // Close to the centre: a few LSB to 2^24 LSB away.
+                _ => [0; 3].map(|_: i32| {
+                    let k = rng.below(24);
+                    let v = centre.map(|c| c.saturating_add((rng.next() as i32) >> (7 + k)));
+                    normalize_raw(v).unwrap_or(centre)
+                }),
+            };
+            let b = s.gouraud_bound(&normals);
+            if s.has_point_lights() || s.is_local() || i % 4 < 2 {
+                assert_eq!(b, None, "{normals:?}");
+            } else {
+                let b = b.expect("close unit normals");
+                // At least the margin; the brightest light may saturate.
+                assert!(b > list.len() as u32, "{b}");
+            }
+        }
+    }
+
+    #[test]
     fn flags_report_the_shader() {
         let l = Light::Point {
             position: v(0, 0, 3),
