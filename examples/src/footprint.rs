@@ -29,6 +29,12 @@
 //! The flash cost is measured from a built firmware ELF with
 //! `arm-none-eabi-size -A` ([`measure_elf`], [`parse_size_a`]).
 //!
+//! With `--elf-set NAME=ELF` (repeated) the command measures a set of
+//! firmware builds instead, one a row with the flash each saves against the
+//! first ([`feature_rows`], [`features_markdown`], [`features_json`]):
+//! `scripts/firmware-features.sh` builds the firmware without each of the
+//! core's cargo features and prints this table.
+//!
 //! [`run`] is the command line; its exit codes are 0 on success, 1 when the
 //! flash measurement failed, 2 for bad arguments (with the usage).
 
@@ -49,6 +55,7 @@ usage: fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]]
                        [--lights L] [--vertices V] [--triangles T]
                        [--double-buffer] [--mesh-in-flash] [--no-normals]
                        [--json] [--elf FIRMWARE.elf]
+       fixel-footprint --elf-set NAME=FIRMWARE.elf [--elf-set ...] [--json]
 
 Without --width/--height: the documented configurations (128 x 64, 240 x 240,
 320 x 240), each as a full frame and as 16-row bands, with and without the
@@ -68,6 +75,9 @@ micro:bit's configuration).
   --no-normals           the mesh has no normals (flat shading only)
   --json                 JSON instead of Markdown
   --elf PATH             measure .text, .rodata, .data, .bss with arm-none-eabi-size -A
+  --elf-set NAME=PATH    instead of the RAM table: measure each firmware build
+                         (repeated; no other option but --json), one row each,
+                         with the flash each saves against the first
   --help                 this text";
 
 /// The most lights [`lights_bytes`] knows the size of.
@@ -593,6 +603,133 @@ pub fn to_json(rows: &[Footprint], flash: &FlashResult) -> serde_json::Value {
     })
 }
 
+/// One firmware build of a feature table, measured.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct FeatureRow {
+    /// What the build leaves out, as the caller names it (`full`,
+    /// `without lighting`, ...).
+    pub name: String,
+    /// The ELF measured.
+    pub elf: PathBuf,
+    /// Its sections.
+    pub sections: Flash,
+    /// Its flash, `.text + .rodata + .data`.
+    pub flash: u64,
+    /// The first row's flash less this one's: what leaving the features out
+    /// saves (negative when the build grew).
+    pub saved: i64,
+}
+
+/// `base - n` as a signed number of bytes (flash sizes are far below 2^63).
+fn saving(base: u64, n: u64) -> i64 {
+    let wide = i128::from(base) - i128::from(n);
+    i64::try_from(wide).unwrap_or(if wide < 0 { i64::MIN } else { i64::MAX })
+}
+
+/// Measures each `(name, elf)` of `sets` with [`measure_elf`]; the first is
+/// the baseline of every row's [`FeatureRow::saved`].
+///
+/// # Errors
+///
+/// The first [`FlashError`], with the name of the build it concerns.
+pub fn feature_rows(sets: &[(String, PathBuf)]) -> Result<Vec<FeatureRow>, (String, FlashError)> {
+    let mut rows: Vec<FeatureRow> = Vec::with_capacity(sets.len());
+    for (name, elf) in sets {
+        let sections = measure_elf(elf).map_err(|e| (name.clone(), e))?;
+        let base = rows.first().map_or(sections.flash(), |r| r.flash);
+        rows.push(FeatureRow {
+            name: name.clone(),
+            elf: elf.clone(),
+            sections,
+            flash: sections.flash(),
+            saved: saving(base, sections.flash()),
+        });
+    }
+    Ok(rows)
+}
+
+/// `saved` as a share of `base`, in tenths of a percent rounded to nearest
+/// (ties away from zero): `"6.5 %"`. Both are below 2^40 here, so the
+/// product by 1,000 stays far inside `i128`.
+fn percent(saved: i64, base: u64) -> String {
+    if base == 0 {
+        return "-".to_owned();
+    }
+    let (num, den) = (i128::from(saved) * 1000, i128::from(base));
+    let tenths = (2 * num + num.signum() * den) / (2 * den);
+    let sign = if tenths < 0 { "-" } else { "" };
+    let t = tenths.unsigned_abs();
+    format!("{sign}{}.{} %", t / 10, t % 10)
+}
+
+/// `n` grouped by thousands with its sign: `-1,234`.
+fn grouped_signed(n: i64) -> String {
+    let sign = if n < 0 { "-" } else { "" };
+    format!("{sign}{}", grouped(n.unsigned_abs()))
+}
+
+/// The Markdown table of a feature set: one row a build, `.text`,
+/// `.rodata`, `.data`, the flash and what it saves against the first row.
+pub fn features_markdown(rows: &[FeatureRow]) -> String {
+    let mut out = String::new();
+    let (base_name, base) = rows
+        .first()
+        .map_or(("the first", 0), |r| (r.name.as_str(), r.flash));
+    // Writing to a String cannot fail.
+    let _ = writeln!(
+        out,
+        "| Feature set | .text | .rodata | .data | Flash (text + rodata + data) | Saved vs {base_name} |"
+    );
+    out.push_str(
+        "|---|--:|--:|--:|--:|--:|
+",
+    );
+    for (k, r) in rows.iter().enumerate() {
+        let saved = if k == 0 {
+            "-".to_owned()
+        } else {
+            format!("{} ({})", grouped_signed(r.saved), percent(r.saved, base))
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | {} |",
+            r.name,
+            grouped(r.sections.text),
+            grouped(r.sections.rodata),
+            grouped(r.sections.data),
+            grouped(r.flash),
+            saved
+        );
+    }
+    out
+}
+
+/// The JSON of a feature set: `baseline` (the first row's name) and
+/// `builds`, each with its `name`, `elf`, `text`, `rodata`, `data`, `bss`,
+/// `flash` and `saved`.
+pub fn features_json(rows: &[FeatureRow]) -> serde_json::Value {
+    let builds: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|r| {
+            json!({
+                "name": r.name,
+                "elf": r.elf,
+                "text": r.sections.text,
+                "rodata": r.sections.rodata,
+                "data": r.sections.data,
+                "bss": r.sections.bss,
+                "flash": r.flash,
+                "saved": r.saved,
+            })
+        })
+        .collect();
+    json!({
+        "baseline": rows.first().map(|r| r.name.clone()),
+        "flash": "text + rodata + data",
+        "builds": builds,
+    })
+}
+
 /// A bad command line.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ArgError {
@@ -616,6 +753,11 @@ pub enum ArgError {
     NeedsBand(&'static str),
     /// A configuration the numbers refuse.
     Config(ConfigError),
+    /// An `--elf-set` value that is not `NAME=PATH` with a name, or a name
+    /// given twice.
+    BadElfSet(String),
+    /// `--elf-set` with an option of the RAM table.
+    ElfSetWith(&'static str),
 }
 
 impl fmt::Display for ArgError {
@@ -628,6 +770,10 @@ impl fmt::Display for ArgError {
             Self::NeedsSize(o) => write!(f, "{o} needs both --width and --height"),
             Self::NeedsBand(o) => write!(f, "{o} needs --band (row bins serve bands only)"),
             Self::Config(e) => write!(f, "{e}"),
+            Self::BadElfSet(v) => {
+                write!(f, "--elf-set: {v:?} is not NAME=PATH with a new name")
+            }
+            Self::ElfSetWith(o) => write!(f, "--elf-set takes no other option but --json ({o})"),
         }
     }
 }
@@ -649,6 +795,9 @@ pub struct Request {
     pub json: bool,
     /// The firmware ELF to measure.
     pub elf: Option<PathBuf>,
+    /// The firmware builds of a feature table (`--elf-set`), in order: when
+    /// any, the command prints their table instead of `configs`.
+    pub elf_sets: Vec<(String, PathBuf)>,
     /// `--help`.
     pub help: bool,
 }
@@ -674,6 +823,9 @@ where
     let mut args = args.into_iter().map(Into::into);
     let (mut width, mut height, mut band) = (None, None, None);
     let (mut lights, mut vertices, mut triangles, mut elf) = (None, None, None, None);
+    let mut elf_sets: Vec<(String, PathBuf)> = Vec::new();
+    // The first option of the RAM table given, which `--elf-set` refuses.
+    let mut ram_option: Option<&'static str> = None;
     let mut flags = [false; 7];
     const FLAGS: [&str; 7] = [
         "--cache",
@@ -692,6 +844,22 @@ where
             if std::mem::replace(&mut flags[k], true) {
                 return Err(ArgError::Repeated(FLAGS[k]));
             }
+            if !matches!(FLAGS[k], "--json" | "--help") {
+                ram_option = ram_option.or(Some(FLAGS[k]));
+            }
+            continue;
+        }
+        if arg == "--elf-set" {
+            let value = args.next().ok_or(ArgError::MissingValue("--elf-set"))?;
+            let text = value.to_string_lossy().into_owned();
+            let set = text
+                .split_once('=')
+                .filter(|(name, path)| !name.is_empty() && !path.is_empty())
+                .filter(|(name, _)| elf_sets.iter().all(|(n, _)| n != name));
+            let Some((name, path)) = set else {
+                return Err(ArgError::BadElfSet(text));
+            };
+            elf_sets.push((name.to_owned(), PathBuf::from(path)));
             continue;
         }
         const VALUED: [&str; 7] = [
@@ -707,6 +875,7 @@ where
             return Err(ArgError::Unknown(arg));
         };
         let value = args.next().ok_or(ArgError::MissingValue(option))?;
+        ram_option = ram_option.or(Some(option));
         if option == "--elf" {
             set(&mut elf, option, PathBuf::from(value))?;
             continue;
@@ -738,6 +907,18 @@ where
         }
     }
     let [cache, bins, double_buffer, mesh_in_flash, no_normals, json, help] = flags;
+    if !elf_sets.is_empty() {
+        if let Some(option) = ram_option {
+            return Err(ArgError::ElfSetWith(option));
+        }
+        return Ok(Request {
+            configs: Vec::new(),
+            json,
+            elf: None,
+            elf_sets,
+            help,
+        });
+    }
     if bins && band.is_none() {
         return Err(ArgError::NeedsBand("--bins"));
     }
@@ -772,6 +953,7 @@ where
         configs,
         json,
         elf,
+        elf_sets: Vec::new(),
         help,
     })
 }
@@ -810,6 +992,24 @@ where
             code: 0,
         };
     }
+    if !request.elf_sets.is_empty() {
+        return match feature_rows(&request.elf_sets) {
+            Ok(rows) => Outcome {
+                stdout: if request.json {
+                    format!("{:#}\n", features_json(&rows))
+                } else {
+                    features_markdown(&rows)
+                },
+                stderr: String::new(),
+                code: 0,
+            },
+            Err((name, e)) => Outcome {
+                stdout: String::new(),
+                stderr: format!("fixel-footprint: {name}: {e}\n"),
+                code: 1,
+            },
+        };
+    }
     // Every configuration was checked by `parse_args`.
     let rows: Vec<Footprint> = request
         .configs
@@ -830,5 +1030,143 @@ where
         stdout,
         stderr,
         code,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(name: &str, text: u64, rodata: u64, saved: i64) -> FeatureRow {
+        let sections = Flash {
+            text,
+            rodata,
+            data: 0,
+            bss: 8,
+        };
+        FeatureRow {
+            name: name.to_owned(),
+            elf: PathBuf::from(format!("{name}.elf")),
+            sections,
+            flash: sections.flash(),
+            saved,
+        }
+    }
+
+    #[test]
+    fn percent_rounds_to_tenths() {
+        assert_eq!(percent(65, 1000), "6.5 %");
+        assert_eq!(percent(1, 1000), "0.1 %");
+        // 0.05 % rounds away from zero, 0.0499 % to zero.
+        assert_eq!(percent(1, 2000), "0.1 %");
+        assert_eq!(percent(499, 1_000_000), "0.0 %");
+        assert_eq!(percent(-1, 2000), "-0.1 %");
+        assert_eq!(percent(-123, 1000), "-12.3 %");
+        assert_eq!(percent(1000, 1000), "100.0 %");
+        assert_eq!(percent(5, 0), "-");
+    }
+
+    #[test]
+    fn savings_are_signed() {
+        assert_eq!(saving(200_000, 150_000), 50_000);
+        assert_eq!(saving(150_000, 200_000), -50_000);
+        assert_eq!(saving(u64::MAX, 0), i64::MAX);
+        assert_eq!(saving(0, u64::MAX), i64::MIN);
+        assert_eq!(grouped_signed(-1_234_567), "-1,234,567");
+        assert_eq!(grouped_signed(12), "12");
+    }
+
+    #[test]
+    fn elf_sets_are_parsed_in_order() {
+        let r = parse_args([
+            "--elf-set",
+            "full=a.elf",
+            "--elf-set",
+            "without depth=b=c.elf",
+        ])
+        .unwrap();
+        assert_eq!(
+            r.elf_sets,
+            [
+                ("full".to_owned(), PathBuf::from("a.elf")),
+                ("without depth".to_owned(), PathBuf::from("b=c.elf")),
+            ]
+        );
+        assert!(r.configs.is_empty() && !r.json && r.elf.is_none());
+        let r = parse_args(["--json", "--elf-set", "full=a.elf"]).unwrap();
+        assert!(r.json);
+    }
+
+    #[test]
+    fn bad_elf_sets_are_refused() {
+        for (args, err) in [
+            (&["--elf-set"][..], ArgError::MissingValue("--elf-set")),
+            (&["--elf-set", "a.elf"], ArgError::BadElfSet("a.elf".into())),
+            (
+                &["--elf-set", "=a.elf"],
+                ArgError::BadElfSet("=a.elf".into()),
+            ),
+            (&["--elf-set", "full="], ArgError::BadElfSet("full=".into())),
+            (
+                &["--elf-set", "a=x", "--elf-set", "a=y"],
+                ArgError::BadElfSet("a=y".into()),
+            ),
+            (
+                &["--elf-set", "a=x", "--width", "2", "--height", "2"],
+                ArgError::ElfSetWith("--width"),
+            ),
+            (
+                &["--cache", "--elf-set", "a=x"],
+                ArgError::ElfSetWith("--cache"),
+            ),
+            (
+                &["--elf", "f.elf", "--elf-set", "a=x"],
+                ArgError::ElfSetWith("--elf"),
+            ),
+        ] {
+            assert_eq!(parse_args(args.iter().copied()), Err(err), "{args:?}");
+            assert_eq!(run(args.iter().copied()).code, 2, "{args:?}");
+        }
+    }
+
+    #[test]
+    fn feature_table_shows_savings_against_the_first_row() {
+        let rows = [
+            row("full", 150_000, 25_000, 0),
+            row("without phong", 140_000, 24_000, 11_000),
+            row("without specialize", 150_100, 25_000, -100),
+        ];
+        let md = features_markdown(&rows);
+        let lines: Vec<&str> = md.lines().collect();
+        assert_eq!(
+            lines,
+            [
+                "| Feature set | .text | .rodata | .data | Flash (text + rodata + data) | Saved vs full |",
+                "|---|--:|--:|--:|--:|--:|",
+                "| full | 150,000 | 25,000 | 0 | 175,000 | - |",
+                "| without phong | 140,000 | 24,000 | 0 | 164,000 | 11,000 (6.3 %) |",
+                "| without specialize | 150,100 | 25,000 | 0 | 175,100 | -100 (-0.1 %) |",
+            ]
+        );
+        let v = features_json(&rows);
+        assert_eq!(v["baseline"], "full");
+        assert_eq!(v["builds"][1]["flash"], 164_000);
+        assert_eq!(v["builds"][1]["saved"], 11_000);
+        assert_eq!(v["builds"][2]["saved"], -100);
+        assert_eq!(v["builds"][0]["bss"], 8);
+        assert_eq!(v["builds"][0]["elf"], "full.elf");
+    }
+
+    #[test]
+    fn a_missing_elf_in_a_set_exits_1_naming_the_build() {
+        let out = run(["--elf-set", "full=/nonexistent/fixel-footprint/full.elf"]);
+        assert_eq!(out.code, 1);
+        assert!(out.stdout.is_empty());
+        assert!(
+            out.stderr
+                .starts_with("fixel-footprint: full: firmware ELF /nonexistent"),
+            "{}",
+            out.stderr
+        );
     }
 }

@@ -17,12 +17,28 @@
 //!
 //! Build and run (rustup, with `rustup target add thumbv6m-none-eabi`):
 //! `cargo run --release --target thumbv6m-none-eabi --features microbit`.
+//!
+//! The core's cargo features are the firmware's (`flat`, `gouraud`,
+//! `phong`, `lighting`, `depth`, `specialize`; `full`, the default, is all
+//! of them). A build without some of them draws only the scenes that need
+//! none of the missing ones and prints only their hashes: the 2D scene
+//! needs `flat`, `gouraud` and `depth`, each method of the 3D scenes its
+//! method, `lighting` and `depth`; `checksum=` needs all of these, the OLED
+//! `gouraud`, `lighting` and `depth`. The choice is made at run time from
+//! constants hidden from the optimizer ([`has`]), so the firmware's own
+//! code is the same in every feature set and a build without a feature
+//! lacks only the core's code of it. With `probes`, the scenes of
+//! [`probe`] follow, whose hashes stay the same in every feature set that
+//! draws them; `scripts/firmware-features.sh` builds the firmware without
+//! each feature, compares them and measures the flash.
 #![no_std]
 #![no_main]
 
 mod flash_mesh;
 #[cfg(feature = "lm3s6965evb")]
 mod oled;
+#[cfg(feature = "probes")]
+mod probe;
 // Shared with the host tests, which use all of it; each board draws the
 // reference scene one way (bands or full frame), so some items of these
 // modules go unused on each.
@@ -38,9 +54,81 @@ compile_error!("enable one board feature: microbit, mps2-an386 or lm3s6965evb");
 use core::panic::PanicInfo;
 
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::{debug, hprint, hprintln};
+use fixel::pipeline::Method;
 use scene::{Checksums, SceneFrame, BACKGROUND};
 use scene3d::Hashes3d;
+
+/// Whether the build has what `on` (a `cfg!` of its features) asks, as a
+/// value the optimizer cannot see through: the code that draws a scene
+/// stays in every build, whether it runs or not, so the builds of
+/// `scripts/firmware-features.sh` differ by the core's code alone.
+#[inline(always)]
+fn has(on: bool) -> bool {
+    core::hint::black_box(on)
+}
+
+/// What the 2D scene of [`scene`] needs: flat and Gouraud shading and the
+/// depth test (its hashes hold Z).
+const SCENE_2D: bool = cfg!(all(
+    feature = "flat",
+    feature = "gouraud",
+    feature = "depth"
+));
+
+/// The 3D scene's methods with their names, pinned hashes and whether the
+/// build has what each needs: its method, lighting and the depth test.
+const METHODS_3D: [(&str, Method, u32, bool); 3] = [
+    (
+        "flat",
+        Method::Flat,
+        scene3d::EXPECTED_FLAT,
+        cfg!(all(
+            feature = "flat",
+            feature = "lighting",
+            feature = "depth"
+        )),
+    ),
+    (
+        "gouraud",
+        Method::Gouraud,
+        scene3d::EXPECTED_GOURAUD,
+        cfg!(all(
+            feature = "gouraud",
+            feature = "lighting",
+            feature = "depth"
+        )),
+    ),
+    (
+        "phong",
+        Method::Phong,
+        scene3d::EXPECTED_PHONG,
+        cfg!(all(
+            feature = "phong",
+            feature = "lighting",
+            feature = "depth"
+        )),
+    ),
+];
+
+/// Whether the build has what each reference scene of
+/// [`reference::SCENES`] needs, in their order: as [`METHODS_3D`].
+const REFERENCE: [bool; 3] = [METHODS_3D[0].3, METHODS_3D[1].3, METHODS_3D[2].3];
+
+/// Prints the drawn ones of `hashes` as `name=hash` on one line, separated
+/// by spaces; nothing when none was drawn.
+fn print_hashes(hashes: &[(&str, Option<u32>)]) {
+    let mut first = true;
+    for &(name, hash) in hashes {
+        if let Some(hash) = hash {
+            hprint!("{}{}={:08x}", if first { "" } else { " " }, name, hash);
+            first = false;
+        }
+    }
+    if !first {
+        hprintln!();
+    }
+}
 
 /// The 2D scene, in a stack frame of its own: its 4,608-byte frame is gone
 /// before the 3D scene's mesh and band take the stack.
@@ -50,10 +138,24 @@ fn scene_2d() -> Checksums {
     Checksums::compute(&mut frame)
 }
 
-/// The 3D scene, in a stack frame of its own (mesh and band, 6 KiB).
+/// The 3D scene in each method `drawn` says, in a stack frame of its own
+/// (mesh and band, 6 KiB).
 #[inline(never)]
-fn scene_3d() -> Hashes3d {
-    match Hashes3d::compute() {
+fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
+    let hashes = scene3d::Sphere::new()
+        .map_err(scene3d::SceneError::Surface)
+        .and_then(|sphere| {
+            let mesh = sphere.mesh().map_err(scene3d::SceneError::Mesh)?;
+            let mut storage = [fixel::RgbaZ::default(); scene3d::BAND_PIXELS];
+            let mut hashes = [None; 3];
+            for ((hash, &(_, method, _, _)), on) in hashes.iter_mut().zip(&METHODS_3D).zip(drawn) {
+                if on {
+                    *hash = Some(scene3d::banded_hash(mesh, method, &mut storage)?);
+                }
+            }
+            Ok(hashes)
+        });
+    match hashes {
         Ok(h) => h,
         Err(e) => panic!("3D scene: {}", e),
     }
@@ -68,30 +170,36 @@ const REFERENCE_ROWS: u16 = 2;
 #[cfg(feature = "lm3s6965evb")]
 const REFERENCE_ROWS: u16 = 16;
 
-/// The reference scene's hashes, flat, Gouraud, Phong, drawn in bands in a
-/// stack frame of their own.
+/// The reference scene's hashes, flat, Gouraud, Phong, each `drawn` or
+/// not, drawn in bands in a stack frame of their own.
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
-fn reference_hashes() -> [u32; 3] {
+fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
     use fixel::pipeline::RowSpan;
     use fixel::RgbaZ;
     let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
-    reference::SCENES.map(|(name, method)| {
-        let bins = Some(&mut bins[..]);
-        match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, bins) {
-            Ok(h) => h,
-            Err(e) => panic!("{}: {}", name, e),
+    let mut hashes = [None; 3];
+    for ((hash, &(name, method)), on) in hashes.iter_mut().zip(&reference::SCENES).zip(drawn) {
+        if !on {
+            continue;
         }
-    })
+        let bins = Some(&mut bins[..]);
+        *hash = match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, bins) {
+            Ok(h) => Some(h),
+            Err(e) => panic!("{}: {}", name, e),
+        };
+    }
+    hashes
 }
 
-/// The reference scene's hashes, flat, Gouraud, Phong, each drawn as one
-/// full frame in static RAM with a vertex cache of one slot a vertex.
+/// The reference scene's hashes, flat, Gouraud, Phong, each `drawn` or
+/// not, each drawn as one full frame in static RAM with a vertex cache of
+/// one slot a vertex.
 #[cfg(feature = "mps2-an386")]
 #[inline(never)]
-fn reference_hashes() -> [u32; 3] {
+fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
     use fixel::pipeline::VertexSlot;
     use fixel::RgbaZ;
     const PIXELS: usize = reference::WIDTH as usize * reference::HEIGHT as usize;
@@ -104,48 +212,83 @@ fn reference_hashes() -> [u32; 3] {
         panic!("reference frame taken twice");
     };
     let mesh = flash_mesh::mesh();
-    reference::SCENES.map(|(name, method)| {
-        match reference::frame_hash(mesh, method, storage, cache) {
-            Ok(h) => h,
-            Err(e) => panic!("{}: {}", name, e),
+    let mut hashes = [None; 3];
+    for ((hash, &(name, method)), on) in hashes.iter_mut().zip(&reference::SCENES).zip(drawn) {
+        if !on {
+            continue;
         }
-    })
+        *hash = match reference::frame_hash(mesh, method, storage, cache) {
+            Ok(h) => Some(h),
+            Err(e) => panic!("{}: {}", name, e),
+        };
+    }
+    hashes
 }
 
 #[entry]
 fn main() -> ! {
-    let sums = scene_2d();
-    hprintln!(
-        "exact={:08x} fast={:08x} rejected={}",
-        sums.exact,
-        sums.fast,
-        sums.rejected
-    );
-    let hashes = scene_3d();
-    hprintln!(
-        "flat={:08x} gouraud={:08x} phong={:08x}",
-        hashes.flat,
-        hashes.gouraud,
-        hashes.phong
-    );
-    hprintln!(
-        "checksum={:08x}",
-        scene3d::combined(sums.exact, sums.fast, &hashes)
-    );
-    let pinned = sums.as_expected() && hashes.as_expected();
+    let mut pinned = true;
+    let sums = has(SCENE_2D).then(scene_2d);
+    if let Some(sums) = sums {
+        hprintln!(
+            "exact={:08x} fast={:08x} rejected={}",
+            sums.exact,
+            sums.fast,
+            sums.rejected
+        );
+        pinned &= sums.as_expected();
+    }
+    let drawn = METHODS_3D.map(|(.., on)| has(on));
+    if drawn.contains(&true) {
+        let hashes = scene_3d(drawn);
+        let mut named = [("", None); 3];
+        for ((out, &(name, _, expected, _)), hash) in named.iter_mut().zip(&METHODS_3D).zip(hashes)
+        {
+            *out = (name, hash);
+            pinned &= hash.is_none_or(|h| h == expected);
+        }
+        print_hashes(&named);
+        if let (Some(sums), [Some(flat), Some(gouraud), Some(phong)]) = (sums, hashes) {
+            let hashes = Hashes3d {
+                flat,
+                gouraud,
+                phong,
+            };
+            hprintln!(
+                "checksum={:08x}",
+                scene3d::combined(sums.exact, sums.fast, &hashes)
+            );
+        }
+    }
     if !pinned {
         hprintln!("hashes differ from the pinned values in scene.rs and scene3d.rs");
         debug::exit(debug::EXIT_FAILURE);
     }
-    for ((name, _), hash) in reference::SCENES.iter().zip(reference_hashes()) {
-        hprintln!("{}={:08x}", name, hash);
+    let drawn = REFERENCE.map(has);
+    if drawn.contains(&true) {
+        for ((name, _), hash) in reference::SCENES.iter().zip(reference_hashes(drawn)) {
+            if let Some(hash) = hash {
+                hprintln!("{}={:08x}", name, hash);
+            }
+        }
     }
+    #[cfg(feature = "probes")]
+    probe::run();
     finish()
 }
 
-/// Exits QEMU with success.
-#[cfg(not(feature = "lm3s6965evb"))]
+/// Exits QEMU with success; on the LM3S6965, shows the OLED scene first
+/// when the build has what it needs (Gouraud shading, lighting and the
+/// depth test).
 fn finish() -> ! {
+    #[cfg(feature = "lm3s6965evb")]
+    if has(cfg!(all(
+        feature = "gouraud",
+        feature = "lighting",
+        feature = "depth"
+    ))) {
+        show_oled();
+    }
     debug::exit(debug::EXIT_SUCCESS);
     loop {}
 }
@@ -161,7 +304,7 @@ const OLED_ROWS: u16 = 8;
 /// screen and quits.
 #[cfg(feature = "lm3s6965evb")]
 #[inline(never)]
-fn finish() -> ! {
+fn show_oled() -> ! {
     use fixel::pipeline::Method;
     use fixel::target::convert::{flush_at, Conversion};
     use fixel::RgbaZ;

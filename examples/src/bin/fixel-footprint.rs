@@ -1,7 +1,10 @@
 //! `fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]] [--json] [--elf FIRMWARE]`
+//! or `fixel-footprint --elf-set NAME=FIRMWARE ... [--json]`
 //!
-//! The RAM a fixel configuration needs and the flash of a built firmware;
-//! see `fixel-footprint --help` and [`fixel_examples::footprint`].
+//! The RAM a fixel configuration needs and the flash of a built firmware,
+//! or the flash of a set of firmware builds (one a feature set, as
+//! `scripts/firmware-features.sh` makes them) and what each saves against
+//! the first; see `fixel-footprint --help` and [`fixel_examples::footprint`].
 
 use std::io::Write as _;
 
