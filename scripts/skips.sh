@@ -9,8 +9,9 @@
 # of `skips list` draws one frame with its skip taken ("on") and without it
 # ("off"), the other skips as by default. Only the drawing is counted
 # (--toggle-collect on `skips::measured`: the clear, the pass and the
-# pixels). Columns: instructions with and without the skip, the same per
-# covered pixel, the saving; then the median times and their saving.
+# pixels). Columns: instructions with and without the skip and the saving,
+# the span loops' instructions per covered pixel (pixels covered without the
+# skip); then the median times and their saving.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -21,21 +22,32 @@ bin=${CARGO_TARGET_DIR:-target}/release/skips
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# count CASE on|off: prints "instructions pixels".
+# count CASE on|off: prints "instructions span-instructions pixels", the
+# span loops' inclusive cost summed over the calls of
+# fixel::raster::traverse::span (names appear once per id).
 count() {
   local out=$tmp/$1-$2.out line
   line=$(valgrind --tool=callgrind --callgrind-out-file="$out" \
     --toggle-collect='*skips::measured*' "$bin" count "$1" "$2" 2>/dev/null)
-  awk -v line="$line" '/^totals:/ { t = $2 } END { sub(/pixels=/, "", line); print t, line }' "$out"
+  awk -v line="$line" '
+    /^c?fn=\(/ {
+      id = $1; sub(/^c?fn=/, "", id)
+      name = $0; sub(/^[^ ]* ?/, "", name)
+      if (name != "") names[id] = name
+      if ($0 ~ /^cfn=/) callee = id
+    }
+    /^totals:/ { total = $2 }
+    /^calls=/ { getline; if (names[callee] ~ /traverse::span/) span += $NF }
+    END { sub(/pixels=/, "", line); print total, span + 0, line }' "$out"
 }
 
-echo "| skip | scene | instructions with | without | per pixel with | without | saved |"
+echo "| skip | scene | instructions with | without | saved | span loop per pixel with | without |"
 echo "|---|---|---:|---:|---:|---:|---:|"
 "$bin" list | while IFS=$'\t' read -r name what; do
-  read -r on px < <(count "$name" on)
-  read -r off _ < <(count "$name" off)
-  awk -v n="$name" -v w="$what" -v on="$on" -v off="$off" -v px="$px" 'BEGIN {
-    printf "| %s | %s | %d | %d | %.1f | %.1f | %.1f%% |\n", n, w, on, off, on / px, off / px, 100 * (off - on) / off
+  read -r on on_span _ < <(count "$name" on)
+  read -r off off_span px < <(count "$name" off)
+  awk -v n="$name" -v w="$what" -v on="$on" -v off="$off" -v os="$on_span" -v fs="$off_span" -v px="$px" 'BEGIN {
+    printf "| %s | %s | %d | %d | %.1f%% | %.1f | %.1f |\n", n, w, on, off, 100 * (off - on) / off, os / px, fs / px
   }'
 done
 echo

@@ -216,7 +216,7 @@ fn convex_scene(rng: &mut Pcg64, shading: Shading) -> Scene3d {
 #[test]
 fn one_convex_mesh_needs_no_depth_test() {
     let mut rng = Pcg64::seed_from_u64(0xc0e);
-    let mut covered = 0;
+    let (mut covered, mut far_scenes) = (0, 0);
     for i in 0..150 {
         let shading = METHODS[i % 3];
         let s = convex_scene(&mut rng, shading);
@@ -228,21 +228,33 @@ fn one_convex_mesh_needs_no_depth_test() {
         };
         let got = render::<Exact, 4>(&s, write, CLEAR);
         assert_same(&got.pixels, &test.pixels, s.scene.width, &what);
-        // Without depth at all the colors are the same and Z keeps its
-        // clear value.
+        // Without depth at all the colors are the same wherever the test
+        // drew, and Z keeps its clear value. Elsewhere only a primitive
+        // reaching the far plane, which the test never draws there, may
+        // show.
         let off = DrawOptions {
             depth: DepthMode::Off,
             ..DrawOptions::DEFAULT
         };
         let got = render::<Fast, 4>(&s, off, CLEAR);
         let test_fast = render::<Fast, 4>(&s, DrawOptions::DEFAULT, CLEAR);
+        let mut beyond = 0;
         for (j, (g, t)) in got.pixels.iter().zip(&test_fast.pixels).enumerate() {
-            assert_eq!(g.color, t.color, "{what}, depth off, pixel {j}");
+            if t.z < u16::MAX {
+                assert_eq!(g.color, t.color, "{what}, depth off, pixel {j}");
+            } else if g.color != t.color {
+                beyond += 1;
+            }
             assert_eq!(g.z, u16::MAX, "{what}, depth off, pixel {j}");
         }
+        assert!(
+            beyond == 0 || got.at_far_plane > 0,
+            "{what}, depth off: {beyond} pixels the test left, with no primitive at the far plane"
+        );
+        far_scenes += usize::from(got.at_far_plane > 0);
         covered += test.pixels.iter().filter(|p| p.z < u16::MAX).count();
     }
-    println!("{covered} covered pixels of single convex meshes");
+    println!("{covered} covered pixels of single convex meshes, {far_scenes} scenes reaching the far plane");
     assert!(covered > 20_000, "too few pixels compared: {covered}");
 }
 

@@ -91,7 +91,7 @@ where
         Method::Phong => {
             let k = kernel(shader, options.skips.kernels);
             #[cfg(feature = "gouraud")]
-            if options.skips.phong_to_gouraud && !prim.clipped {
+            if options.skips.phong_to_gouraud && worth_a_swap(prim, S) {
                 if let Some(i) = gouraud_instead(shader, k, piece) {
                     return raster.draw_intensity_ops(target, pos, cull, i, alpha, ops);
                 }
@@ -103,6 +103,22 @@ where
         _ => Ok(false),
     }
 }
+
+/// Whether a Phong primitive is worth testing for Gouraud shading: a
+/// piece of a clipped triangle is not (its normals are interpolants, not
+/// unit vectors), nor one of fewer than [`SWAP_MIN_PIXELS`] pixels, whose
+/// per-pixel lighting costs less than the test and three vertex
+/// evaluations.
+#[cfg(all(feature = "phong", feature = "gouraud"))]
+fn worth_a_swap(prim: &Primitive, s: u32) -> bool {
+    // Twice the area in subpixel units squared; 2^(2s + 1) a pixel.
+    !prim.clipped
+        && super::corner::area2(&prim.positions, s).unsigned_abs() >= SWAP_MIN_PIXELS << (2 * s + 1)
+}
+
+/// The smallest primitive, in pixels of area, tested for Gouraud shading.
+#[cfg(all(feature = "phong", feature = "gouraud"))]
+const SWAP_MIN_PIXELS: u64 = 4;
 
 /// The vertex intensities of a Phong primitive when Gouraud shading of
 /// them stays within [`Skips::PHONG_TO_GOURAUD_BUDGET`] of per-pixel

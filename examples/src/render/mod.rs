@@ -213,6 +213,9 @@ fn render_with<M: Interpolation>(scene: &Scene) -> Result<Rendered, SceneError> 
                     format!("triangles[{i}]"),
                     format!("{e} ({GUARD_BAND} pixels around the target's center)"),
                 ),
+                RasterError::ShadingDisabled => {
+                    SceneError::new(format!("triangles[{i}].shading"), e.to_string())
+                }
             })?;
     }
     Ok(Rendered {

@@ -5,14 +5,14 @@ use fixel::raster::DepthMode;
 use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ};
 
 use super::{Rendered, SUBPIXEL_BITS};
-use crate::scene::{SceneError, World};
+use crate::scene::{MethodSpec, SceneError, World};
 
 /// The pixel operations mesh `i` of `world` needs, chosen from the scene:
 /// no depth test for a convex mesh drawn alone with its back faces culled
 /// (its kept triangles do not overlap, so each sample is written once,
-/// as the test would), no alpha writes where the background and the
-/// material are opaque (255 would be written over 255). The image is the
-/// one [`DrawOptions::DEFAULT`] draws, bit for bit.
+/// as the test would), no alpha writes for Gouraud and Phong meshes where
+/// the background and the material are opaque (255 would be written over
+/// 255). The image is the one [`DrawOptions::DEFAULT`] draws, bit for bit.
 pub fn draw_options(world: &World, i: usize) -> DrawOptions {
     let Some(m) = world.meshes.get(i) else {
         return DrawOptions::DEFAULT;
@@ -24,7 +24,11 @@ pub fn draw_options(world: &World, i: usize) -> DrawOptions {
         } else {
             DepthMode::Test
         },
-        write_alpha: !(world.background.a == 255 && m.material.core().alpha == 255),
+        // A flat span stores each pixel's color in one write; leaving A out
+        // makes that three, so flat meshes write it (255 over 255).
+        write_alpha: !(world.background.a == 255
+            && m.material.core().alpha == 255
+            && m.method != MethodSpec::Flat),
         ..DrawOptions::DEFAULT
     }
 }

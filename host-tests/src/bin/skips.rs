@@ -64,10 +64,12 @@ fn reference_without_specular(shading: Shading) -> Scene3d {
     s
 }
 
-/// A sphere of 48 x 96 quads under one directional light and the
-/// infinite viewer, n = 256: a small highlight on many small triangles.
+/// A sphere of 32 x 64 quads filling the frame's height, under one
+/// directional light and the infinite viewer, n = 256: a small highlight
+/// on triangles of about 22 pixels.
 fn fine_sphere() -> Scene3d {
     let mut s = reference_scene(Shading::Phong);
+    s.scene.camera.eye = DVec3::new(0.0, 0.0, 2.6);
     s.scene.viewer = Viewer::Infinite;
     s.scene.lights = vec![Light::Directional {
         direction: DVec3::new(-0.4, -0.5, -1.0),
@@ -75,7 +77,7 @@ fn fine_sphere() -> Scene3d {
     }];
     let mut material = s.meshes[0].mesh.material;
     material.n = 256;
-    let mesh = uv_sphere(1.0, 48, 96, material, Shading::Phong);
+    let mesh = uv_sphere(1.0, 32, 64, material, Shading::Phong);
     Scene3d::new(s.scene, vec![mesh])
 }
 
@@ -153,7 +155,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             name: "phong-to-gouraud",
-            what: "Phong, 9,024 triangles, n = 256: Gouraud where no highlight",
+            what: "Phong, 4,032 triangles of ~22 px, n = 256: Gouraud where no highlight",
             scene: fine_sphere(),
             on: all,
             off: frame(without(|s| s.phong_to_gouraud = false)),

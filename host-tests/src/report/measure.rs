@@ -3,7 +3,8 @@
 //! A configuration is a point of the knobs that trade run time for
 //! accuracy: the interpolation (`Exact` or `Fast`), the subpixel bits `S`,
 //! the Newton steps of the reciprocal square roots and the `cos^n` method
-//! (`MeshPass::new_tuned`). Each is timed drawing the scene into a frame
+//! (`MeshPass::new_tuned`), and whether Phong triangles without a highlight
+//! are shaded with Gouraud (`Skips::phong_to_gouraud`). Each is timed drawing the scene into a frame
 //! (the pass, with its shader and any `cos^n` table, built inside the
 //! timing; the vertex cache used; median of the repeats after one warm-up)
 //! and judged against the f64 oracle by [`compare_tuned`].
@@ -15,13 +16,13 @@
 
 use std::time::Instant;
 
-use fixel::pipeline::{MeshPass, VertexSlot};
+use fixel::pipeline::{DrawOptions, MeshPass, Skips, VertexSlot};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
 
 use super::scenes::{scene_set, WALL};
 use super::{Knobs, Record, SceneResult};
 use crate::oracle3d::Shading;
-use crate::scene3d::{compare_tuned, method_index, Comparison, Scene3d, LIGHTS};
+use crate::scene3d::{compare_with, method_index, Comparison, Scene3d, LIGHTS};
 
 /// One fixel configuration: its knobs and its monomorphized drawing and
 /// judging functions.
@@ -35,10 +36,13 @@ pub struct Config {
     pub rsqrt_steps: u32,
     /// `cos^n` table entries, 0 for square-and-multiply.
     pub table: usize,
+    /// Whether Phong triangles the bound shows without a highlight are
+    /// shaded with Gouraud ([`Skips::phong_to_gouraud`]).
+    pub phong_to_gouraud: bool,
     /// The median time of drawing a scene, in milliseconds, over `repeats`.
-    pub time: fn(&Scene3d, usize) -> f64,
+    pub time: fn(&Scene3d, usize, DrawOptions) -> f64,
     /// The scene against the oracle.
-    pub judge: fn(&Scene3d) -> Comparison,
+    pub judge: fn(&Scene3d, DrawOptions) -> Comparison,
 }
 
 impl Config {
@@ -53,41 +57,61 @@ impl Config {
             } else {
                 format!("table-{}", (self.table - 1).trailing_zeros())
             },
+            phong_to_gouraud: self.phong_to_gouraud,
+        }
+    }
+
+    /// The draw options of the configuration: every skip, the swap of
+    /// Phong for Gouraud as the configuration says.
+    pub fn options(&self) -> DrawOptions {
+        DrawOptions {
+            skips: Skips {
+                phong_to_gouraud: self.phong_to_gouraud,
+                ..Skips::ALL
+            },
+            ..DrawOptions::DEFAULT
         }
     }
 
     /// Whether this is fixel's default, chosen from this report's Pareto
     /// fronts (ARCHITECTURE.md, "Run time against error"): `Fast`, 4
-    /// subpixel bits, three Newton steps, `cos^n` by squaring.
+    /// subpixel bits, three Newton steps, `cos^n` by squaring, Phong
+    /// shaded with Gouraud where the bound allows.
     pub fn is_default(&self) -> bool {
         (
             self.interpolation,
             self.subpixel_bits,
             self.rsqrt_steps,
             self.table,
-        ) == ("fast", 4, 3, 0)
+            self.phong_to_gouraud,
+        ) == ("fast", 4, 3, 0, true)
     }
 }
 
 macro_rules! config {
     ($m:ty, $name:literal, $s:literal, $steps:literal, $table:literal) => {
+        config!($m, $name, $s, $steps, $table, true)
+    };
+    ($m:ty, $name:literal, $s:literal, $steps:literal, $table:literal, $swap:literal) => {
         Config {
             subpixel_bits: $s,
             interpolation: $name,
             rsqrt_steps: $steps,
             table: $table,
+            phong_to_gouraud: $swap,
             time: time_frame::<$m, $s, $steps, $table>,
-            judge: compare_tuned::<$m, $s, $steps, $table>,
+            judge: compare_with::<$m, $s, $steps, $table>,
         }
     };
 }
 
 /// The quick run's configurations: the default, fast mode, 6 subpixel bits,
-/// and the cheapest lighting knobs.
+/// the cheapest lighting knobs, Phong lit at every pixel.
 pub fn quick_configs() -> Vec<Config> {
     vec![
         config!(Exact, "exact", 4, 3, 0),
         config!(Fast, "fast", 4, 3, 0),
+        config!(Fast, "fast", 4, 3, 0, false),
         config!(Exact, "exact", 6, 3, 0),
         config!(Fast, "fast", 4, 1, 65),
     ]
@@ -96,9 +120,18 @@ pub fn quick_configs() -> Vec<Config> {
 /// Every knob: the rasterizer's (interpolation x subpixel bits 4, 5, 6)
 /// with the accurate lighting, and the lighting's (Newton steps 1, 2, 3 x
 /// `cos^n` by squaring or tables of 65, 257 and 1025 entries) on the exact
-/// and the fast rasterizer at 4 subpixel bits: 28 configurations.
+/// and the fast rasterizer at 4 subpixel bits, each with Phong shaded as
+/// Gouraud where the bound allows; and Phong lit at every pixel with the
+/// default, each Newton step count and the smallest and largest tables,
+/// which isolate the lighting knobs: 34 configurations.
 pub fn full_configs() -> Vec<Config> {
     vec![
+        config!(Fast, "fast", 4, 3, 0, false),
+        config!(Exact, "exact", 4, 3, 0, false),
+        config!(Exact, "exact", 4, 2, 0, false),
+        config!(Exact, "exact", 4, 1, 0, false),
+        config!(Exact, "exact", 4, 3, 65, false),
+        config!(Exact, "exact", 4, 3, 1025, false),
         config!(Exact, "exact", 4, 3, 0),
         config!(Exact, "exact", 5, 3, 0),
         config!(Exact, "exact", 6, 3, 0),
@@ -151,6 +184,7 @@ pub fn median(mut v: Vec<f64>) -> f64 {
 pub fn time_frame<M: Interpolation, const S: u32, const STEPS: u32, const TABLE: usize>(
     s: &Scene3d,
     repeats: usize,
+    options: DrawOptions,
 ) -> f64 {
     let (w, h) = (s.scene.width, s.scene.height);
     let raster = Rasterizer::<M, S>::new();
@@ -171,7 +205,8 @@ pub fn time_frame<M: Interpolation, const S: u32, const STEPS: u32, const TABLE:
         for d in &draws {
             let pass =
                 MeshPass::<'_, LIGHTS, STEPS, TABLE>::new_tuned(&raster, &camera, &lights, d, w, h)
-                    .expect("valid draw");
+                    .expect("valid draw")
+                    .with_options(options);
             pass.for_each_cached(&mut cache, |p| pass.draw(&raster, &mut frame, p))
                 .expect("in range");
         }
@@ -204,7 +239,13 @@ pub fn scene_result(
     method: Shading,
     repeats: usize,
 ) -> SceneResult {
-    judged(config, name, s, method, (config.time)(s, repeats))
+    judged(
+        config,
+        name,
+        s,
+        method,
+        (config.time)(s, repeats, config.options()),
+    )
 }
 
 /// `config` on one scene, judged against the oracle, with its median time.
@@ -215,7 +256,7 @@ fn judged(
     method: Shading,
     median_ms: f64,
 ) -> SceneResult {
-    let c = (config.judge)(s);
+    let c = (config.judge)(s, config.options());
     let e = c.colors[method_index(method)];
     SceneResult {
         scene: name.into(),
@@ -251,7 +292,7 @@ pub fn measure_all(
             let mut times = vec![Vec::with_capacity(repeats); configs.len()];
             for _ in 0..repeats.max(1) {
                 for (c, t) in configs.iter().zip(&mut times) {
-                    t.push((c.time)(s, 1));
+                    t.push((c.time)(s, 1, c.options()));
                 }
             }
             for ((c, t), r) in configs.iter().zip(times).zip(&mut results) {

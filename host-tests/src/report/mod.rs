@@ -26,6 +26,9 @@ pub struct Knobs {
     /// How `cos^n` is evaluated: `"squaring"`, or `"table-B"` for a table
     /// of `2^B + 1` entries per material with linear interpolation.
     pub pow: String,
+    /// Whether Phong triangles the bound shows without a highlight are
+    /// shaded with Gouraud.
+    pub phong_to_gouraud: bool,
 }
 
 /// One configuration drawing one shading method over the scene set.

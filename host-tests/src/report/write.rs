@@ -227,23 +227,18 @@ fn header(out: &mut String, columns: &[(&str, bool)]) {
     row(out, &rule);
 }
 
-/// The knobs' table cells: subpixel bits, interpolation, rsqrt steps, pow.
-fn knob_cells(knobs: Option<&Knobs>) -> [String; 4] {
+/// The knobs' table cells: subpixel bits, interpolation, rsqrt steps, pow,
+/// Phong shaded as Gouraud.
+fn knob_cells(knobs: Option<&Knobs>) -> [String; 5] {
     knobs.map_or_else(
-        || {
-            [
-                "-".to_owned(),
-                "-".to_owned(),
-                "-".to_owned(),
-                "-".to_owned(),
-            ]
-        },
+        || core::array::from_fn(|_| "-".to_owned()),
         |k| {
             [
                 k.subpixel_bits.to_string(),
                 cell(&k.interpolation),
                 k.rsqrt_steps.to_string(),
                 cell(&k.pow),
+                if k.phong_to_gouraud { "yes" } else { "no" }.to_owned(),
             ]
         },
     )
@@ -253,8 +248,17 @@ fn knob_cells(knobs: Option<&Knobs>) -> [String; 4] {
 fn describe(r: &Record) -> String {
     match &r.knobs {
         Some(k) => format!(
-            "{} (subpixel bits {}, {} interpolation, rsqrt steps {}, pow {})",
-            r.renderer, k.subpixel_bits, k.interpolation, k.rsqrt_steps, k.pow
+            "{} (subpixel bits {}, {} interpolation, rsqrt steps {}, pow {}{})",
+            r.renderer,
+            k.subpixel_bits,
+            k.interpolation,
+            k.rsqrt_steps,
+            k.pow,
+            if k.phong_to_gouraud {
+                ""
+            } else {
+                ", Phong lit at every pixel"
+            }
         ),
         None => r.renderer.clone(),
     }
@@ -300,6 +304,7 @@ pub fn markdown(records: &[Record], machine: &str) -> String {
                 ("Interpolation", false),
                 ("rsqrt steps", true),
                 ("pow", false),
+                ("Phong as Gouraud", false),
                 ("Median ms", true),
                 ("Instructions", true),
                 ("Max error", true),
@@ -309,7 +314,7 @@ pub fn markdown(records: &[Record], machine: &str) -> String {
             ],
         );
         for r in of {
-            let [bits, interpolation, steps, pow] = knob_cells(r.knobs.as_ref());
+            let [bits, interpolation, steps, pow, swap] = knob_cells(r.knobs.as_ref());
             row(
                 &mut out,
                 &[
@@ -318,6 +323,7 @@ pub fn markdown(records: &[Record], machine: &str) -> String {
                     interpolation,
                     steps,
                     pow,
+                    swap,
                     significant(r.median_ms, 3),
                     optional(r.instructions),
                     format!("{:.3}", r.max_error),
@@ -710,6 +716,7 @@ mod tests {
             interpolation: "exact".into(),
             rsqrt_steps: 1,
             pow: pow.into(),
+            phong_to_gouraud: true,
         };
         let scenes = vec![
             scene("reference", ms * 0.6, err),
@@ -829,7 +836,7 @@ mod tests {
             // Fastest first.
             let times: Vec<f64> = rows
                 .iter()
-                .map(|l| l.split('|').nth(6).unwrap().trim().parse().unwrap())
+                .map(|l| l.split('|').nth(7).unwrap().trim().parse().unwrap())
                 .collect();
             assert!(times.windows(2).all(|w| w[0] <= w[1]), "{times:?}");
             let starred = rows.iter().filter(|l| l.contains('★')).count();
@@ -842,10 +849,10 @@ mod tests {
         let flat = section_rows(&md, "Flat");
         assert_eq!(
             flat[0],
-            "| fixel | 2 | exact | 1 | squaring | 1.80 | 1800000 | 1.900 | 0.356 | 6 | ★ |"
+            "| fixel | 2 | exact | 1 | squaring | yes | 1.80 | 1800000 | 1.900 | 0.356 | 6 | ★ |"
         );
         assert!(flat[1].ends_with("| ★ **default** |"), "{}", flat[1]);
-        assert!(flat[2].starts_with("| euc | - | - | - | - | 2.00 | - |"));
+        assert!(flat[2].starts_with("| euc | - | - | - | - | - | 2.00 | - |"));
         assert!(flat[4].starts_with("| fixel | 6 |") && flat[4].ends_with("|  |"));
         // One per-scene table per method's default, two scenes each.
         let scenes = md

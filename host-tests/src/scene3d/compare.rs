@@ -7,7 +7,7 @@
 //! for a rasterization error. The oracle lights from the scene's values
 //! alone.
 
-use fixel::pipeline::{DrawStats, MeshPass, Primitive};
+use fixel::pipeline::{DrawOptions, DrawStats, MeshPass, Primitive};
 use fixel::{FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target, Z_FAR};
 use glam::DVec2;
 
@@ -126,6 +126,18 @@ fn compare_at<M: Interpolation, const S: u32>(s: &Scene3d) -> Comparison {
 pub fn compare_tuned<M: Interpolation, const S: u32, const STEPS: u32, const TABLE: usize>(
     s: &Scene3d,
 ) -> Comparison {
+    compare_with::<M, S, STEPS, TABLE>(s, DrawOptions::DEFAULT)
+}
+
+/// [`compare_tuned`] with the core drawing with `options`.
+///
+/// # Panics
+///
+/// If the core refuses the scene.
+pub fn compare_with<M: Interpolation, const S: u32, const STEPS: u32, const TABLE: usize>(
+    s: &Scene3d,
+    options: DrawOptions,
+) -> Comparison {
     let scene = &s.scene;
     let cfg = scene.config();
     let (w, h) = (scene.width, scene.height);
@@ -144,7 +156,8 @@ pub fn compare_tuned<M: Interpolation, const S: u32, const STEPS: u32, const TAB
         let draw = s.draw(k, &storage).expect("valid mesh");
         let pass =
             MeshPass::<'_, LIGHTS, STEPS, TABLE>::new_tuned(&raster, &camera, &lights, &draw, w, h)
-                .expect("valid draw");
+                .expect("valid draw")
+                .with_options(options);
         let mut prims: Vec<Primitive> = Vec::new();
         let stats = pass
             .for_each(|p| {

@@ -24,7 +24,7 @@ use glam::{DMat4, DVec3, DVec4};
 
 use crate::oracle3d::{self, Camera, Cull, Light, Material, Mesh, Projection, Scene, Shading};
 
-pub use compare::{compare, compare_tuned, method_index, Comparison, MethodErrors};
+pub use compare::{compare, compare_tuned, compare_with, method_index, Comparison, MethodErrors};
 pub use random::random_scene;
 pub use reference::{design_scene, reference_scene};
 pub use render::{render, Rendered};

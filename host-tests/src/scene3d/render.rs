@@ -15,6 +15,9 @@ pub struct Rendered {
     pub swapped: usize,
     /// Primitives handed to the rasterizer.
     pub drawn: usize,
+    /// Primitives with a vertex at the far plane (Z = 65535), which the
+    /// depth test never draws there.
+    pub at_far_plane: usize,
 }
 
 /// Draws every mesh of `s` in order through [`MeshPass`] with `options`
@@ -34,7 +37,7 @@ pub fn render<M: Interpolation, const S: u32>(
     let lights = s.lights(&camera).expect("valid lights");
     let mut pixels = vec![RgbaZ::cleared(clear); usize::from(w) * usize::from(h)];
     let mut frame = FrameBuf::new(&mut pixels, w, h).expect("frame fits");
-    let (mut swapped, mut drawn) = (0, 0);
+    let (mut swapped, mut drawn, mut at_far_plane) = (0, 0, 0);
     for (k, spec) in s.meshes.iter().enumerate() {
         let storage = spec.storage();
         let draw = s.draw(k, &storage).expect("valid mesh");
@@ -44,6 +47,7 @@ pub fn render<M: Interpolation, const S: u32>(
         let stats = pass
             .for_each(|p| {
                 swapped += usize::from(pass.shades_as_gouraud(p));
+                at_far_plane += usize::from(p.positions.iter().any(|v| v.z == u16::MAX));
                 pass.draw(&raster, &mut frame, p)
             })
             .expect("in range");
@@ -53,5 +57,6 @@ pub fn render<M: Interpolation, const S: u32>(
         pixels,
         swapped,
         drawn,
+        at_far_plane,
     }
 }
