@@ -463,3 +463,44 @@ fn no_bound_for_point_lights_local_viewers_or_wide_triangles() {
     let b = inf.shader(&m).unwrap().gouraud_bound(&near).unwrap();
     assert!((65280..65280 + 8).contains(&b), "{b}");
 }
+
+/// The specialized evaluation against the general one on a Phong pixel
+/// lit by one directional light with `k_s = 0` (host time, printed for the
+/// report; the outputs are equal).
+#[test]
+fn specialized_evaluation_time() {
+    use std::hint::black_box;
+    use std::time::Instant;
+    let mut rng = Pcg64Mcg::seed_from_u64(0x8_6047_0003);
+    let sun = light(&mut rng, DVec3::new(0.3, 0.4, 0.866).normalize(), 1.0);
+    let scene = Scene::new([fx16(0.1); 3], &[sun]);
+    let m = material(&mut rng, true);
+    let s = scene.lights.shader(&m).unwrap();
+    assert!(!s.has_specular() && !s.has_point_lights() && !s.is_local());
+    let normals: Vec<[i32; 3]> = (0..4096).map(|_| i2f30(random_unit(&mut rng))).collect();
+    fn time(normals: &[[i32; 3]], f: impl Fn([i32; 3]) -> [u16; 3]) -> (f64, u64) {
+        let rounds = 400;
+        let mut best = (f64::MAX, 0);
+        // The fastest of four runs (the first warms up).
+        for _ in 0..4 {
+            let t = Instant::now();
+            let mut acc = 0u64;
+            for _ in 0..rounds {
+                for &n in normals {
+                    acc += u64::from(f(black_box(n))[0]);
+                }
+            }
+            let ns = t.elapsed().as_secs_f64() * 1e9 / (rounds * normals.len()) as f64;
+            if ns < best.0 {
+                best = (ns, acc);
+            }
+        }
+        best
+    }
+    let (general, a) = time(&normals, |n| s.intensity(n, [0; 3]));
+    let (special, b) = time(&normals, |n| {
+        s.intensity_with::<false, false, false>(n, [0; 3])
+    });
+    assert_eq!(a, b);
+    println!("one directional light, k_s = 0: general {general:.2} ns, specialized {special:.2} ns an evaluation (host)");
+}

@@ -58,11 +58,36 @@ fn ceil30(x: i64) -> i64 {
     (x + (1 << 30) - 1) >> 30
 }
 
+/// `floor(sqrt(x))`, digit by digit (two bits of `x` a step, no
+/// division, unlike `u64::isqrt` on a target without a divider).
+///
+/// The invariant of the classic method: `r` holds the root found so far,
+/// shifted, and `x` the remainder; `r + bit <= 2^63` and every subtraction
+/// leaves `x >= 0`.
+#[cfg(feature = "lighting")]
+pub(super) fn isqrt(mut x: u64) -> u64 {
+    let mut r = 0u64;
+    let mut bit = 1u64 << 62;
+    while bit > x {
+        bit >>= 2;
+    }
+    while bit != 0 {
+        if x >= r + bit {
+            x -= r + bit;
+            r = (r >> 1) + bit;
+        } else {
+            r >>= 1;
+        }
+        bit >>= 2;
+    }
+    r
+}
+
 /// `ceil(sqrt(x))` of `x` in [0, 2^62]: with `r = floor(sqrt(x)) <= 2^31`,
 /// `r^2 <= 2^62` cannot overflow.
 #[cfg(feature = "lighting")]
 fn ceil_sqrt(x: u64) -> u64 {
-    let r = x.isqrt();
+    let r = isqrt(x);
     if r * r < x {
         r + 1
     } else {
@@ -196,9 +221,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
     ///
     /// # Cost
     ///
-    /// A few dozen `i64` and `i128` products, three integer square roots
-    /// per light and one normalization per triangle, no division; a
-    /// [`crate::num::powi_unit`] per specular light.
+    /// A few dozen `i64` and `i128` products, one normalization and one
+    /// integer square root per triangle, up to two more square roots per
+    /// light, no division; a [`crate::num::powi_unit`] per specular
+    /// light.
     ///
     /// ```
     /// use fixel::fixed::types::{I16F16, I32F32};

@@ -61,7 +61,7 @@ pub(super) struct Products {
 ///   light) and of the pipeline's per-sample normals in Phong shading (see
 ///   [`crate::num::normalize_raw_steps`] for each bound);
 /// - `TABLE`, the `cos^n` method: `0` for square-and-multiply
-///   ([`crate::num::powi_unit`]), else a [`PowTable`] of `TABLE = 2^B + 1`
+///   ([`crate::num::powi_unit`]), else a [`PowTable`](crate::num::PowTable) of `TABLE = 2^B + 1`
 ///   entries built for the material's `n` (`4 TABLE` bytes in the shader).
 ///
 /// Build one with [`Lights::shader_tuned`]. Without the `lighting`

@@ -491,6 +491,21 @@ mod specialized {
     }
 
     #[test]
+    fn square_roots_are_exact() {
+        let mut rng = Rng(99);
+        for i in 0..20_000u64 {
+            let x = match i {
+                0..=299 => i,
+                300..=363 => 1u64 << (i - 300),
+                364..=427 => (1u64 << (i - 364)) - 1,
+                428 => u64::MAX,
+                _ => ((u64::from(rng.next()) << 32) | u64::from(rng.next())) >> (i % 64),
+            };
+            assert_eq!(super::super::bound::isqrt(x), x.isqrt(), "{x}");
+        }
+    }
+
+    #[test]
     fn split_products_are_exact() {
         let mut rng = Rng(17);
         let edges = [0, 1, 0xffff, 0x1_0000, 0x8000_0000, u32::MAX];
