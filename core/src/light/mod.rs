@@ -98,7 +98,10 @@
 //! misses the skipped terms but is computed without panic or overflow.
 //! A Phong pixel lit by one directional light with `k_s = 0`
 //! (`intensity_with::<false, false, false>`) costs one dot product, three
-//! `32 x 32 -> 64`-bit products and the final rounding.
+//! `32 x 32 -> 64`-bit products and the final rounding (on ARMv6-M every
+//! such product is four `16 x 16`-bit multiplies rather than a call of the
+//! `64 x 64`-bit `__aeabi_lmul`); on the host it takes about half the time
+//! of the general path (`host-tests/tests/light_kernels.rs` prints both).
 //!
 //! # Gouraud for a Phong triangle
 //!
@@ -107,7 +110,10 @@
 //! interpolated) can be from Phong shading (the model at the renormalized
 //! interpolated normal), so that a draw may shade a Phong triangle the
 //! cheaper way where the two cannot differ visibly. Its doc comment
-//! derives the bound.
+//! derives the bound. Measured (`host-tests/tests/light_kernels.rs`, 6,000
+//! random triangles of spreads up to 40 degrees): the largest sampled
+//! difference reaches 0.97 of the bound; diffuse-only triangles with
+//! normals within 2 degrees get at most 12 units (1/20 of an 8-bit step).
 //!
 //! # The `lighting` feature
 //!
