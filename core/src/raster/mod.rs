@@ -40,6 +40,17 @@
 //! their rounding to 8.8 adds at most 1/512: the byte is within one of the
 //! correctly rounded `round(I * 255)` in both modes.
 //!
+//! ## Pixel operations
+//!
+//! The `_ops` entry points ([`Rasterizer::draw_ops`],
+//! [`Rasterizer::draw_flat_ops`], [`Rasterizer::draw_intensity_ops`],
+//! [`Rasterizer::draw_linear_ops`]) take a [`PixelOps`]: the depth test, a
+//! Z write without the test, or no depth at all ([`DepthMode`]), and
+//! whether alpha is written. The entry points without `_ops` are theirs
+//! with [`PixelOps::DEFAULT`], the contract's test. Coverage and every
+//! interpolated value are the same in all modes; only what is written
+//! differs.
+//!
 //! ## Linear numerators (Phong)
 //!
 //! [`Rasterizer::draw_linear`] steps `N` components per vertex (an
@@ -270,7 +281,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     /// contract's depth test ([`PixelOps::DEFAULT`]).
     ///
     /// A zero-area triangle, or one whose samples all lie outside the target,
-    /// draws nothing and is not an error.
+    /// draws nothing and is not an error. A shading method the build leaves
+    /// out (cargo features `flat`, `gouraud`) draws nothing and returns
+    /// [`RasterError::ShadingDisabled`].
     ///
     /// With [`Shading::Gouraud`] and one alpha at all three vertices, three
     /// channels are stepped and the alpha written as it is (the value the
@@ -493,7 +506,8 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
                 let channel =
                     |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
                 let rgb = [channel(|c| c.r), channel(|c| c.g), channel(|c| c.b)];
-                match alpha {
+                // The general writer keeps the four-channel loop alone.
+                match alpha.filter(|_| W::SPECIALIZED) {
                     // A constant plane's value is the constant itself at
                     // every sample in both modes, and it fits the 32-bit
                     // word whatever the rectangle (`|N| = a D`, no step):

@@ -45,7 +45,12 @@ pub enum DepthMode {
 ///
 /// # The loops compiled
 ///
-/// Per entry point and interpolation word, with `specialize` (the default):
+/// Each `_ops` entry point ([`Rasterizer::draw_flat_ops`],
+/// [`draw_intensity_ops`](super::Rasterizer::draw_intensity_ops),
+/// [`draw_linear_ops`](super::Rasterizer::draw_linear_ops) and the screen-space
+/// [`draw_ops`](super::Rasterizer::draw_ops)) picks its loop once per triangle.
+/// With `specialize` (the default) a program that calls one carries, per
+/// interpolation word (32 or 64 bits, chosen per triangle as before):
 ///
 /// | depth | alpha written | loop |
 /// |---|---|---|
@@ -55,9 +60,25 @@ pub enum DepthMode {
 /// | `Off` | yes | specialized |
 /// | `Write`, `Off` | no | general |
 ///
-/// and the general loop for `specialized: false`. Without `specialize`
-/// every draw runs the general loop, one loop an entry point: less flash,
-/// a few instructions more a pixel.
+/// four specialized loops and the general one (for `specialized: false`
+/// and the last row). The screen-space Gouraud draw has each of the four
+/// twice, with four channels stepped and with three (one alpha at all three
+/// vertices, or alpha not written). The draws without `_ops` carry their
+/// default loop alone (and [`Rasterizer::draw`] its three-channel twin).
+/// Without `specialize` every draw runs the general loop, one loop an
+/// entry point and shading: less flash, more instructions a pixel where
+/// the compiler does not hoist the checks (measured on the host: the same
+/// for flat shading, twice as many for `draw_linear` without the test).
+///
+/// Which to choose: `Off` where depth is never needed (2D, a single convex
+/// object, painter's order), `Write` where a frame's triangles do not
+/// overlap but a later draw tests against them, `Test` otherwise; and
+/// alpha written unless the stored alpha must survive (leaving it saves
+/// nothing measurable, and over an opaque target opaque draws give the
+/// same pixels either way).
+///
+/// [`Rasterizer::draw_flat_ops`]: super::Rasterizer::draw_flat_ops
+/// [`Rasterizer::draw`]: super::Rasterizer::draw
 ///
 /// # Without the `depth` feature
 ///
@@ -140,6 +161,12 @@ impl Default for PixelOps {
 /// The pixel writer of one loop: the depth test and the writes, for the
 /// fragment at a covered sample.
 pub(crate) trait Writer: Copy {
+    /// Whether this is a specialized writer: a loop that may be
+    /// specialized further (the three-channel Gouraud loop); the general
+    /// writer's loops stay the general ones.
+    #[cfg_attr(not(feature = "gouraud"), allow(dead_code))]
+    const SPECIALIZED: bool;
+
     /// Writes the fragment of depth `z` into `px` by the writer's
     /// settings; `color` is called only when the fragment is written
     /// (hidden samples cost no shading).
@@ -160,6 +187,8 @@ pub(crate) struct Fixed<const TEST: bool, const ZWRITE: bool, const ALPHA: bool>
 impl<const TEST: bool, const ZWRITE: bool, const ALPHA: bool> Writer
     for Fixed<TEST, ZWRITE, ALPHA>
 {
+    const SPECIALIZED: bool = true;
+
     #[inline(always)]
     fn put(&self, px: &mut RgbaZ, z: i32, color: impl FnOnce() -> Rgba) {
         store(px, z, color, TEST && DEPTH, ZWRITE && DEPTH, ALPHA);
@@ -186,6 +215,8 @@ impl General {
 }
 
 impl Writer for General {
+    const SPECIALIZED: bool = false;
+
     #[inline(always)]
     fn put(&self, px: &mut RgbaZ, z: i32, color: impl FnOnce() -> Rgba) {
         store(px, z, color, self.test, self.zwrite, self.alpha);
@@ -222,13 +253,12 @@ fn store(
         *px = RgbaZ { color: c, z };
         return;
     }
-    if alpha {
-        px.color = c;
+    // Without alpha the stored A is kept: R, G and B replaced.
+    px.color = if alpha {
+        c
     } else {
-        px.color.r = c.r;
-        px.color.g = c.g;
-        px.color.b = c.b;
-    }
+        Rgba { a: px.color.a, ..c }
+    };
     if zwrite {
         px.z = z;
     }
