@@ -11,7 +11,7 @@
 //!
 //! | feature | board (QEMU machine) | core | reference scene |
 //! |---|---|---|---|
-//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 2-row bands (3,840 bytes), triangles binned by rows (3,840 bytes) |
+//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 1-row bands (1,920 bytes), triangles binned by rows (3,840 bytes) |
 //! | `mps2-an386` | Arm MPS2 AN386 | Cortex-M4F, 4M RAM | full frame (460,800 bytes) with a vertex cache |
 //! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands, binned, then shown on the 128 x 64 OLED |
 //!
@@ -161,10 +161,12 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
     }
 }
 
-/// Rows of a reference band on the micro:bit: 320 x 2 x 6 = 3,840 bytes of
-/// its 16K, beside the 3,840 bytes of row bins (3 rows overflow the stack).
+/// Rows of a reference band on the micro:bit: 320 x 1 x 6 = 1,920 bytes of
+/// its 16K, beside the 3,840 bytes of row bins. Two rows (3,840 bytes) left
+/// the pipeline's deepest calls less than 700 bytes of stack, which the
+/// compiler's inlining choices for the core's specialized loops used up.
 #[cfg(feature = "microbit")]
-const REFERENCE_ROWS: u16 = 2;
+const REFERENCE_ROWS: u16 = 1;
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
 /// of its 64K.
 #[cfg(feature = "lm3s6965evb")]

@@ -15,7 +15,8 @@
 //!   sample, so the picture is the painter's order's;
 //! - `probe-sphere-{ambient,lit}-{method}`: the small sphere of `scene3d`
 //!   in bands, lit by its ambient term only or by its light too;
-//! - `probe-reference-{ambient,lit}-{method}`: the reference scene as the
+//! - `probe-reference-{ambient,lit}-{method}`: the reference scene at
+//!   [`SIZE`] (the OLED scene's 128 x 64, a ninth of the pixels) the way the
 //!   board draws it (bands and row bins, or a full frame with a vertex
 //!   cache), likewise.
 //!
@@ -60,6 +61,13 @@ const LIGHTINGS: [(&str, bool, bool); 2] = [
 /// Random triangles of the 2D probe.
 pub const TRIANGLES: u16 = 24;
 
+/// The size of the reference probes: the OLED scene's.
+pub const SIZE: (u16, u16) = (reference::OLED_WIDTH, reference::OLED_HEIGHT);
+
+/// Pixels of a reference probe's frame.
+#[cfg(feature = "mps2-an386")]
+const PIXELS: usize = SIZE.0 as usize * SIZE.1 as usize;
+
 /// Draws every probe this build can and prints `probe-...=hash` lines.
 /// What the build has is decided at run time ([`crate::has`]), so this code
 /// is the same in every feature set.
@@ -80,12 +88,11 @@ pub fn run() {
             }
         }
     }
-    // The AN386's frame and vertex cache: statics of their own, 460,800
+    // The AN386's frame and vertex cache: statics of their own, 49,152
     // and 46,272 bytes of its 4M, beside those of `main.rs`.
     #[cfg(feature = "mps2-an386")]
     let (storage, cache) = {
         use fixel::pipeline::VertexSlot;
-        const PIXELS: usize = reference::WIDTH as usize * reference::HEIGHT as usize;
         let storage =
             cortex_m::singleton!(: [RgbaZ; PIXELS] = [RgbaZ::cleared(Rgba::BLACK); PIXELS]);
         let cache = cortex_m::singleton!(
@@ -228,11 +235,10 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
         camera,
         draw: reference::mesh_draw(flash_mesh::mesh(), method),
         background: reference::BACKGROUND,
-        size: (reference::WIDTH, reference::HEIGHT),
+        size: SIZE,
     };
     let rows = crate::REFERENCE_ROWS;
-    let mut storage =
-        [RgbaZ::default(); reference::WIDTH as usize * crate::REFERENCE_ROWS as usize];
+    let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
     let mut hash = Fnv1a::new();
     scene.draw_bands(rows, &mut storage, Some(&mut bins), |band| {
@@ -259,8 +265,8 @@ fn reference_frame(
     let camera = reference::camera()?;
     let lights = reference_lights(lit, &camera)?;
     let draw = reference::mesh_draw(flash_mesh::mesh(), method);
-    let mut frame = FrameBuf::new(storage, reference::WIDTH, reference::HEIGHT)
-        .map_err(|_| SceneError::Storage)?;
+    let storage = storage.get_mut(..PIXELS).ok_or(SceneError::Storage)?;
+    let mut frame = FrameBuf::new(storage, SIZE.0, SIZE.1).map_err(|_| SceneError::Storage)?;
     frame.clear(reference::BACKGROUND);
     draw_mesh_cached(&scene3d::RASTER, &mut frame, &camera, &lights, &draw, cache)
         .map_err(SceneError::Draw)?;
