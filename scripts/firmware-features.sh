@@ -155,8 +155,11 @@ for board in "${boards[@]}"; do
   "$footprint" "${args[@]}" >"$dir/../features-$board.md"
   "$footprint" "${args[@]}" --json >"$dir/../features-$board.json"
   echo
-  commit=$(git rev-parse --short HEAD 2>/dev/null || echo "(no git)")
-  git diff --quiet HEAD -- core 2>/dev/null || commit+=" with changes to core/"
+  if commit=$(git rev-parse --short HEAD 2>/dev/null); then
+    git diff --quiet HEAD -- core || commit+=" with changes to core/"
+  else
+    commit="(not a git checkout)"
+  fi
   echo "$board ($t), commit $commit:"
   cat "$dir/../features-$board.md"
 done
