@@ -60,7 +60,7 @@ usage: fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]]
 Without --width/--height: the documented configurations (128 x 64, 240 x 240,
 320 x 240), each as a full frame and as 16-row bands, with and without the
 vertex cache, and in 2-row bands, binned, with the mesh in flash (the
-micro:bit's configuration).
+micro:bit's configuration, which its firmware draws in 1-row bands).
 
   --width W, --height H  target size in pixels, 1..=65535 (both or neither)
   --band ROWS            strip rendering in bands of ROWS rows (1..=H);
@@ -96,7 +96,8 @@ pub const SPHERE_TRIANGLES: u32 = 960;
 pub const DOCUMENTED_BAND: u16 = 16;
 
 /// The band height of the documented binned configurations, with the mesh
-/// in flash: the micro:bit's reference bands.
+/// in flash: the micro:bit's configuration (its firmware draws the
+/// reference scene in 1-row bands, which leave the pipeline more stack).
 pub const DOCUMENTED_BINNED_BAND: u16 = 2;
 
 /// The target sizes the project documents.
