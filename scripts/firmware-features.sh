@@ -10,9 +10,11 @@
 # Builds, per board (each with the firmware feature `probes`, whose scenes
 # keep every other part of the core in the build: see src/probe.rs):
 #
-#   full                 flat gouraud phong lighting depth specialize
-#   without <feature>    the five others, for each of the six
+#   full                 flat gouraud phong lighting depth (the default)
+#   without <feature>    the four others, for each of the five
 #   minimal              flat alone
+#   with specialize      full and `specialize` (not on the micro:bit: the
+#                        specialized loops overflow its 256 KiB of flash)
 #
 # For each build:
 # - `.text`, `.rodata`, `.data`, `.bss` by `arm-none-eabi-size -A`, through
@@ -43,7 +45,7 @@ declare -A triple=(
   [microbit]=thumbv6m-none-eabi
   [mps2-an386]=thumbv7em-none-eabihf
 )
-features=(flat gouraud phong lighting depth specialize)
+features=(flat gouraud phong lighting depth)
 
 thumb_cargo() {
   if [ -n "${THUMB_CARGO:-}" ]; then
@@ -103,6 +105,11 @@ for board in "${boards[@]}"; do
   labels+=("minimal (flat only)")
   names+=(minimal)
   sets+=(flat)
+  if [ "$board" != microbit ]; then
+    labels+=("with specialize")
+    names+=(specialize)
+    sets+=("${features[*]} specialize")
+  fi
 
   echo
   echo "== $board ($t): ${#labels[@]} builds"

@@ -58,14 +58,9 @@ fn picked_options_draw_the_general_frame() {
             alpha_skipped += usize::from(!o.write_alpha);
         }
         for mode in [Mode::Exact, Mode::Fast] {
-            let exact = |i| DrawOptions {
-                skips: Skips {
-                    phong_to_gouraud: false,
-                    ..Skips::ALL
-                },
-                ..draw_options(&world, i)
-            };
-            let got = render_world_with(&world, mode, exact).expect("renders");
+            assert_eq!(draw_options(&world, 0).skips, Skips::EXACT);
+            let got =
+                render_world_with(&world, mode, |i| draw_options(&world, i)).expect("renders");
             let want = render_world_with(&world, mode, |_| GENERAL).expect("renders");
             let diff = got
                 .pixels()

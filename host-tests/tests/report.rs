@@ -6,13 +6,9 @@ use fixel_host_tests::oracle3d::Shading;
 use fixel_host_tests::report::measure::{full_configs, quick_configs, scene_result, Config};
 use fixel_host_tests::report::scenes::scene_set;
 
-fn config(interpolation: &str, s: u32, steps: u32, table: usize) -> Config {
-    find(interpolation, s, steps, table, true)
-}
-
 /// The configuration lighting Phong at every pixel, which isolates the
 /// lighting knobs.
-fn per_pixel(interpolation: &str, s: u32, steps: u32, table: usize) -> Config {
+fn config(interpolation: &str, s: u32, steps: u32, table: usize) -> Config {
     find(interpolation, s, steps, table, false)
 }
 
@@ -62,9 +58,9 @@ fn fewer_newton_steps_and_small_tables_cost_accuracy_at_high_exponents() {
         .expect("highlight scene");
     let err = |c: Config| scene_result(&c, name, highlight, Shading::Phong, 1).max_error;
     let (three, two, one) = (
-        err(per_pixel("exact", 4, 3, 0)),
-        err(per_pixel("exact", 4, 2, 0)),
-        err(per_pixel("exact", 4, 1, 0)),
+        err(config("exact", 4, 3, 0)),
+        err(config("exact", 4, 2, 0)),
+        err(config("exact", 4, 1, 0)),
     );
     // n = 1024 multiplies the normal's relative error (2^-31, 2^-21.8,
     // 2^-11.4 for 3, 2 and 1 steps) by about n in the specular term.
@@ -77,8 +73,8 @@ fn fewer_newton_steps_and_small_tables_cost_accuracy_at_high_exponents() {
     // A table of 65 entries cannot follow x^1024 (interpolation error up to
     // n^2 / 2^15), one of 1025 much better, neither as good as squaring.
     let (t65, t1025) = (
-        err(per_pixel("exact", 4, 3, 65)),
-        err(per_pixel("exact", 4, 3, 1025)),
+        err(config("exact", 4, 3, 65)),
+        err(config("exact", 4, 3, 1025)),
     );
     assert!(t65 > t1025 && t1025 > three, "{t65} {t1025} {three}");
 }

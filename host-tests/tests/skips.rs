@@ -9,7 +9,7 @@ use fixel::raster::DepthMode;
 use fixel::{Exact, Fast, Interpolation, Rgba, RgbaZ};
 use fixel_host_tests::oracle3d::{Cull, Light, Shading, Viewer};
 use fixel_host_tests::scene3d::{
-    compare, design_scene, random_scene, reference_scene, render, uv_sphere, Scene3d,
+    compare_with, design_scene, random_scene, reference_scene, render, uv_sphere, Scene3d,
 };
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
@@ -54,13 +54,7 @@ fn exact_skips() -> Vec<(&'static str, Skips)> {
                 ..none
             },
         ),
-        (
-            "all exact",
-            Skips {
-                phong_to_gouraud: false,
-                ..Skips::ALL
-            },
-        ),
+        ("all exact", Skips::EXACT),
     ]
 }
 
@@ -174,11 +168,10 @@ fn phong_shaded_as_gouraud_stays_within_the_phong_bound() {
     let (mut swapped, mut drawn, mut worst) = (0, 0, 0.0f64);
     for (stacks, n) in [(32, 256), (48, 1024), (64, 64), (24, 512)] {
         let s = highlight_sphere(&mut rng, stacks, n);
-        let all = render::<Exact, 4>(&s, DrawOptions::DEFAULT, CLEAR);
+        let all = render::<Exact, 4>(&s, with_skips(Skips::ALL), CLEAR);
         swapped += all.swapped;
         drawn += all.drawn;
-        // compare() draws with the default options, the swap included.
-        let c = compare::<Exact>(&s);
+        let c = compare_with::<Exact, 4, 3, 0>(&s, with_skips(Skips::ALL));
         assert_eq!(c.coverage_mismatches, 0, "{stacks} stacks, n = {n}");
         let phong = &c.colors[2];
         assert!(

@@ -8,8 +8,9 @@
 
 use crate::raster::{DepthMode, PixelOps};
 
-/// The skips a pass may take where the scene allows them; all on by
-/// default ([`Skips::ALL`]), all off for the general path ([`Skips::NONE`]).
+/// The skips a pass may take where the scene allows them: the exact ones
+/// by default ([`Skips::EXACT`]), every one with [`Skips::ALL`], none for
+/// the general path ([`Skips::NONE`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Skips {
     /// The illumination model evaluated by a kernel compiled for the
@@ -31,12 +32,23 @@ pub struct Skips {
     /// [`crate::light::Shader::gouraud_bound`] shows the interpolated
     /// intensities within [`Skips::PHONG_TO_GOURAUD_BUDGET`] of per-pixel
     /// lighting (no highlight on it, normals nearly parallel) is shaded
-    /// with Gouraud: within the Phong error bound, not exact.
+    /// with Gouraud: within the Phong error bound, not exact, so off by
+    /// default (a frame then hashes the same with and without the
+    /// `specialize` feature, on every core). Needs the `specialize`,
+    /// `gouraud` and `phong` features; without them it is never taken.
     pub phong_to_gouraud: bool,
 }
 
 impl Skips {
-    /// Every skip.
+    /// Every exact skip: the default.
+    pub const EXACT: Self = Self {
+        kernels: true,
+        early_reject: true,
+        pixel_loops: true,
+        phong_to_gouraud: false,
+    };
+
+    /// Every skip, [`Skips::phong_to_gouraud`] included.
     pub const ALL: Self = Self {
         kernels: true,
         early_reject: true,
@@ -63,7 +75,7 @@ impl Skips {
 
 impl Default for Skips {
     fn default() -> Self {
-        Self::ALL
+        Self::EXACT
     }
 }
 
@@ -85,11 +97,11 @@ pub struct DrawOptions {
 
 impl DrawOptions {
     /// The contract's pixel stage (depth test, every channel written)
-    /// with every skip.
+    /// with every exact skip.
     pub const DEFAULT: Self = Self {
         depth: DepthMode::Test,
         write_alpha: true,
-        skips: Skips::ALL,
+        skips: Skips::EXACT,
     };
 
     /// The pixel operations for one primitive whose vertex depths are `z`.

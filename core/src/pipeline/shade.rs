@@ -49,11 +49,14 @@ pub(super) fn intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
     n: [i32; 3],
     p: [i64; 3],
 ) -> [u16; 3] {
+    #[cfg(feature = "specialize")]
     match k {
-        [false, false, false] => shader.intensity_with::<false, false, false>(n, p),
-        [true, false, false] => shader.intensity_with::<true, false, false>(n, p),
-        _ => shader.intensity(n, p),
+        [false, false, false] => return shader.intensity_with::<false, false, false>(n, p),
+        [true, false, false] => return shader.intensity_with::<true, false, false>(n, p),
+        _ => {}
     }
+    let _ = k;
+    shader.intensity(n, p)
 }
 
 /// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.
@@ -90,7 +93,7 @@ where
         #[cfg(feature = "phong")]
         Method::Phong => {
             let k = kernel(shader, options.skips.kernels);
-            #[cfg(feature = "gouraud")]
+            #[cfg(all(feature = "gouraud", feature = "specialize"))]
             if options.skips.phong_to_gouraud && worth_a_swap(prim, S) {
                 if let Some(i) = gouraud_instead(shader, k, piece) {
                     return raster.draw_intensity_ops(target, pos, cull, i, alpha, ops);
@@ -109,7 +112,7 @@ where
 /// unit vectors), nor one of fewer than [`SWAP_MIN_PIXELS`] pixels, whose
 /// per-pixel lighting costs less than the test and three vertex
 /// evaluations.
-#[cfg(all(feature = "phong", feature = "gouraud"))]
+#[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
 fn worth_a_swap(prim: &Primitive, s: u32) -> bool {
     // Twice the area in subpixel units squared; 2^(2s + 1) a pixel.
     !prim.clipped
@@ -117,14 +120,14 @@ fn worth_a_swap(prim: &Primitive, s: u32) -> bool {
 }
 
 /// The smallest primitive, in pixels of area, tested for Gouraud shading.
-#[cfg(all(feature = "phong", feature = "gouraud"))]
+#[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
 const SWAP_MIN_PIXELS: u64 = 4;
 
 /// The vertex intensities of a Phong primitive when Gouraud shading of
 /// them stays within [`Skips::PHONG_TO_GOURAUD_BUDGET`] of per-pixel
 /// lighting everywhere on it: no vertex saturates (so clamping cannot
 /// widen the difference) and [`Shader::gouraud_bound`] is within budget.
-#[cfg(all(feature = "phong", feature = "gouraud"))]
+#[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
 fn gouraud_instead<const L: usize, const STEPS: u32, const TABLE: usize>(
     shader: &Shader<'_, L, STEPS, TABLE>,
     k: [bool; 3],
@@ -160,12 +163,15 @@ where
     M: Interpolation,
 {
     // One monomorphized pixel loop a kernel: normals only where neither
-    // point lights nor a local viewer's highlight need the position.
+    // point lights nor a local viewer's highlight need the position. The
+    // specialized kernels draw with the contract's pixel operations only
+    // (`draw_linear`, one loop each); other operations go to the general
+    // kernel and `draw_linear_ops`, so the loops add rather than multiply.
     macro_rules! normals_only {
-        ($sp:literal) => {{
+        ($sp:literal, $pt:literal, $lo:literal, $draw:ident $(, $ops:expr)?) => {{
             let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
             let alpha = shader.alpha();
-            raster.draw_linear_ops(
+            raster.$draw(
                 target,
                 pos,
                 cull,
@@ -173,18 +179,18 @@ where
                 |_| {
                     move |l: &[i64; 3]| {
                         let n = normalize_i64_steps::<STEPS>(*l).unwrap_or([0; 3]);
-                        color(shader.intensity_with::<$sp, false, false>(n, [0; 3]), alpha)
+                        color(shader.intensity_with::<$sp, $pt, $lo>(n, [0; 3]), alpha)
                     }
                 },
-                ops,
+                $($ops)?
             )
         }};
     }
     macro_rules! with_positions {
-        ($sp:literal, $pt:literal, $lo:literal) => {{
+        ($sp:literal, $pt:literal, $lo:literal, $draw:ident $(, $ops:expr)?) => {{
             let (values, origin, shift) = phong_values(piece);
             let alpha = shader.alpha();
-            raster.draw_linear_ops(
+            raster.$draw(
                 target,
                 pos,
                 cull,
@@ -202,34 +208,26 @@ where
                         color(shader.intensity_with::<$sp, $pt, $lo>(n, p), alpha)
                     }
                 },
-                ops,
+                $($ops)?
             )
         }};
     }
-    match k {
-        [false, false, false] => normals_only!(false),
-        [true, false, false] => normals_only!(true),
-        [false, true, false] => with_positions!(false, true, false),
-        [true, true, false] => with_positions!(true, true, false),
-        // The general loop, which decides every term at run time.
-        _ if !shader.needs_position() => {
-            let values = piece.map(|v| v.normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
-            let alpha = shader.alpha();
-            raster.draw_linear_ops(
-                target,
-                pos,
-                cull,
-                values,
-                |_| {
-                    move |l: &[i64; 3]| {
-                        let n = normalize_i64_steps::<STEPS>(*l).unwrap_or([0; 3]);
-                        color(shader.intensity(n, [0; 3]), alpha)
-                    }
-                },
-                ops,
-            )
+    #[cfg(feature = "specialize")]
+    if ops == PixelOps::DEFAULT {
+        match k {
+            [false, false, false] => return normals_only!(false, false, false, draw_linear),
+            [true, false, false] => return normals_only!(true, false, false, draw_linear),
+            [false, true, false] => return with_positions!(false, true, false, draw_linear),
+            [true, true, false] => return with_positions!(true, true, false, draw_linear),
+            _ => {}
         }
-        _ => with_positions!(true, true, true),
+    }
+    let _ = k;
+    // The general kernel, which decides every term at run time.
+    if shader.needs_position() {
+        with_positions!(true, true, true, draw_linear_ops, ops)
+    } else {
+        normals_only!(true, true, true, draw_linear_ops, ops)
     }
 }
 
@@ -297,7 +295,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> super::MeshPass<'_, L
     /// with Gouraud ([`Skips::phong_to_gouraud`]); `false` for the other
     /// methods.
     pub fn shades_as_gouraud(&self, prim: &Primitive) -> bool {
-        #[cfg(all(feature = "phong", feature = "gouraud"))]
+        #[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
         if self.draw.method == Method::Phong && self.options.skips.phong_to_gouraud && !prim.clipped
         {
             let k = kernel(&self.shader, self.options.skips.kernels);

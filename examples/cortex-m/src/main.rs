@@ -20,7 +20,7 @@
 //!
 //! The core's cargo features are the firmware's (`flat`, `gouraud`,
 //! `phong`, `lighting`, `depth`, `specialize`; `full`, the default, is all
-//! of them). A build without some of them draws only the scenes that need
+//! of them but `specialize`, whose loops do not fit the micro:bit's flash). A build without some of them draws only the scenes that need
 //! none of the missing ones and prints only their hashes: the 2D scene
 //! needs `flat`, `gouraud` and `depth`, each method of the 3D scenes its
 //! method, `lighting` and `depth`; `checksum=` needs all of these, the OLED

@@ -50,7 +50,7 @@ fn frame(options: DrawOptions) -> Draw {
 }
 
 fn without(f: impl Fn(&mut Skips)) -> DrawOptions {
-    let mut skips = Skips::ALL;
+    let mut skips = Skips::EXACT;
     f(&mut skips);
     DrawOptions {
         skips,
@@ -157,8 +157,11 @@ fn cases() -> Vec<Case> {
             name: "phong-to-gouraud",
             what: "Phong, 4,032 triangles of ~22 px, n = 256: Gouraud where no highlight",
             scene: fine_sphere(),
-            on: all,
-            off: frame(without(|s| s.phong_to_gouraud = false)),
+            on: frame(DrawOptions {
+                skips: Skips::ALL,
+                ..DrawOptions::DEFAULT
+            }),
+            off: all,
         },
         Case {
             name: "band-bins",

@@ -61,13 +61,13 @@ impl Config {
         }
     }
 
-    /// The draw options of the configuration: every skip, the swap of
-    /// Phong for Gouraud as the configuration says.
+    /// The draw options of the configuration: every exact skip, the swap
+    /// of Phong for Gouraud as the configuration says.
     pub fn options(&self) -> DrawOptions {
         DrawOptions {
             skips: Skips {
                 phong_to_gouraud: self.phong_to_gouraud,
-                ..Skips::ALL
+                ..Skips::EXACT
             },
             ..DrawOptions::DEFAULT
         }
@@ -75,8 +75,8 @@ impl Config {
 
     /// Whether this is fixel's default, chosen from this report's Pareto
     /// fronts (ARCHITECTURE.md, "Run time against error"): `Fast`, 4
-    /// subpixel bits, three Newton steps, `cos^n` by squaring, Phong
-    /// shaded with Gouraud where the bound allows.
+    /// subpixel bits, three Newton steps, `cos^n` by squaring, Phong lit
+    /// at every pixel.
     pub fn is_default(&self) -> bool {
         (
             self.interpolation,
@@ -84,13 +84,13 @@ impl Config {
             self.rsqrt_steps,
             self.table,
             self.phong_to_gouraud,
-        ) == ("fast", 4, 3, 0, true)
+        ) == ("fast", 4, 3, 0, false)
     }
 }
 
 macro_rules! config {
     ($m:ty, $name:literal, $s:literal, $steps:literal, $table:literal) => {
-        config!($m, $name, $s, $steps, $table, true)
+        config!($m, $name, $s, $steps, $table, false)
     };
     ($m:ty, $name:literal, $s:literal, $steps:literal, $table:literal, $swap:literal) => {
         Config {
@@ -106,12 +106,13 @@ macro_rules! config {
 }
 
 /// The quick run's configurations: the default, fast mode, 6 subpixel bits,
-/// the cheapest lighting knobs, Phong lit at every pixel.
+/// the cheapest lighting knobs, Phong shaded as Gouraud where the bound
+/// allows.
 pub fn quick_configs() -> Vec<Config> {
     vec![
         config!(Exact, "exact", 4, 3, 0),
         config!(Fast, "fast", 4, 3, 0),
-        config!(Fast, "fast", 4, 3, 0, false),
+        config!(Fast, "fast", 4, 3, 0, true),
         config!(Exact, "exact", 6, 3, 0),
         config!(Fast, "fast", 4, 1, 65),
     ]
@@ -120,18 +121,18 @@ pub fn quick_configs() -> Vec<Config> {
 /// Every knob: the rasterizer's (interpolation x subpixel bits 4, 5, 6)
 /// with the accurate lighting, and the lighting's (Newton steps 1, 2, 3 x
 /// `cos^n` by squaring or tables of 65, 257 and 1025 entries) on the exact
-/// and the fast rasterizer at 4 subpixel bits, each with Phong shaded as
-/// Gouraud where the bound allows; and Phong lit at every pixel with the
-/// default, each Newton step count and the smallest and largest tables,
-/// which isolate the lighting knobs: 34 configurations.
+/// and the fast rasterizer at 4 subpixel bits, Phong lit at every pixel;
+/// and Phong shaded as Gouraud where the bound allows with the default,
+/// each Newton step count and the smallest and largest tables: 34
+/// configurations.
 pub fn full_configs() -> Vec<Config> {
     vec![
-        config!(Fast, "fast", 4, 3, 0, false),
-        config!(Exact, "exact", 4, 3, 0, false),
-        config!(Exact, "exact", 4, 2, 0, false),
-        config!(Exact, "exact", 4, 1, 0, false),
-        config!(Exact, "exact", 4, 3, 65, false),
-        config!(Exact, "exact", 4, 3, 1025, false),
+        config!(Fast, "fast", 4, 3, 0, true),
+        config!(Exact, "exact", 4, 3, 0, true),
+        config!(Exact, "exact", 4, 2, 0, true),
+        config!(Exact, "exact", 4, 1, 0, true),
+        config!(Exact, "exact", 4, 3, 65, true),
+        config!(Exact, "exact", 4, 3, 1025, true),
         config!(Exact, "exact", 4, 3, 0),
         config!(Exact, "exact", 5, 3, 0),
         config!(Exact, "exact", 6, 3, 0),

@@ -716,7 +716,7 @@ mod tests {
             interpolation: "exact".into(),
             rsqrt_steps: 1,
             pow: pow.into(),
-            phong_to_gouraud: true,
+            phong_to_gouraud: false,
         };
         let scenes = vec![
             scene("reference", ms * 0.6, err),
@@ -849,7 +849,7 @@ mod tests {
         let flat = section_rows(&md, "Flat");
         assert_eq!(
             flat[0],
-            "| fixel | 2 | exact | 1 | squaring | yes | 1.80 | 1800000 | 1.900 | 0.356 | 6 | ★ |"
+            "| fixel | 2 | exact | 1 | squaring | no | 1.80 | 1800000 | 1.900 | 0.356 | 6 | ★ |"
         );
         assert!(flat[1].ends_with("| ★ **default** |"), "{}", flat[1]);
         assert!(flat[2].starts_with("| euc | - | - | - | - | - | 2.00 | - |"));
