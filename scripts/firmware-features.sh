@@ -7,7 +7,7 @@
 #   scripts/firmware-features.sh [BOARD ...]    (default: microbit)
 #
 # Boards: microbit (thumbv6m-none-eabi), mps2-an386 (thumbv7em-none-eabihf).
-# Builds, per board (each with the firmware feature `probes`, whose scenes
+# Builds, per board, at opt-level "s" (each with the firmware feature `probes`, whose scenes
 # keep every other part of the core in the build: see src/probe.rs):
 #
 #   full                 flat gouraud phong lighting depth (the default)
@@ -46,6 +46,10 @@ declare -A triple=(
   [mps2-an386]=thumbv7em-none-eabihf
 )
 features=(flat gouraud phong lighting depth)
+# Built for size, as a flash-starved board would be (the probes' scenes do
+# not fit the micro:bit's 256 KiB at opt-level 3); FIRMWARE_OPT_LEVEL
+# overrides.
+opt_level=${FIRMWARE_OPT_LEVEL:-s}
 
 thumb_cargo() {
   if [ -n "${THUMB_CARGO:-}" ]; then
@@ -120,7 +124,8 @@ for board in "${boards[@]}"; do
     set=${sets[$k]}
     file=$dir/${names[$k]}.elf
     t0=$SECONDS
-    (cd examples/cortex-m && thumb_cargo build --release --locked --target "$t" \
+    (cd examples/cortex-m && CARGO_PROFILE_RELEASE_OPT_LEVEL=$opt_level \
+      thumb_cargo build --release --locked --target "$t" \
       --no-default-features --features "$board probes $set")
     cp "$thumb_target/$t/release/fixel-cortex-m" "$file"
     out=$(timeout 120 qemu-system-arm -machine "$board" -nographic \

@@ -24,6 +24,26 @@
 //! square root, the specular power `cos^n`, and the reciprocal for the
 //! perspective divide.
 //!
+//! # Cargo features
+//!
+//! All on by default; a build without one carries none of its code:
+//!
+//! - `flat`, `gouraud`, `phong`: the shading methods (a mesh drawn with a
+//!   left-out one is refused with [`pipeline::DrawError::MethodDisabled`]).
+//! - `lighting`: the diffuse and specular terms; without it the model is
+//!   its ambient term and [`light::Lights::new`] refuses lights.
+//! - `depth`: the depth test and Z writes; without it every draw is
+//!   [`raster::DepthMode::Off`].
+//! - `specialize`: the pixel and lighting loops compiled per draw setting
+//!   ([`pipeline::Skips`]); without it each entry point has one general
+//!   loop, the smallest build (the specialized loops do not fit a 256 KiB
+//!   Cortex-M0's flash).
+//!
+//! Per draw, [`pipeline::DrawOptions`] say which pixel operations a scene
+//! allows (no depth test for one convex mesh, no alpha writes on an opaque
+//! target) and which skips of work the scene does not need the pass takes;
+//! each exact skip draws the general path's frame bit for bit.
+//!
 //! The conventions (screen space, coverage, depth, color) are those of the
 //! project's design contract; `ARCHITECTURE.md` records the formats, the
 //! error bounds and the guard band.

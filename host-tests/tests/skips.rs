@@ -7,7 +7,7 @@
 use fixel::pipeline::{DrawOptions, Skips};
 use fixel::raster::DepthMode;
 use fixel::{Exact, Fast, Interpolation, Rgba, RgbaZ};
-use fixel_host_tests::oracle3d::{Cull, Light, Shading, Viewer};
+use fixel_host_tests::oracle3d::{Cull, Light, Projection, Shading, Viewer};
 use fixel_host_tests::scene3d::{
     compare_with, design_scene, random_scene, reference_scene, render, uv_sphere, Scene3d,
 };
@@ -135,8 +135,9 @@ fn exact_skips_draw_the_general_frame() {
     assert!(covered > 100_000, "too few pixels compared: {covered}");
 }
 
-/// A finely tessellated sphere under directional lights and the infinite
-/// viewer, with a tight highlight: most of its triangles qualify.
+/// A finely tessellated sphere filling most of a 320 x 240 frame, under a
+/// directional light and the infinite viewer, with a tight highlight: most
+/// of its triangles qualify.
 fn highlight_sphere(rng: &mut Pcg64, stacks: u32, n: u32) -> Scene3d {
     let mut s = random_scene(rng, Shading::Phong);
     s.scene.viewer = Viewer::Infinite;
@@ -148,14 +149,19 @@ fn highlight_sphere(rng: &mut Pcg64, stacks: u32, n: u32) -> Scene3d {
         ),
         color: DVec3::splat(0.9),
     }];
-    s.scene.width = 96;
-    s.scene.height = 72;
+    s.scene.width = 320;
+    s.scene.height = 240;
     let mut material = s.meshes[0].mesh.material;
     material.n = n;
     material.ks = 0.5;
     material.kd = 0.6;
     material.ka = 0.1;
-    s.scene.camera.eye = DVec3::new(0.0, 0.0, 3.5);
+    s.scene.camera.eye = DVec3::new(0.0, 0.0, 2.6);
+    s.scene.camera.projection = Projection::Perspective {
+        fov_y_deg: 45.0,
+        near: 1.0,
+        far: 10.0,
+    };
     s.scene.camera.target = DVec3::ZERO;
     s.scene.camera.up = DVec3::Y;
     let mesh = uv_sphere(1.0, stacks, 2 * stacks, material, Shading::Phong);
@@ -185,7 +191,7 @@ fn phong_shaded_as_gouraud_stays_within_the_phong_bound() {
     }
     println!("{swapped} of {drawn} Phong primitives shaded with Gouraud, max error {worst:.3}");
     assert!(
-        swapped * 4 > drawn,
+        swapped * 2 > drawn,
         "the bound should let most primitives of a fine sphere swap: {swapped} of {drawn}"
     );
 }

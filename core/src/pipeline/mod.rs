@@ -56,9 +56,13 @@ mod bin;
 mod clip;
 mod corner;
 mod options;
+#[cfg(feature = "phong")]
+mod phong;
 mod screen;
 mod shade;
 mod strip;
+#[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
+mod swap;
 mod vertex;
 
 use crate::camera::{CameraError, Projection};

@@ -7,7 +7,7 @@
 //! are shaded with Gouraud (`Skips::phong_to_gouraud`). Each is timed drawing the scene into a frame
 //! (the pass, with its shader and any `cos^n` table, built inside the
 //! timing; the vertex cache used; median of the repeats after one warm-up)
-//! and judged against the f64 oracle by [`compare_tuned`].
+//! and judged against the f64 oracle by [`compare_with`].
 //!
 //! The fraction bits of the interpolators and the depth bits are not knobs:
 //! `Fast` takes the most fraction bits its 32- or 64-bit word leaves after
