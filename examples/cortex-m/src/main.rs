@@ -162,9 +162,8 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
 }
 
 /// Rows of a reference band on the micro:bit: 320 x 1 x 6 = 1,920 bytes of
-/// its 16K, beside the 3,840 bytes of row bins. Two rows (3,840 bytes) left
-/// the pipeline's deepest calls less than 700 bytes of stack, which the
-/// compiler's inlining choices for the core's specialized loops used up.
+/// its 16K, beside the 3,840 bytes of row bins. With two rows (3,840 bytes)
+/// the pipeline's deepest calls overflow the stack (a lockup under QEMU).
 #[cfg(feature = "microbit")]
 const REFERENCE_ROWS: u16 = 1;
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
