@@ -40,7 +40,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 cd "$root/fuzz"
-cargo +nightly fuzz build 2>&1 | tail -n 3 || {
+cargo +nightly fuzz build 2>&1 | sed '/^ *Compiling /d' | tail -n 40 || {
   echo "fuzz.sh: FAILED: the fuzz targets do not build" >&2
   exit 1
 }

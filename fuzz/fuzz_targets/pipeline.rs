@@ -207,6 +207,9 @@ fn run<M: Interpolation, const S: u32>(
         Err(DrawError::CacheTooSmall { .. }) | Err(DrawError::BinsTooSmall { .. }) => {
             panic!("{result:?} from a draw without bins and a full cache")
         }
+        Err(DrawError::MethodDisabled(m)) => {
+            panic!("{result:?}: the fuzzed build carries every method, {m:?} too")
+        }
         Err(DrawError::Camera(_) | DrawError::Light(_) | DrawError::Raster(_)) => {
             // Checked before any triangle: nothing written.
             assert!(
