@@ -33,22 +33,10 @@ count() {
   local out=$tmp/$1-$2-$3.out line
   line=$(valgrind --tool=callgrind --callgrind-out-file="$out" \
     --toggle-collect='*icount::measured*' "$bin" "$1" "$2" "$3" 2>/dev/null)
-  # Inclusive cost of the calls to span: after each `calls=` line comes the
-  # call's position and its inclusive Ir. Names appear once per id.
-  awk -v line="$line" '
-    /^c?fn=\(/ {
-      id = $1; sub(/^c?fn=/, "", id)
-      name = $0; sub(/^[^ ]* ?/, "", name)
-      if (name != "") names[id] = name
-      if ($0 ~ /^cfn=/) callee = id
-    }
-    /^totals:/ { total = $2 }
-    /^calls=/ { getline; if (names[callee] ~ /traverse::span/) span += $NF }
-    END {
-      n = split(line, kv, /[ =]/)
-      for (i = 1; i < n; i += 2) v[kv[i]] = kv[i + 1]
-      print total, span + 0, v["pixels"], v["triangles"]
-    }' "$out"
+  # The run prints "... pixels=N triangles=M".
+  echo "$(awk -f scripts/callgrind-span.awk "$out")" \
+    "$(sed -n 's/.*pixels=\([0-9]*\).*/\1/p' <<<"$line")" \
+    "$(sed -n 's/.*triangles=\([0-9]*\).*/\1/p' <<<"$line")"
 }
 
 printf '%-12s %-6s %9s %9s %9s %9s %9s\n' shading mode span/px slope/px draw/px rnd/px rnd/tri

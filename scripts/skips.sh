@@ -22,23 +22,13 @@ bin=${CARGO_TARGET_DIR:-target}/release/skips
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# count CASE on|off: prints "instructions span-instructions pixels", the
-# span loops' inclusive cost summed over the calls of
-# fixel::raster::traverse::span (names appear once per id).
+# count CASE on|off: prints "instructions span-instructions pixels"
+# (scripts/callgrind-span.awk).
 count() {
   local out=$tmp/$1-$2.out line
   line=$(valgrind --tool=callgrind --callgrind-out-file="$out" \
     --toggle-collect='*skips::measured*' "$bin" count "$1" "$2" 2>/dev/null)
-  awk -v line="$line" '
-    /^c?fn=\(/ {
-      id = $1; sub(/^c?fn=/, "", id)
-      name = $0; sub(/^[^ ]* ?/, "", name)
-      if (name != "") names[id] = name
-      if ($0 ~ /^cfn=/) callee = id
-    }
-    /^totals:/ { total = $2 }
-    /^calls=/ { getline; if (names[callee] ~ /traverse::span/) span += $NF }
-    END { sub(/pixels=/, "", line); print total, span + 0, line }' "$out"
+  echo "$(awk -f scripts/callgrind-span.awk "$out") ${line#pixels=}"
 }
 
 echo "| skip | scene | instructions with | without | saved | span loop per pixel with | without |"
