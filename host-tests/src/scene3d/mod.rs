@@ -8,6 +8,7 @@
 //! contract bounds.
 
 mod compare;
+mod cylinder;
 mod random;
 mod reference;
 mod render;
@@ -25,6 +26,7 @@ use glam::{DMat4, DVec3, DVec4};
 use crate::oracle3d::{self, Camera, Cull, Light, Material, Mesh, Projection, Scene, Shading};
 
 pub use compare::{compare, compare_tuned, compare_with, method_index, Comparison, MethodErrors};
+pub use cylinder::cylinder;
 pub use random::random_scene;
 pub use reference::{design_scene, reference_scene};
 pub use render::{render, Rendered};

@@ -1,0 +1,171 @@
+//! Both metrics over tessellation levels, exponents and shading methods.
+
+use serde::Serialize;
+
+use super::image::Channel;
+use super::kernel::LogKernel;
+use super::metrics::{highlight_error, mach_band_strength, Highlight, MachBands};
+use super::scenes::{cylinder_scene, shaded, sphere_scene};
+use super::shot::{edges, oracle, Shot};
+use crate::oracle3d::Shading;
+use crate::scene3d::Scene3d;
+
+/// The three methods, in the order the tables list them.
+pub const METHODS: [Shading; 3] = [Shading::Flat, Shading::Gouraud, Shading::Phong];
+
+/// The name a table gives `shading`.
+pub fn method_name(shading: Shading) -> &'static str {
+    match shading {
+        Shading::Flat => "flat",
+        Shading::Gouraud => "gouraud",
+        Shading::Phong => "phong",
+    }
+}
+
+/// The metrics of one frame.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    /// `"cylinder"` or `"sphere"`.
+    pub surface: &'static str,
+    /// Slices of the cylinder, stacks of the sphere.
+    pub level: u32,
+    /// Triangles of the mesh.
+    pub triangles: usize,
+    /// The specular exponent (1 for the cylinder, which has no specular
+    /// term).
+    pub n: u32,
+    /// `"flat"`, `"gouraud"` or `"phong"`.
+    pub method: &'static str,
+    /// The mean Mach-band strength (LoG response at the polygon edges,
+    /// steps a pixel squared).
+    pub mach_mean: Option<f64>,
+    /// The largest.
+    pub mach_max: Option<f64>,
+    /// Edge samples measured.
+    pub edge_samples: usize,
+    /// The per-pixel f64 oracle's peak specular (sphere only).
+    pub reference_peak: Option<f64>,
+    /// The frame's peak specular.
+    pub peak: Option<f64>,
+    /// Peak specular lost, `reference_peak - peak` (8-bit steps).
+    pub highlight_lost: Option<f64>,
+}
+
+/// What one frame measures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measured {
+    /// The Mach-band strength on the luma.
+    pub mach: Option<MachBands>,
+    /// The highlight error on the red channel, against `reference`.
+    pub highlight: Option<Highlight>,
+}
+
+/// The Mach-band strength of the core's frame of `s` on its luma, at the
+/// polygon edges of its meshes, with `kernel`.
+pub fn mach_bands(s: &Scene3d, shot: &Shot, kernel: &LogKernel) -> Option<MachBands> {
+    let image = shot.image(Channel::Luma);
+    let inside = shot.mask.eroded(kernel.radius());
+    let response = kernel.apply(&image);
+    mach_band_strength(&response, &inside, &edges(s), kernel.sigma())
+}
+
+/// The highlight error of the core's frame of `s` (red channel) against
+/// the oracle's per-pixel (Phong) lighting of the same mesh.
+pub fn highlight(s: &Scene3d, shot: &Shot) -> Option<Highlight> {
+    let (reference, reference_mask) = oracle(&shaded(s, Shading::Phong), Channel::Red);
+    highlight_error(
+        &shot.image(Channel::Red),
+        &shot.mask,
+        &reference,
+        &reference_mask,
+    )
+}
+
+fn row(
+    surface: &'static str,
+    level: u32,
+    n: u32,
+    s: &Scene3d,
+    shading: Shading,
+    m: &Measured,
+) -> Row {
+    Row {
+        surface,
+        level,
+        triangles: s.meshes.iter().map(|m| m.mesh.indices.len()).sum(),
+        n,
+        method: method_name(shading),
+        mach_mean: m.mach.map(|b| b.mean),
+        mach_max: m.mach.map(|b| b.max),
+        edge_samples: m.mach.map_or(0, |b| b.samples),
+        reference_peak: m.highlight.map(|h| h.reference),
+        peak: m.highlight.map(|h| h.peak),
+        highlight_lost: m.highlight.map(|h| h.lost),
+    }
+}
+
+/// The cylinder at each slice count of `slices`, in each method: Mach
+/// bands only.
+pub fn cylinder_rows(slices: &[u32], kernel: &LogKernel) -> Vec<Row> {
+    let mut out = Vec::new();
+    for &k in slices {
+        for shading in METHODS {
+            let s = cylinder_scene(k, shading);
+            let shot = Shot::core(&s);
+            let m = Measured {
+                mach: mach_bands(&s, &shot, kernel),
+                highlight: None,
+            };
+            out.push(row("cylinder", k, 1, &s, shading, &m));
+        }
+    }
+    out
+}
+
+/// The sphere at each stack count of `stacks` and each exponent of
+/// `exponents`, in each method, in the first `turns` orientations of
+/// [`sphere_scene`]: both metrics, each the mean over the orientations
+/// (the highlight lost depends on where it falls between vertices).
+pub fn sphere_rows(stacks: &[u32], exponents: &[u32], turns: u32, kernel: &LogKernel) -> Vec<Row> {
+    let mut out = Vec::new();
+    for &k in stacks {
+        for &n in exponents {
+            for shading in METHODS {
+                let mut rows: Vec<Row> = (0..turns)
+                    .map(|turn| {
+                        let s = sphere_scene(k, n, shading, turn);
+                        let shot = Shot::core(&s);
+                        let m = Measured {
+                            mach: mach_bands(&s, &shot, kernel),
+                            highlight: highlight(&s, &shot),
+                        };
+                        row("sphere", k, n, &s, shading, &m)
+                    })
+                    .collect();
+                let mut mean = rows.swap_remove(0);
+                let count = 1 + rows.len();
+                let avg = |first: Option<f64>, rest: Vec<Option<f64>>| -> Option<f64> {
+                    let mut sum = first?;
+                    for v in rest {
+                        sum += v?;
+                    }
+                    Some(sum / count as f64)
+                };
+                mean.mach_mean = avg(mean.mach_mean, rows.iter().map(|r| r.mach_mean).collect());
+                mean.mach_max = avg(mean.mach_max, rows.iter().map(|r| r.mach_max).collect());
+                mean.reference_peak = avg(
+                    mean.reference_peak,
+                    rows.iter().map(|r| r.reference_peak).collect(),
+                );
+                mean.peak = avg(mean.peak, rows.iter().map(|r| r.peak).collect());
+                mean.highlight_lost = avg(
+                    mean.highlight_lost,
+                    rows.iter().map(|r| r.highlight_lost).collect(),
+                );
+                mean.edge_samples += rows.iter().map(|r| r.edge_samples).sum::<usize>();
+                out.push(mean);
+            }
+        }
+    }
+    out
+}
