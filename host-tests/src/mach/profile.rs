@@ -83,25 +83,33 @@ impl Profile {
     /// least `min_change * kernel.kink_gain()`, then located by fitting a
     /// hinge (two lines meeting at the slope change) to the samples around
     /// each, by least squares over breakpoints a 64th of a pixel apart
-    /// within 1.5 pixels of the extremum, then a 4096th
-    /// around the best. The fit's window reaches the
-    /// kernel's radius either side, or halfway to the next slope change
-    /// found; its slope change is the reported one.
+    /// within `sigma` of the extremum, then a 4096th around the best. The
+    /// fit's window reaches `2 sigma` either side (at least 3 samples, at
+    /// most halfway to the next slope change found), so that a neighbour
+    /// beyond it does not bend the fit; it is centred on the extremum, then
+    /// twice more on the fitted place. The fit's slope change is the
+    /// reported one.
     ///
     /// The smoothed second derivative finds a slope change but, on 8-bit
     /// samples, places it only to within about half a pixel (its peak is
     /// broad, the rounding tilts it); the hinge uses every sample of the
-    /// window and places it to within about `0.5 / |change|` pixels (the
+    /// window and places it to within about `1 / |change|` pixels (the
     /// shift over which a hinge of that slope change moves a sample by the
-    /// half step that rounding may), exactly on unrounded samples.
+    /// half step that rounding may, either way), exactly on unrounded
+    /// samples.
     ///
     /// Samples within the kernel's radius of the profile's ends are not
-    /// examined (their window leaves the profile). Two slope changes closer
-    /// than about `2 sigma` merge into one.
+    /// examined (their window leaves the profile), and none is reported
+    /// within `2 sigma` of the examined range's ends (there the response
+    /// may be the tail of a slope change outside it). Two slope changes
+    /// closer than about `2 sigma` merge into one.
     pub fn slope_changes(&self, kernel: &LogKernel, min_change: f64) -> Vec<SlopeChange> {
         let r = self.second_derivative(kernel);
         let threshold = min_change * kernel.kink_gain();
-        let found: Vec<usize> = (1..r.len().saturating_sub(1))
+        // An extremum within `2 sigma` of the examined range's ends may be
+        // the tail of a slope change outside it.
+        let margin = (2.0 * kernel.sigma()).ceil() as usize;
+        let found: Vec<usize> = (margin.max(1)..r.len().saturating_sub(margin.max(1)))
             .filter(|&k| {
                 let (prev, here, next) = (r[k - 1].1, r[k].1, r[k + 1].1);
                 let extremum = (here > prev && here >= next) || (here < prev && here <= next);
@@ -109,32 +117,41 @@ impl Profile {
             })
             .map(|k| r[k].0 - self.x0)
             .collect();
-        let h = kernel.radius();
+        // The hinge is fitted over `2 sigma` either side (less where the
+        // next slope change found is nearer than twice that), then
+        // centred again on the fitted place, twice.
+        let fit = (2.0 * kernel.sigma()).ceil() as usize;
+        let search = kernel.sigma().ceil() as i32 * 64;
+        let last = self.values.len() - 1;
         found
             .iter()
             .enumerate()
             .map(|(k, &i)| {
-                let left = if k == 0 { h } else { (i - found[k - 1]) / 2 };
-                let right = found.get(k + 1).map_or(h, |&j| (j - i) / 2);
-                let (lo, hi) = (
-                    i - left.min(h).max(3),
-                    (i + right.min(h).max(3)).min(self.values.len() - 1),
-                );
-                let samples: Vec<(f64, f64)> = (lo..=hi)
-                    .map(|j| ((self.x0 + j) as f64 + 0.5, self.values[j]))
-                    .collect();
-                let search = |centre: f64, step: f64, n: i32| {
-                    (-n..=n)
-                        .map(|q| {
-                            let x = centre + f64::from(q) * step;
-                            let (sse, change) = hinge_fit(&samples, x);
-                            (sse, x, change)
-                        })
-                        .min_by(|a, b| a.0.total_cmp(&b.0))
-                        .expect("breakpoints")
-                };
-                let coarse = search((self.x0 + i) as f64 + 0.5, 1.0 / 64.0, 96);
-                let best = search(coarse.1, 1.0 / 4096.0, 64);
+                let left = if k == 0 { fit } else { (i - found[k - 1]) / 2 };
+                let right = found.get(k + 1).map_or(fit, |&j| (j - i) / 2);
+                let (left, right) = (left.clamp(3, fit), right.clamp(3, fit));
+                let mut centre = (self.x0 + i) as f64 + 0.5;
+                let mut best = (f64::INFINITY, centre, 0.0);
+                for _ in 0..3 {
+                    let c = (centre - 0.5).round() as usize - self.x0;
+                    let (lo, hi) = (c.saturating_sub(left), (c + right).min(last));
+                    let samples: Vec<(f64, f64)> = (lo..=hi)
+                        .map(|j| ((self.x0 + j) as f64 + 0.5, self.values[j]))
+                        .collect();
+                    let scan = |from: f64, step: f64, n: i32| {
+                        (-n..=n)
+                            .map(|q| {
+                                let x = from + f64::from(q) * step;
+                                let (sse, change) = hinge_fit(&samples, x);
+                                (sse, x, change)
+                            })
+                            .min_by(|a, b| a.0.total_cmp(&b.0))
+                            .expect("breakpoints")
+                    };
+                    let coarse = scan(centre, 1.0 / 64.0, search);
+                    best = scan(coarse.1, 1.0 / 4096.0, 64);
+                    centre = best.1;
+                }
                 SlopeChange {
                     x: best.1,
                     change: best.2,
@@ -238,21 +255,40 @@ mod tests {
                 let found = p.slope_changes(&k, 0.3);
                 assert_eq!(found.len(), 3, "rounded {round}: {found:?}");
                 for ((f, x), ds) in found.iter().zip(kinks).zip([1.5, -0.8, -1.8]) {
-                    let (dx, dc) = ((f.x - x).abs(), (f.change / ds - 1.0).abs());
+                    let (dx, dc) = ((f.x - x).abs(), (f.change - ds).abs());
                     if round {
-                        // Rounding moves a sample by up to half a step,
-                        // which a hinge of slope change `ds` matches by
-                        // moving 0.5 / |ds| pixels.
-                        worst_place = worst_place.max(dx * ds.abs() / 0.5);
-                        worst_change = worst_change.max(dc);
+                        // Rounding moves a sample by up to half a step
+                        // either way: a hinge of slope change `ds` moved
+                        // by up to 1 / |ds| pixels stays within that.
+                        worst_place = worst_place.max(dx * ds.abs());
+                        worst_change = worst_change.max((f.change - ds).abs());
                     } else {
                         assert!(dx < 1e-3 && dc < 1e-3, "{f:?} for {x}, {ds}");
                     }
                 }
             }
         }
-        assert!(worst_place <= 1.0, "placed {worst_place} x 0.5 / |ds| off");
-        assert!(worst_change < 0.05, "slope change off by {worst_change}");
+        assert!(worst_place <= 1.0, "placed {worst_place} / |ds| off");
+        // The fitted slope change is linear in the samples, `sum c_j v_j`
+        // for a given breakpoint: half a step of rounding on each moves it
+        // by at most `0.5 sum |c_j|` (for the window of 2 sigma either
+        // side, breakpoints anywhere within its central pixel).
+        let worst_case = (0..8)
+            .map(|q| {
+                let x0 = f64::from(q) / 8.0;
+                let weight = |j: i32| {
+                    let unit: Vec<(f64, f64)> = (-6..=6)
+                        .map(|i| (f64::from(i) + 0.5, f64::from(u8::from(i == j))))
+                        .collect();
+                    hinge_fit(&unit, x0).1.abs()
+                };
+                0.5 * (-6..=6).map(weight).sum::<f64>()
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            worst_change <= worst_case,
+            "slope change off by {worst_change}, worst case {worst_case}"
+        );
     }
 
     #[test]
