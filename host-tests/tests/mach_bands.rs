@@ -4,8 +4,9 @@
 //! finer.
 
 use fixel_host_tests::mach::{
-    cylinder_scene, edges, highlight, mach_band_strength, mach_bands, oracle, sphere_scene,
-    Channel, Image, LogKernel, Mask, Profile, ScreenEdge, Shot, SlopeChange,
+    cylinder_scene, edges, gradient_magnitude, highlight, mach_band_strength, mach_bands, oracle,
+    sphere_scene, Channel, Image, LogKernel, Mask, Perception, Profile, ScreenEdge, Shot,
+    SlopeChange,
 };
 use fixel_host_tests::oracle3d::Shading;
 
@@ -236,4 +237,35 @@ fn the_highlight_error_falls_as_the_tessellation_gets_finer() {
             assert!(l.abs() <= 2.0, "n = {n}, {k} stacks: Phong loses {l}");
         }
     }
+}
+
+#[test]
+fn the_perceived_image_has_a_band_of_s_sigma_at_each_slope_change() {
+    // Where the profile bends down (a negative slope change `s`), the eye
+    // sees a bright band about `|s| sigma` steps above the intensity, where
+    // it bends up a dark one: the default weights' meaning.
+    let p = Perception::classic();
+    let sigma = p.kernel.sigma();
+    let mut bands = 0;
+    for slices in [8, 10, 16] {
+        let s = cylinder_scene(slices, Shading::Gouraud);
+        let shot = Shot::core(&s);
+        let image = shot.image(Channel::Luma);
+        let seen = p.perceive(&image);
+        let gradient = gradient_magnitude(&image);
+        for f in profile(&image, &shot.mask).slope_changes(&p.kernel, 1.0) {
+            let x = f.x.floor() as usize;
+            let band =
+                seen.get(x, ROW) - image.get(x, ROW) - p.gradient_weight * gradient.get(x, ROW);
+            let want = -f.change * sigma;
+            // Off by the shading's own curvature, `b I''` (under a step
+            // here), and the pixel centre's offset from the edge.
+            assert!(
+                (band / want - 1.0).abs() < 0.25,
+                "{slices} slices at {f:?}: band {band}, want {want}"
+            );
+            bands += 1;
+        }
+    }
+    assert!(bands >= 5, "only {bands} bands");
 }
