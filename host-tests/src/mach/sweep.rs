@@ -131,7 +131,7 @@ pub fn sphere_rows(stacks: &[u32], exponents: &[u32], turns: u32, kernel: &LogKe
     for &k in stacks {
         for &n in exponents {
             for shading in METHODS {
-                let mut rows: Vec<Row> = (0..turns)
+                let rows: Vec<Row> = (0..turns)
                     .map(|turn| {
                         let s = sphere_scene(k, n, shading, turn);
                         let shot = Shot::core(&s);
@@ -142,30 +142,38 @@ pub fn sphere_rows(stacks: &[u32], exponents: &[u32], turns: u32, kernel: &LogKe
                         row("sphere", k, n, &s, shading, &m)
                     })
                     .collect();
-                let mut mean = rows.swap_remove(0);
-                let count = 1 + rows.len();
-                let avg = |first: Option<f64>, rest: Vec<Option<f64>>| -> Option<f64> {
-                    let mut sum = first?;
-                    for v in rest {
-                        sum += v?;
-                    }
-                    Some(sum / count as f64)
+                let Some(first) = rows.first() else { continue };
+                let field = |f: fn(&Row) -> Option<f64>| mean(rows.iter().map(f));
+                let mean = Row {
+                    mach_mean: field(|r| r.mach_mean),
+                    mach_max: field(|r| r.mach_max),
+                    edge_samples: rows.iter().map(|r| r.edge_samples).sum(),
+                    reference_peak: field(|r| r.reference_peak),
+                    peak: field(|r| r.peak),
+                    highlight_lost: field(|r| r.highlight_lost),
+                    ..first.clone()
                 };
-                mean.mach_mean = avg(mean.mach_mean, rows.iter().map(|r| r.mach_mean).collect());
-                mean.mach_max = avg(mean.mach_max, rows.iter().map(|r| r.mach_max).collect());
-                mean.reference_peak = avg(
-                    mean.reference_peak,
-                    rows.iter().map(|r| r.reference_peak).collect(),
-                );
-                mean.peak = avg(mean.peak, rows.iter().map(|r| r.peak).collect());
-                mean.highlight_lost = avg(
-                    mean.highlight_lost,
-                    rows.iter().map(|r| r.highlight_lost).collect(),
-                );
-                mean.edge_samples += rows.iter().map(|r| r.edge_samples).sum::<usize>();
                 out.push(mean);
             }
         }
     }
     out
+}
+
+/// The mean of `values`, or `None` if any is `None` (or there are none).
+fn mean(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    let v: Vec<f64> = values.collect::<Option<_>>()?;
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_mean_needs_every_value() {
+        assert_eq!(mean([Some(1.0), Some(3.0)].into_iter()), Some(2.0));
+        assert_eq!(mean([Some(1.0), None].into_iter()), None);
+        assert_eq!(mean(std::iter::empty()), None);
+    }
 }
