@@ -124,6 +124,10 @@ impl Canvas {
         let mut encoder = png::Encoder::new(file, self.width, self.height);
         encoder.set_color(png::ColorType::Rgb);
         encoder.set_depth(png::BitDepth::Eight);
+        // Plots are mostly flat colour: the best deflate with an adaptive
+        // filter keeps the figures a few times smaller than the default.
+        encoder.set_compression(png::Compression::Best);
+        encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
         let mut writer = encoder.write_header().map_err(io::Error::other)?;
         writer
             .write_image_data(&self.rgb)
