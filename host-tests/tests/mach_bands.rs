@@ -4,8 +4,8 @@
 //! finer.
 
 use fixel_host_tests::mach::{
-    cylinder_scene, edges, gradient_magnitude, highlight, mach_band_strength, mach_bands, oracle,
-    sphere_scene, Channel, Image, LogKernel, Mask, Perception, Profile, ScreenEdge, Shot,
+    cylinder_scene, diffuse, edges, gradient_magnitude, highlight, mach_band_strength, mach_bands,
+    oracle, sphere_scene, Channel, Image, LogKernel, Mask, Perception, Profile, ScreenEdge, Shot,
     SlopeChange,
 };
 use fixel_host_tests::oracle3d::Shading;
@@ -87,7 +87,7 @@ fn on_the_unrounded_frame_the_slope_changes_fall_on_the_polygon_edges() {
     let k = LogKernel::classic();
     let mut checked = 0;
     for slices in SLICES {
-        let s = cylinder_scene(slices, Shading::Gouraud);
+        let s = cylinder_scene(slices, Shading::Gouraud, 0);
         let want = expected(&edges(&s));
         let (image, mask) = oracle(&s, Channel::Luma);
         let p = profile(&image, &mask);
@@ -127,7 +127,7 @@ fn on_the_unrounded_frame_the_slope_changes_fall_on_the_polygon_edges() {
 fn on_the_cores_frame_the_slope_changes_fall_on_the_edges_within_the_rounding() {
     let k = LogKernel::classic();
     for slices in SLICES {
-        let s = cylinder_scene(slices, Shading::Gouraud);
+        let s = cylinder_scene(slices, Shading::Gouraud, 0);
         let want = expected(&edges(&s));
         let shot = Shot::core(&s);
         let (truth, mask) = oracle(&s, Channel::Luma);
@@ -156,7 +156,7 @@ fn on_the_cores_frame_the_slope_changes_fall_on_the_edges_within_the_rounding() 
 
 /// The Mach-band strength of the core's frame of the cylinder.
 fn cylinder_strength(slices: u32, shading: Shading) -> f64 {
-    let s = cylinder_scene(slices, shading);
+    let s = cylinder_scene(slices, shading, 0);
     mach_bands(&s, &Shot::core(&s), &LogKernel::classic())
         .expect("edges inside")
         .mean
@@ -185,7 +185,7 @@ fn the_strength_measures_the_edges_not_the_rounding() {
     // core): the band is the same within 5%.
     let k = LogKernel::classic();
     for slices in [8, 16, 32] {
-        let s = cylinder_scene(slices, Shading::Gouraud);
+        let s = cylinder_scene(slices, Shading::Gouraud, 0);
         let shot = Shot::core(&s);
         let rounded = mach_bands(&s, &shot, &k).expect("edges").mean;
         let (truth, mask) = oracle(&s, Channel::Luma);
@@ -248,7 +248,7 @@ fn the_perceived_image_has_a_band_of_s_sigma_at_each_slope_change() {
     let sigma = p.kernel.sigma();
     let mut bands = 0;
     for slices in [8, 10, 16] {
-        let s = cylinder_scene(slices, Shading::Gouraud);
+        let s = cylinder_scene(slices, Shading::Gouraud, 0);
         let shot = Shot::core(&s);
         let image = shot.image(Channel::Luma);
         let seen = p.perceive(&image);

@@ -44,7 +44,8 @@ pub use metrics::{
 pub use perceive::{gradient_magnitude, Perception};
 pub use profile::{Profile, SlopeChange};
 pub use scenes::{
-    cylinder_scene, shaded, sphere_scene, sphere_slices, sphere_turn, HEIGHT, TURNS, WIDTH,
+    cylinder_scene, cylinder_turn, diffuse, shaded, sphere_scene, sphere_slices, sphere_turn,
+    FRONT_LIGHT, HEIGHT, TURNS, WIDTH,
 };
 pub use shot::{edges, oracle, Shot};
 pub use sweep::{

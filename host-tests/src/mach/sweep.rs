@@ -5,7 +5,7 @@ use serde::Serialize;
 use super::image::Channel;
 use super::kernel::LogKernel;
 use super::metrics::{highlight_error, mach_band_strength, Highlight, MachBands};
-use super::scenes::{cylinder_scene, shaded, sphere_scene};
+use super::scenes::{cylinder_scene, diffuse, shaded, sphere_scene};
 use super::shot::{edges, oracle, Shot};
 use crate::oracle3d::Shading;
 use crate::scene3d::Scene3d;
@@ -104,19 +104,25 @@ fn row(
     }
 }
 
-/// The cylinder at each slice count of `slices`, in each method: Mach
-/// bands only.
-pub fn cylinder_rows(slices: &[u32], kernel: &LogKernel) -> Vec<Row> {
+/// The cylinder at each slice count of `slices`, in each method, in the
+/// first `turns` orientations of [`cylinder_scene`]: Mach bands only, the
+/// mean over the orientations (where the edges fall decides which the
+/// filter sees whole).
+pub fn cylinder_rows(slices: &[u32], turns: u32, kernel: &LogKernel) -> Vec<Row> {
     let mut out = Vec::new();
     for &k in slices {
         for shading in METHODS {
-            let s = cylinder_scene(k, shading);
-            let shot = Shot::core(&s);
-            let m = Measured {
-                mach: mach_bands(&s, &shot, kernel),
-                highlight: None,
-            };
-            out.push(row("cylinder", k, 1, &s, shading, &m));
+            let rows: Vec<Row> = (0..turns)
+                .map(|turn| {
+                    let s = cylinder_scene(k, shading, turn);
+                    let m = Measured {
+                        mach: mach_bands(&s, &Shot::core(&s), kernel),
+                        highlight: None,
+                    };
+                    row("cylinder", k, 1, &s, shading, &m)
+                })
+                .collect();
+            out.extend(mean_row(&rows));
         }
     }
     out
@@ -126,38 +132,62 @@ pub fn cylinder_rows(slices: &[u32], kernel: &LogKernel) -> Vec<Row> {
 /// `exponents`, in each method, in the first `turns` orientations of
 /// [`sphere_scene`]: both metrics, each the mean over the orientations
 /// (the highlight lost depends on where it falls between vertices).
+///
+/// The Mach bands are measured on the same sphere grey, without the
+/// specular term and lit from the front ([`diffuse`]; the same at every
+/// `n`): Phong draws the highlight's own steep curvature and every method
+/// the terminator's slope change, either of which would swamp the slope
+/// changes at the edges that make the bands; and the highlight material's
+/// blue has a third of white's luma.
 pub fn sphere_rows(stacks: &[u32], exponents: &[u32], turns: u32, kernel: &LogKernel) -> Vec<Row> {
     let mut out = Vec::new();
     for &k in stacks {
-        for &n in exponents {
-            for shading in METHODS {
+        for shading in METHODS {
+            let mach: Vec<Option<MachBands>> = (0..turns)
+                .map(|turn| {
+                    let s = diffuse(&sphere_scene(k, 1, shading, turn));
+                    mach_bands(&s, &Shot::core(&s), kernel)
+                })
+                .collect();
+            for &n in exponents {
                 let rows: Vec<Row> = (0..turns)
                     .map(|turn| {
                         let s = sphere_scene(k, n, shading, turn);
-                        let shot = Shot::core(&s);
                         let m = Measured {
-                            mach: mach_bands(&s, &shot, kernel),
-                            highlight: highlight(&s, &shot),
+                            mach: mach[turn as usize],
+                            highlight: highlight(&s, &Shot::core(&s)),
                         };
                         row("sphere", k, n, &s, shading, &m)
                     })
                     .collect();
-                let Some(first) = rows.first() else { continue };
-                let field = |f: fn(&Row) -> Option<f64>| mean(rows.iter().map(f));
-                let mean = Row {
-                    mach_mean: field(|r| r.mach_mean),
-                    mach_max: field(|r| r.mach_max),
-                    edge_samples: rows.iter().map(|r| r.edge_samples).sum(),
-                    reference_peak: field(|r| r.reference_peak),
-                    peak: field(|r| r.peak),
-                    highlight_lost: field(|r| r.highlight_lost),
-                    ..first.clone()
-                };
-                out.push(mean);
+                out.extend(mean_row(&rows));
             }
         }
     }
+    out.sort_by_key(|r| {
+        (
+            r.level,
+            r.n,
+            METHODS.iter().position(|m| method_name(*m) == r.method),
+        )
+    });
     out
+}
+
+/// The row of `rows` (one scene in several orientations) with every
+/// measure the mean of theirs; `None` when there are none.
+fn mean_row(rows: &[Row]) -> Option<Row> {
+    let first = rows.first()?;
+    let field = |f: fn(&Row) -> Option<f64>| mean(rows.iter().map(f));
+    Some(Row {
+        mach_mean: field(|r| r.mach_mean),
+        mach_max: field(|r| r.mach_max),
+        edge_samples: rows.iter().map(|r| r.edge_samples).sum(),
+        reference_peak: field(|r| r.reference_peak),
+        peak: field(|r| r.peak),
+        highlight_lost: field(|r| r.highlight_lost),
+        ..first.clone()
+    })
 }
 
 /// The mean of `values`, or `None` if any is `None` (or there are none).

@@ -58,7 +58,9 @@ pub fn points(
 }
 
 /// The Mach panel's lines: each method on the cylinder (solid) and on the
-/// sphere at [`MACH_EXPONENT`] (dashed).
+/// sphere (dashed; its bands are measured without the specular term, so
+/// the rows of every exponent hold the same value: those of
+/// [`MACH_EXPONENT`] are taken).
 fn mach_series(rows: &[Row]) -> Vec<Series> {
     let mut out = Vec::new();
     for (surface, dashed) in [("cylinder", false), ("sphere", true)] {
@@ -66,7 +68,7 @@ fn mach_series(rows: &[Row]) -> Vec<Series> {
             let n = dashed.then_some(MACH_EXPONENT);
             let points = points(rows, surface, method, n, |r| r.mach_mean);
             let at = if dashed {
-                format!("sphere, n = {MACH_EXPONENT}")
+                "sphere, diffuse".to_owned()
             } else {
                 "cylinder".to_owned()
             };
@@ -139,7 +141,9 @@ pub fn write(path: &Path, rows: &[Row], turns: u32) -> Drawn {
             (FONT, TITLE),
         )?;
         let panels = body.split_evenly((1, 2));
-        let mach_caption = "Mach-band strength at the polygon edges (mean LoG response)";
+        let mach_caption =
+            format!("Mach-band strength at the polygon edges (mean over {turns} orientations)");
+        let mach_caption = mach_caption.as_str();
         let mach_desc = "8-bit steps / pixel^2";
         if mach_y.end > 10.0 * mach_y.start {
             let y = (mach_y.start / 2.0)..(mach_y.end * 3.0);

@@ -44,7 +44,7 @@ pub fn stretch(images: &[(&Image, &Mask)]) -> Option<(f64, f64)> {
 /// Draws `perceived.png` into `path`; returns the stretch's range.
 pub fn write(path: &Path) -> Result<(f64, f64), Box<dyn std::error::Error>> {
     let model = Perception::classic();
-    let gouraud = cylinder_scene(SLICES, Shading::Gouraud);
+    let gouraud = cylinder_scene(SLICES, Shading::Gouraud, 0);
     let phong = shaded(&gouraud, Shading::Phong);
     let radius = model.kernel.radius();
     let shots = [Shot::core(&gouraud), Shot::core(&phong)];

@@ -28,7 +28,7 @@ const SIZE: (u32, u32) = (1400, 600);
 /// found on the Gouraud row and the edges crossing it.
 pub fn write(path: &Path) -> Result<String, Box<dyn std::error::Error>> {
     let kernel = LogKernel::classic();
-    let gouraud = cylinder_scene(SLICES, Shading::Gouraud);
+    let gouraud = cylinder_scene(SLICES, Shading::Gouraud, 0);
     let phong = shaded(&gouraud, Shading::Phong);
     let (g, p) = (Shot::core(&gouraud), Shot::core(&phong));
     let g_row =

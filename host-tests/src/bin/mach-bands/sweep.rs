@@ -15,7 +15,7 @@ pub struct Levels {
     pub stacks: Vec<u32>,
     /// The sphere's specular exponents.
     pub exponents: Vec<u32>,
-    /// The sphere's orientations averaged over.
+    /// The orientations of each surface averaged over.
     pub turns: u32,
 }
 
@@ -41,10 +41,9 @@ impl Levels {
         }
     }
 
-    /// The steps [`run`] reports: one per slice count, one per stack count
-    /// and exponent.
+    /// The steps [`run`] reports: one per slice count, one per stack count.
     pub fn steps(&self) -> usize {
-        self.slices.len() + self.stacks.len() * self.exponents.len()
+        self.slices.len() + self.stacks.len()
     }
 }
 
@@ -57,16 +56,12 @@ pub fn run(levels: &Levels, kernel: &LogKernel, mut progress: impl FnMut(&str)) 
     for &k in &levels.slices {
         step += 1;
         progress(&format!("sweep: cylinder {k} slices ({step}/{total})"));
-        rows.extend(cylinder_rows(&[k], kernel));
+        rows.extend(cylinder_rows(&[k], levels.turns, kernel));
     }
     for &k in &levels.stacks {
-        for &n in &levels.exponents {
-            step += 1;
-            progress(&format!(
-                "sweep: sphere {k} stacks, n = {n} ({step}/{total})"
-            ));
-            rows.extend(sphere_rows(&[k], &[n], levels.turns, kernel));
-        }
+        step += 1;
+        progress(&format!("sweep: sphere {k} stacks ({step}/{total})"));
+        rows.extend(sphere_rows(&[k], &levels.exponents, levels.turns, kernel));
     }
     rows
 }
@@ -80,8 +75,8 @@ mod tests {
         for l in [Levels::full(), Levels::quick()] {
             assert!(l.exponents.contains(&MACH_EXPONENT));
         }
-        assert_eq!(Levels::full().steps(), 9 + 9 * 4);
-        assert_eq!(Levels::quick().steps(), 3 + 3 * 2);
+        assert_eq!(Levels::full().steps(), 9 + 9);
+        assert_eq!(Levels::quick().steps(), 3 + 3);
     }
 
     #[test]
@@ -98,7 +93,7 @@ mod tests {
             said,
             [
                 "sweep: cylinder 6 slices (1/2)",
-                "sweep: sphere 4 stacks, n = 8 (2/2)"
+                "sweep: sphere 4 stacks (2/2)"
             ]
         );
         // Three methods of each surface.

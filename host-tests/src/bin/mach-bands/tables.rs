@@ -45,13 +45,18 @@ fn header(out: &mut String, names: &[&str], first_number: usize) {
 pub fn markdown(rows: &[Row], turns: u32) -> String {
     let mut out = String::from("# Mach bands and lost highlights\n\n");
     out.push_str(
-        "Mach-band strength: the mean LoG response (sigma 3) at the polygon edges of the core's \
-         frame, above its surround, in 8-bit steps a pixel squared, weighted by the edges' \
-         length (`mach_mean`), and the strongest edge's (`mach_max`). Highlight lost: the \
-         f64 oracle's per-pixel Phong peak of the red (specular) channel minus the frame's \
-         peak, in 8-bit steps. Numbers to 3 significant digits.\n",
+        "Mach-band strength: the mean LoG response (sigma 3) at the polygon edges of the \
+         core's frame, above its surround, in 8-bit steps a pixel squared, weighted by the \
+         edges' length (`mach_mean`), and the strongest edge's (`mach_max`); on the sphere, \
+         of the same sphere grey, without the specular term and lit from the front (the same \
+         at every n). Highlight lost: the f64 oracle's per-pixel Phong peak of the red \
+         (specular) channel minus the frame's peak, in 8-bit steps. Each row is the mean \
+         over the orientations. Numbers to 3 significant digits.\n",
     );
-    out.push_str("\n## Cylinder (Mach bands)\n\n");
+    let _ = writeln!(
+        out,
+        "\n## Cylinder, Mach bands (mean over {turns} orientations)\n"
+    );
     header(
         &mut out,
         &[
