@@ -279,6 +279,9 @@ pub struct MeshPass<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize
     height: u16,
     subpixel_bits: u32,
     options: DrawOptions,
+    /// The terms of the model the shader's kernel keeps under `options`
+    /// (`shade::kernel`), derived once a pass.
+    kernel: [bool; 3],
 }
 
 impl<'a, const L: usize> MeshPass<'a, L> {
@@ -339,6 +342,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             .model
             .then(&camera.view)
             .ok_or(CameraError::OutOfRange)?;
+        let options = DrawOptions::DEFAULT;
+        let kernel = shade::kernel(&shader, options.skips.kernels);
         Ok(Self {
             draw,
             shader,
@@ -348,13 +353,19 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             width,
             height,
             subpixel_bits: S,
-            options: DrawOptions::DEFAULT,
+            options,
+            kernel,
         })
     }
 
     /// The pass drawing with `options` instead of [`DrawOptions::DEFAULT`].
     pub fn with_options(self, options: DrawOptions) -> Self {
-        Self { options, ..self }
+        let kernel = shade::kernel(&self.shader, options.skips.kernels);
+        Self {
+            options,
+            kernel,
+            ..self
+        }
     }
 
     /// The options the pass draws with.
@@ -427,9 +438,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             return;
         }
         let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
-        let k = shade::kernel(&self.shader, self.options.skips.kernels);
         self.tf.light(&mut c.v, n, self.needs, |n, p| {
-            shade::intensity(&self.shader, k, n, p)
+            shade::intensity(&self.shader, self.kernel, n, p)
         });
         c.lit = true;
     }
@@ -485,13 +495,10 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             }
             let v = corners.lit(self, idx).ok_or(out_of_range)?;
             let flat = match self.draw.method {
-                Method::Flat => {
-                    let k = shade::kernel(&self.shader, self.options.skips.kernels);
-                    flat_intensity(v.map(|v| v.view), |n, p| {
-                        shade::intensity(&self.shader, k, n, p)
-                    })
-                    .ok_or(out_of_range)?
-                }
+                Method::Flat => flat_intensity(v.map(|v| v.view), |n, p| {
+                    shade::intensity(&self.shader, self.kernel, n, p)
+                })
+                .ok_or(out_of_range)?,
                 _ => [0; 3],
             };
             if !clipped {
@@ -560,6 +567,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             prim,
             self.draw,
             &self.shader,
+            self.kernel,
             &self.options,
         )?)
     }

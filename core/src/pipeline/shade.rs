@@ -60,7 +60,8 @@ pub(super) fn intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
     shader.intensity(n, p)
 }
 
-/// Rasterizes one primitive with the mesh's method; `Ok(false)` when culled.
+/// Rasterizes one primitive with the mesh's method, the lighting kernel
+/// `k` (from [`kernel`]); `Ok(false)` when culled.
 pub(super) fn shade_primitive<
     T,
     M,
@@ -74,6 +75,7 @@ pub(super) fn shade_primitive<
     prim: &Primitive,
     draw: &MeshDraw<'_>,
     shader: &Shader<'_, L, STEPS, TABLE>,
+    k: [bool; 3],
     options: &DrawOptions,
 ) -> Result<bool, RasterError>
 where
@@ -85,7 +87,7 @@ where
     let (pos, piece) = (&prim.positions, &prim.vertices);
     let ops = options.pixel_ops(pos.map(|p| p.z));
     // A build without some methods leaves some of these unread.
-    let _ = (&raster, &target, piece, cull, ops, alpha);
+    let _ = (&raster, &target, piece, cull, ops, alpha, shader, k);
     match draw.method {
         #[cfg(feature = "flat")]
         Method::Flat => raster.draw_flat_ops(target, pos, cull, color(prim.flat, alpha), ops),
@@ -95,7 +97,6 @@ where
         }
         #[cfg(feature = "phong")]
         Method::Phong => {
-            let k = kernel(shader, options.skips.kernels);
             #[cfg(all(feature = "gouraud", feature = "specialize"))]
             if options.skips.phong_to_gouraud && super::swap::worth_a_swap(prim, S) {
                 if let Some(i) = super::swap::gouraud_instead(shader, k, piece) {
@@ -121,8 +122,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> super::MeshPass<'_, L
             && self.options.skips.phong_to_gouraud
             && super::swap::worth_a_swap(prim, self.subpixel_bits)
         {
-            let k = kernel(&self.shader, self.options.skips.kernels);
-            return super::swap::gouraud_instead(&self.shader, k, &prim.vertices).is_some();
+            return super::swap::gouraud_instead(&self.shader, self.kernel, &prim.vertices)
+                .is_some();
         }
         let _ = prim;
         false
