@@ -6,7 +6,7 @@
 use fixel_host_tests::mach::{
     cylinder_scene, diffuse, edges, gradient_magnitude, highlight, mach_band_strength, mach_bands,
     oracle, sphere_scene, Channel, Image, LogKernel, Mask, Perception, Profile, ScreenEdge, Shot,
-    SlopeChange,
+    SlopeChange, TURNS,
 };
 use fixel_host_tests::oracle3d::Shading;
 
@@ -163,7 +163,7 @@ fn cylinder_strength(slices: u32, shading: Shading) -> f64 {
 }
 
 #[test]
-fn phong_bands_are_well_below_gouraud_and_flat_steps_above() {
+fn phong_bands_are_well_below_gouraud_and_flat_steps_above_on_cylinders_and_spheres() {
     for slices in [8, 10, 16] {
         let flat = cylinder_strength(slices, Shading::Flat);
         let gouraud = cylinder_strength(slices, Shading::Gouraud);
@@ -176,6 +176,45 @@ fn phong_bands_are_well_below_gouraud_and_flat_steps_above() {
             flat > 3.0 * gouraud,
             "{slices}: flat {flat}, Gouraud {gouraud}"
         );
+    }
+    // The sphere, grey and lit from the front: its strength, like the
+    // sweep's, is the mean over the orientations (one alone varies by
+    // about 10%).
+    for stacks in [4, 8] {
+        let strength = |shading| {
+            let sum: f64 = (0..TURNS)
+                .map(|turn| {
+                    let s = diffuse(&sphere_scene(stacks, 1, shading, turn));
+                    mach_bands(&s, &Shot::core(&s), &LogKernel::classic())
+                        .expect("edges inside")
+                        .mean
+                })
+                .sum();
+            sum / f64::from(TURNS)
+        };
+        let (gouraud, phong) = (strength(Shading::Gouraud), strength(Shading::Phong));
+        assert!(
+            phong < gouraud / 2.5,
+            "{stacks} stacks: Phong {phong}, Gouraud {gouraud}"
+        );
+    }
+}
+
+#[test]
+fn the_response_near_the_edges_is_all_the_strength_reads() {
+    let k = LogKernel::classic();
+    for s in [
+        cylinder_scene(16, Shading::Gouraud, 3),
+        diffuse(&sphere_scene(6, 1, Shading::Flat, 2)),
+    ] {
+        let shot = Shot::core(&s);
+        let full = mach_band_strength(
+            &k.apply(&shot.image(Channel::Luma)),
+            &shot.mask.eroded(k.radius()),
+            &edges(&s),
+            k.sigma(),
+        );
+        assert_eq!(mach_bands(&s, &shot, &k), full);
     }
 }
 

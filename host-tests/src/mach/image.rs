@@ -197,6 +197,16 @@ impl Mask {
         x < self.width && y < self.height && self.data[y * self.width + x]
     }
 
+    /// Sets `(x, y)`.
+    ///
+    /// # Panics
+    ///
+    /// If `(x, y)` lies outside the mask.
+    pub fn set(&mut self, x: usize, y: usize, value: bool) {
+        assert!(x < self.width && y < self.height, "({x}, {y}) outside");
+        self.data[y * self.width + x] = value;
+    }
+
     /// How many pixels are set.
     pub fn count(&self) -> usize {
         self.data.iter().filter(|&&b| b).count()

@@ -2,9 +2,9 @@
 
 use serde::Serialize;
 
-use super::image::Channel;
+use super::image::{Channel, Image, Mask};
 use super::kernel::LogKernel;
-use super::metrics::{highlight_error, mach_band_strength, Highlight, MachBands};
+use super::metrics::{highlight_error, mach_band_strength, Highlight, MachBands, SURROUND};
 use super::scenes::{cylinder_scene, diffuse, shaded, sphere_scene};
 use super::shot::{edges, oracle, Shot};
 use crate::oracle3d::Shading;
@@ -62,11 +62,36 @@ pub struct Measured {
 
 /// The Mach-band strength of the core's frame of `s` on its luma, at the
 /// polygon edges of its meshes, with `kernel`.
+///
+/// The LoG response is computed only where [`mach_band_strength`] reads
+/// it: inside, within `sigma (1 + SURROUND)` pixels (and one more for the
+/// rounding of points to pixels) of an edge.
 pub fn mach_bands(s: &Scene3d, shot: &Shot, kernel: &LogKernel) -> Option<MachBands> {
     let image = shot.image(Channel::Luma);
     let inside = shot.mask.eroded(kernel.radius());
-    let response = kernel.apply(&image);
-    mach_band_strength(&response, &inside, &edges(s), kernel.sigma())
+    let edges = edges(s);
+    let reach = (kernel.sigma() * (1.0 + SURROUND)).ceil() as isize + 1;
+    let mut near = Mask::from_fn(image.width(), image.height(), |_, _| false);
+    for e in &edges {
+        for p in e.points(0.5) {
+            let (x, y) = (p.x.floor() as isize, p.y.floor() as isize);
+            for qy in y - reach..=y + reach {
+                for qx in x - reach..=x + reach {
+                    if qx >= 0 && qy >= 0 && inside.get(qx as usize, qy as usize) {
+                        near.set(qx as usize, qy as usize, true);
+                    }
+                }
+            }
+        }
+    }
+    let response = Image::from_fn(image.width(), image.height(), |x, y| {
+        if near.get(x, y) {
+            kernel.response_at(&image, x, y)
+        } else {
+            0.0
+        }
+    });
+    mach_band_strength(&response, &inside, &edges, kernel.sigma())
 }
 
 /// The highlight error of the core's frame of `s` (red channel) against
