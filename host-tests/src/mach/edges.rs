@@ -103,3 +103,52 @@ pub fn polygon_edges(scene: &Scene, mesh: &Mesh, min_angle: f64) -> Vec<ScreenEd
     edges.sort_by_key(|e| e.vertices);
     edges
 }
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::PI;
+
+    use super::*;
+    use crate::mach::cylinder_scene;
+    use crate::oracle3d::{Cull, Shading};
+    use crate::scene3d::material;
+
+    #[test]
+    fn a_cylinders_edges_are_its_vertical_sides_not_its_diagonals() {
+        let s = cylinder_scene(8, Shading::Gouraud, 0);
+        let edges = polygon_edges(s.oracle(), &s.meshes[0].mesh, COPLANAR);
+        // Four facets face the camera: three edges between them.
+        assert_eq!(edges.len(), 3, "{edges:?}");
+        for e in &edges {
+            assert!((e.dihedral - PI / 4.0).abs() < 1e-4, "{e:?}");
+            assert!((e.a.x - e.b.x).abs() <= 1.0 / 16.0, "{e:?} is not vertical");
+            assert!((e.a.y - e.b.y).abs() > 100.0, "{e:?} is no side");
+            assert!((e.intensity[0] - e.intensity[1]).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn a_planar_quad_has_none() {
+        let s = cylinder_scene(8, Shading::Gouraud, 0);
+        let quad = Mesh::new(
+            vec![
+                DVec3::new(-1.0, -1.0, 0.0),
+                DVec3::new(1.0, -1.0, 0.0),
+                DVec3::new(1.0, 1.0, 0.0),
+                DVec3::new(-1.0, 1.0, 0.0),
+            ],
+            vec![DVec3::Z; 4],
+            vec![[0, 1, 2], [0, 2, 3]],
+            material(0.1, 0.9, 0.0, 1, DVec3::ONE),
+            Shading::Gouraud,
+            Cull::Back,
+        );
+        assert!(polygon_edges(s.oracle(), &quad, COPLANAR).is_empty());
+        // Folded along its diagonal, it has one.
+        let mut folded = quad;
+        folded.positions[3].z = 0.5;
+        let edges = polygon_edges(s.oracle(), &folded, COPLANAR);
+        assert_eq!(edges.len(), 1);
+        assert_eq!(edges[0].vertices, [0, 2]);
+    }
+}
