@@ -20,7 +20,7 @@ pub struct Levels {
 }
 
 impl Levels {
-    /// The full sweep (about a minute in release).
+    /// The full sweep (about 20 s in release).
     pub fn full() -> Self {
         Self {
             slices: vec![6, 8, 10, 12, 16, 24, 32, 48, 64],
