@@ -548,7 +548,7 @@ fn log_ticks(range: &Range<f64>) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// A tick label: three significant digits, trailing zeros dropped.
-fn tick(v: f64) -> String {
+pub fn tick(v: f64) -> String {
     let text = significant(v, 3);
     if text.contains('.') {
         text.trim_end_matches('0').trim_end_matches('.').to_owned()

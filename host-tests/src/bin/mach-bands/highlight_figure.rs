@@ -8,9 +8,8 @@ use fixel_host_tests::oracle3d::Shading;
 use plotters::prelude::*;
 
 use crate::canvas::{Canvas, Picture};
-use crate::style::{
-    padded_range, tick, AXIS, CAPTION, FONT, GOURAUD, LABEL, MARK, ORACLE, PHONG, TITLE,
-};
+use crate::chart::{legend, points, profile_chart};
+use crate::style::{padded_range, CAPTION, FONT, GOURAUD, MARK, ORACLE, PHONG, TITLE};
 
 /// The sphere's stacks.
 pub const STACKS: u32 = 8;
@@ -88,49 +87,25 @@ pub fn write(path: &Path) -> Result<Peaks, Box<dyn std::error::Error>> {
             .ok_or("empty row")?;
         let x0 = rows.iter().map(|r| r.x0).min().unwrap_or(0) as f64 - 3.0;
         let x1 = rows.iter().map(|r| r.x0 + r.values.len()).max().unwrap_or(0) as f64 + 3.0;
-        let mut chart = ChartBuilder::on(&bottom)
-            .caption(
-                format!(
+        let mut chart = profile_chart(
+            &bottom,
+            &format!(
                     "red channel = the specular term alone, along row {row} (through the oracle's peak at x = {})",
                     hg.at.0
                 ),
-                (FONT, CAPTION),
-            )
-            .margin(14)
-            .x_label_area_size(48)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y)?;
-        chart
-            .configure_mesh()
-            .x_desc("x (pixels)")
-            .y_desc("red (8-bit steps)")
-            .axis_desc_style((FONT, AXIS))
-            .label_style((FONT, LABEL))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
-            .light_line_style(RGBColor(246, 246, 246))
-            .bold_line_style(RGBColor(225, 225, 225))
-            .draw()?;
+            "red (8-bit steps)",
+            x0..x1,
+            y,
+        )?;
         for (profile, colour, name, width) in &lines {
             let Some(r) = profile else { continue };
             let (colour, width) = (*colour, *width);
-            let points = r
-                .values
-                .iter()
-                .enumerate()
-                .map(|(i, &v)| ((r.x0 + i) as f64 + 0.5, v));
             chart
-                .draw_series(LineSeries::new(points, colour.stroke_width(width)))?
+                .draw_series(LineSeries::new(points(r), colour.stroke_width(width)))?
                 .label(*name)
                 .legend(move |(x, y)| PathElement::new([(x - 12, y), (x + 12, y)], colour.stroke_width(width)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font((FONT, LABEL))
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(160, 160, 160))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     })?;
     for (shot, &(x, y)) in [&g, &p].iter().zip(&frames_at) {

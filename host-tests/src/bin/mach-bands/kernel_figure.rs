@@ -7,6 +7,7 @@ use fixel_host_tests::mach::{log_value, LogKernel, Shot};
 use plotters::prelude::*;
 
 use crate::canvas::{Area, Canvas, Drawn, Picture};
+use crate::chart::legend;
 use crate::colormap::{colour, signed_sqrt};
 use crate::hat::{hat_scene, ELEVATION};
 use crate::style::{tick, AXIS, CAPTION, FONT, LABEL, TITLE};
@@ -196,13 +197,7 @@ fn row(area: &Area<'_>, kernel: &LogKernel) -> Drawn {
         }))?
         .label("samples (stems)")
         .legend(|(x, y)| Circle::new((x, y), 5, colour(-1.0).filled()));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .label_font((FONT, LABEL))
-        .background_style(WHITE.mix(0.9))
-        .border_style(RGBColor(160, 160, 160))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::LowerRight)?;
     Ok(())
 }
 

@@ -17,6 +17,7 @@
 
 mod args;
 mod canvas;
+mod chart;
 mod colormap;
 mod hat;
 mod highlight_figure;

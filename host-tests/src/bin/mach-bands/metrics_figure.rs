@@ -9,6 +9,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
 use crate::canvas::{Area, Canvas, Drawn};
+use crate::chart::legend;
 use crate::style::{
     log_keys, log_range, method_colour, padded_range, tick, title_case, AXIS, CAPTION, FLAT, FONT,
     LABEL, PHONG, TITLE,
@@ -237,12 +238,6 @@ where
                 + Circle::new((0, 0), 4, colour.mix(hidden).filled())
         });
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, LABEL))
-        .background_style(WHITE.mix(0.9))
-        .border_style(RGBColor(160, 160, 160))
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     Ok(())
 }

@@ -10,11 +10,10 @@ use fixel_host_tests::oracle3d::Shading;
 use plotters::prelude::*;
 
 use crate::canvas::{Canvas, Picture};
+use crate::chart::{draw_edges, legend, points, profile_chart};
 use crate::profile_figure::{ROW, SLICES};
 use crate::scanline::crossings;
-use crate::style::{
-    padded_range, tick, AXIS, CAPTION, EDGE, FONT, GOURAUD, LABEL, MARK, PHONG, TITLE,
-};
+use crate::style::{padded_range, CAPTION, FONT, GOURAUD, MARK, PHONG, TITLE};
 
 /// The frames' magnification.
 const SCALE: usize = 2;
@@ -93,39 +92,14 @@ pub fn write(path: &Path) -> Result<(f64, f64), Box<dyn std::error::Error>> {
         let y = padded_range(all, 0.06).ok_or("empty profile")?;
         let x0 = rows.iter().map(|(r, _)| r.x0).min().unwrap_or(0) as f64 - 3.0;
         let x1 = rows.iter().map(|(r, _)| r.x0 + r.values.len()).max().unwrap_or(0) as f64 + 3.0;
-        let mut chart = ChartBuilder::on(&bottom)
-            .caption(
-                format!("row {ROW}, where the filter's window lies inside the surface: perceived (thick) and intensity (thin)"),
-                (FONT, CAPTION),
-            )
-            .margin(14)
-            .x_label_area_size(48)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y.clone())?;
-        chart
-            .configure_mesh()
-            .x_desc("x (pixels)")
-            .y_desc("8-bit steps")
-            .axis_desc_style((FONT, AXIS))
-            .label_style((FONT, LABEL))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
-            .light_line_style(RGBColor(246, 246, 246))
-            .bold_line_style(RGBColor(225, 225, 225))
-            .draw()?;
-        chart
-            .draw_series(edge_x.iter().map(|&x| {
-                PathElement::new([(x, y.start), (x, y.end)], EDGE.stroke_width(1))
-            }))?
-            .label("polygon edges")
-            .legend(|(x, y)| PathElement::new([(x, y - 8), (x, y + 8)], EDGE.stroke_width(1)));
-        let points = |r: &Profile| -> Vec<(f64, f64)> {
-            r.values
-                .iter()
-                .enumerate()
-                .map(|(i, &v)| ((r.x0 + i) as f64 + 0.5, v))
-                .collect()
-        };
+        let mut chart = profile_chart(
+            &bottom,
+            &format!("row {ROW}, where the filter's window lies inside the surface: perceived (thick) and intensity (thin)"),
+            "8-bit steps",
+            x0..x1,
+            y,
+        )?;
+        draw_edges(&mut chart, &edge_x, "polygon edges")?;
         for ((r, l), (colour, name)) in rows.iter().zip([(GOURAUD, "Gouraud"), (PHONG, "Phong")]) {
             chart
                 .draw_series(LineSeries::new(points(l), colour.mix(0.6).stroke_width(1)))?
@@ -136,13 +110,7 @@ pub fn write(path: &Path) -> Result<(f64, f64), Box<dyn std::error::Error>> {
                 .label(format!("{name}: perceived"))
                 .legend(move |(x, y)| PathElement::new([(x - 12, y), (x + 12, y)], colour.stroke_width(3)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .label_font((FONT, LABEL))
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(160, 160, 160))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         Ok(())
     })?;
     for (picture, &(x, y)) in pictures.iter().zip(&frames_at) {

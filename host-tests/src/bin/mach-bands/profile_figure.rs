@@ -8,10 +8,9 @@ use fixel_host_tests::oracle3d::Shading;
 use plotters::prelude::*;
 
 use crate::canvas::{Canvas, Picture};
+use crate::chart::{draw_edges, legend, points, profile_chart};
 use crate::scanline::crossings;
-use crate::style::{
-    padded_range, tick, AXIS, CAPTION, EDGE, FONT, GOURAUD, LABEL, MARK, PHONG, TITLE,
-};
+use crate::style::{padded_range, CAPTION, FONT, GOURAUD, MARK, PHONG, TITLE};
 
 /// The analysed row.
 pub const ROW: usize = 120;
@@ -74,39 +73,14 @@ pub fn write(path: &Path) -> Result<String, Box<dyn std::error::Error>> {
         let x1 = (g_row.x0 + g_row.values.len()).max(p_row.x0 + p_row.values.len()) as f64 + 4.0;
         let y = padded_range(g_row.values.iter().chain(&p_row.values).copied(), 0.08)
             .ok_or("empty profile")?;
-        let mut chart = ChartBuilder::on(&right)
-            .caption(
-                "luma of fixel's frames (8-bit steps) against x (pixels)",
-                (FONT, CAPTION),
-            )
-            .margin(14)
-            .x_label_area_size(48)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y.clone())?;
-        chart
-            .configure_mesh()
-            .x_desc("x (pixels)")
-            .y_desc("luma (8-bit steps)")
-            .axis_desc_style((FONT, AXIS))
-            .label_style((FONT, LABEL))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
-            .light_line_style(RGBColor(246, 246, 246))
-            .bold_line_style(RGBColor(225, 225, 225))
-            .draw()?;
-        chart
-            .draw_series(edge_x.iter().map(|&x| {
-                PathElement::new([(x, y.start), (x, y.end)], EDGE.stroke_width(1))
-            }))?
-            .label("polygon edges (from edges())")
-            .legend(|(x, y)| PathElement::new([(x, y - 8), (x, y + 8)], EDGE.stroke_width(1)));
-        let points = |r: &Profile| -> Vec<(f64, f64)> {
-            r.values
-                .iter()
-                .enumerate()
-                .map(|(i, &v)| ((r.x0 + i) as f64 + 0.5, v))
-                .collect()
-        };
+        let mut chart = profile_chart(
+            &right,
+            "luma of fixel's frames (8-bit steps) against x (pixels)",
+            "luma (8-bit steps)",
+            x0..x1,
+            y,
+        )?;
+        draw_edges(&mut chart, &edge_x, "polygon edges (from edges())")?;
         for (r, colour, name) in [(&p_row, PHONG, "Phong"), (&g_row, GOURAUD, "Gouraud")] {
             chart
                 .draw_series(LineSeries::new(points(r), colour.stroke_width(2)))?
@@ -134,13 +108,7 @@ pub fn write(path: &Path) -> Result<String, Box<dyn std::error::Error>> {
             }))?
             .label(format!("slope changes found, Phong ({})", p_changes.len()))
             .legend(|(x, y)| Cross::new((x, y), 6, RGBColor(0, 90, 60).stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .label_font((FONT, LABEL))
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(160, 160, 160))
-            .draw()?;
+        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         Ok(())
     })?;
     canvas.blit(&frame, frame_at.0, frame_at.1, SCALE);

@@ -3,7 +3,6 @@
 
 use std::ops::Range;
 
-use fixel_host_tests::report::write::significant;
 use plotters::style::RGBColor;
 
 /// The font every text is set in (registered by
@@ -48,15 +47,9 @@ pub fn title_case(name: &str) -> String {
     })
 }
 
-/// A tick label: three significant digits, trailing zeros dropped.
-pub fn tick(v: f64) -> String {
-    let text = significant(v, 3);
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        text
-    }
-}
+/// A tick label: the report's, three significant digits, trailing zeros
+/// dropped.
+pub use fixel_host_tests::report::write::tick;
 
 /// The labelled values of a log axis over `range`: 1, 2 and 5 of each
 /// decade (1 alone beyond four decades).
