@@ -14,7 +14,7 @@ use crate::style::{
     log_keys, log_range, method_colour, padded_range, tick, title_case, AXIS, CAPTION, FLAT, FONT,
     LABEL, PHONG, TITLE,
 };
-use crate::sweep::MACH_EXPONENT;
+use crate::sweep::{exponents, MACH_EXPONENT};
 
 /// The figure's size.
 const SIZE: (u32, u32) = (1440, 660);
@@ -87,13 +87,7 @@ fn mach_series(rows: &[Row]) -> Vec<Series> {
 /// The highlight panel's lines: Gouraud at each exponent, flat and Phong
 /// at [`MACH_EXPONENT`].
 fn highlight_series(rows: &[Row]) -> Vec<Series> {
-    let mut exponents: Vec<u32> = rows
-        .iter()
-        .filter(|r| r.surface == "sphere")
-        .map(|r| r.n)
-        .collect();
-    exponents.sort_unstable();
-    exponents.dedup();
+    let exponents = exponents(rows);
     let mut out: Vec<Series> = exponents
         .iter()
         .zip(GOURAUD_SHADES.iter().cycle())

@@ -47,6 +47,18 @@ impl Levels {
     }
 }
 
+/// The sphere's exponents among `rows`, ascending, each once.
+pub fn exponents(rows: &[Row]) -> Vec<u32> {
+    let mut n: Vec<u32> = rows
+        .iter()
+        .filter(|r| r.surface == "sphere")
+        .map(|r| r.n)
+        .collect();
+    n.sort_unstable();
+    n.dedup();
+    n
+}
+
 /// Every row of `levels`: the cylinder's, then the sphere's by stacks and
 /// exponent; `progress` hears of each step before it runs.
 pub fn run(levels: &Levels, kernel: &LogKernel, mut progress: impl FnMut(&str)) -> Vec<Row> {

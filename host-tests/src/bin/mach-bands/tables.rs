@@ -6,6 +6,8 @@ use std::fmt::Write as _;
 use fixel_host_tests::mach::Row;
 use fixel_host_tests::report::write::significant;
 
+use crate::sweep::exponents;
+
 /// `metrics.json`: every row, pretty-printed.
 pub fn json(rows: &[Row]) -> serde_json::Result<String> {
     let mut text = serde_json::to_string_pretty(rows)?;
@@ -72,24 +74,10 @@ pub fn markdown(rows: &[Row], turns: u32) -> String {
     for r in rows.iter().filter(|r| r.surface == "cylinder") {
         line(
             &mut out,
-            &[
-                r.level.to_string(),
-                r.triangles.to_string(),
-                r.method.to_owned(),
-                number(r.mach_mean),
-                number(r.mach_max),
-                r.edge_samples.to_string(),
-            ],
+            &[&mach_cells(r)[..], &[r.edge_samples.to_string()]].concat(),
         );
     }
-    let mut exponents: Vec<u32> = rows
-        .iter()
-        .filter(|r| r.surface == "sphere")
-        .map(|r| r.n)
-        .collect();
-    exponents.sort_unstable();
-    exponents.dedup();
-    for n in exponents {
+    for n in exponents(rows) {
         let _ = writeln!(
             out,
             "\n## Sphere, n = {n} (mean over {turns} orientations)\n"
@@ -112,19 +100,30 @@ pub fn markdown(rows: &[Row], turns: u32) -> String {
             line(
                 &mut out,
                 &[
-                    r.level.to_string(),
-                    r.triangles.to_string(),
-                    r.method.to_owned(),
-                    number(r.mach_mean),
-                    number(r.mach_max),
-                    number(r.reference_peak),
-                    number(r.peak),
-                    number(r.highlight_lost),
-                ],
+                    &mach_cells(r)[..],
+                    &[
+                        number(r.reference_peak),
+                        number(r.peak),
+                        number(r.highlight_lost),
+                    ],
+                ]
+                .concat(),
             );
         }
     }
     out
+}
+
+/// The cells every table starts a row with: level, triangles, method and
+/// the Mach-band strength.
+fn mach_cells(r: &Row) -> [String; 5] {
+    [
+        r.level.to_string(),
+        r.triangles.to_string(),
+        r.method.to_owned(),
+        number(r.mach_mean),
+        number(r.mach_max),
+    ]
 }
 
 #[cfg(test)]
