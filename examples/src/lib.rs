@@ -1,7 +1,7 @@
 //! Host-side tools around the fixel rasterizer: the `fixel-render` command
 //! and the demos.
 //!
-//! - [`scene`]: the JSON scene format of DESIGN.md, screen-space triangles or
+//! - [`scene`]: the JSON scene format of the contract (ARCHITECTURE.md), screen-space triangles or
 //!   3D scenes (camera, lights, materials, meshes), parsed and checked so
 //!   that every error names its key path; its docs list every key and its
 //!   default;

@@ -4,7 +4,7 @@
 //! - [`uv_sphere`]: a closed UV sphere with shared poles and analytic normals
 //!   (the layout of the core's [`fixel::surface::uv_sphere`], which scenes
 //!   use; this one is its `f64` reference);
-//! - [`averaged_normals`]: area-weighted vertex normals (DESIGN.md,
+//! - [`averaged_normals`]: area-weighted vertex normals (ARCHITECTURE.md,
 //!   "Illumination": for surfaces without an analytic normal);
 //! - [`MeshData`]: owned `I16F16` positions, `I2F30` unit normals and `u16`
 //!   index triples, lent to the core as a [`Mesh`].

@@ -11,12 +11,12 @@ use common::{depth_samples, fixel_render, rgba_pixels, stderr, TempDir};
 use fixel::fixed::types::I16F16;
 use fixel::{Exact, Fast, Frame, Interpolation, Rasterizer, Rgba, ScreenVertex, Shading, Z_FAR};
 
-/// The scene file that is DESIGN.md's example.
+/// The scene file that is the contract's example.
 fn design_example_file() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/triangles.json")
 }
 
-/// DESIGN.md's example, rendered in-process by the core with 4 subpixel bits.
+/// the contract's example, rendered in-process by the core with 4 subpixel bits.
 fn design_example_frame<M: Interpolation>() -> Frame<64, 48> {
     let v = |x: f64, y: f64, z, c| {
         ScreenVertex::new(
@@ -41,7 +41,7 @@ fn design_example_frame<M: Interpolation>() -> Frame<64, 48> {
     frame
 }
 
-/// Renders DESIGN.md's example with the CLI and checks both PNGs against the
+/// Renders the contract's example with the CLI and checks both PNGs against the
 /// core's frame, sample for sample.
 fn check_design_example<M: Interpolation>(mode_args: &[&str]) -> (Vec<[u8; 4]>, Vec<u16>) {
     let dir = TempDir::new("design");
@@ -329,7 +329,7 @@ fn an_unknown_mode_is_a_usage_error() {
     );
 }
 
-/// DESIGN.md's 3D example with `replace` applied to its text.
+/// the contract's 3D example with `replace` applied to its text.
 fn design_3d(replace: &[(&str, &str)]) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/design.json");
     let mut text = fs::read_to_string(path).expect("read design.json");

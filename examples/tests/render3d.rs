@@ -190,7 +190,7 @@ fn flat_gouraud_and_phong_cover_the_same_samples_and_shade_them_differently() {
     }
 }
 
-/// The Phong model of DESIGN.md in f64 at the point of the reference sphere
+/// The Phong model of the contract (ARCHITECTURE.md) in f64 at the point of the reference sphere
 /// (radius 1 at the origin) seen through `pixel`, or `None` off the
 /// sphere: the highest value any pixel can show.
 fn reference_phong_f64(pixel: [f64; 2], world: &World) -> Option<[f64; 3]> {

@@ -1,4 +1,4 @@
-//! 3D scene files: every key family is parsed into what DESIGN.md says it
+//! 3D scene files: every key family is parsed into what the contract (ARCHITECTURE.md) says it
 //! means, and every bad value is refused naming its key path.
 
 use std::fs;
@@ -533,7 +533,7 @@ fn syntax_errors_in_3d_keys_give_line_and_column() {
 fn the_shipped_3d_scenes_are_what_they_claim() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
     let read = |name: &str| fs::read_to_string(dir.join(name)).unwrap();
-    // design.json is DESIGN.md's example, key for key.
+    // design.json is the contract's example, key for key.
     let design: Value = serde_json::from_str(&read("design.json")).unwrap();
     let expected = json!({
         "width": 320, "height": 240,

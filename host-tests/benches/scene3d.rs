@@ -1,5 +1,5 @@
-//! Frame time of the reference scene (see
-//! `fixel_host_tests::scene3d::reference_scene`): a 960-triangle UV sphere
+//! Frame time of the benchmark sphere (see
+//! `fixel_host_tests::scene3d::benchmark_sphere`): a 960-triangle UV sphere
 //! at 320 x 240, one directional light, ambient + diffuse + specular with
 //! n = 32, back faces culled, shaded flat, Gouraud and Phong, in exact and
 //! fast mode, without and with the vertex cache. The frame clear is part
@@ -13,17 +13,17 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fixel::pipeline::{draw_mesh, draw_mesh_cached, VertexSlot};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ};
 use fixel_host_tests::oracle3d::Shading;
-use fixel_host_tests::scene3d::reference_scene;
+use fixel_host_tests::scene3d::benchmark_sphere;
 
 fn frame_time<M: Interpolation>(c: &mut Criterion, mode: &str, shading: Shading) {
-    let scene = reference_scene(shading);
+    let scene = benchmark_sphere(shading);
     let camera = scene.camera().expect("camera");
     let lights = scene.lights(&camera).expect("lights");
     let storage = scene.meshes[0].storage();
     let draw = scene.draw(0, &storage).expect("mesh");
     let raster = Rasterizer::<M, 4>::new();
     let mut pixels = vec![RgbaZ::cleared(Rgba::BLACK); 320 * 240];
-    let name = format!("reference/{shading:?}/{mode}").to_lowercase();
+    let name = format!("benchmark/{shading:?}/{mode}").to_lowercase();
     c.bench_function(&name, |b| {
         b.iter(|| {
             pixels.fill(RgbaZ::cleared(Rgba::BLACK));

@@ -14,7 +14,7 @@ use fixel::target::convert::{flush_as, Conversion};
 use fixel::target::double::{DoubleBuffer, DoubleBufferError, FrontPixel};
 use fixel::{Exact, FrameBuf, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading, SizeError, Target};
 use fixel_host_tests::oracle3d::Shading as Method3d;
-use fixel_host_tests::scene3d::{reference_scene, Scene3d};
+use fixel_host_tests::scene3d::{benchmark_sphere, Scene3d};
 
 const BACKGROUND: Rgba = Rgba::new(10, 20, 30, 40);
 
@@ -67,7 +67,7 @@ fn one_fill<C: Clone>(r: &Recorder<C>, w: u16, h: u16) -> Vec<C> {
 /// G, B, A and Z; while the next frame is drawn the front does not change.
 #[test]
 fn presented_frames_equal_frame_buf_renders() {
-    let scenes = [Method3d::Gouraud, Method3d::Phong, Method3d::Gouraud].map(reference_scene);
+    let scenes = [Method3d::Gouraud, Method3d::Phong, Method3d::Gouraud].map(benchmark_sphere);
     let (w, h) = (scenes[0].scene.width, scenes[0].scene.height);
     let n = usize::from(w) * usize::from(h);
     let want: Vec<Vec<RgbaZ>> = scenes.iter().map(frame_buf_render).collect();
@@ -137,7 +137,7 @@ fn display_color_fronts_equal_flush_as_of_the_render() {
         assert_eq!(one_fill(&display, w, h), expected, "{conversion:?}");
     }
     for method in [Method3d::Gouraud, Method3d::Phong] {
-        let s = reference_scene(method);
+        let s = benchmark_sphere(method);
         let mut want = frame_buf_render(&s);
         for conversion in [Conversion::Nearest, Conversion::Ordered] {
             check::<Rgb565>(&s, &mut want, conversion);
@@ -152,7 +152,7 @@ fn display_color_fronts_equal_flush_as_of_the_render() {
 /// `flush_as` of the plain render sends, in one `fill_contiguous` call.
 #[test]
 fn rgba_front_flushes_like_the_render() {
-    let s = reference_scene(Method3d::Phong);
+    let s = benchmark_sphere(Method3d::Phong);
     let (w, h) = (s.scene.width, s.scene.height);
     let mut want = frame_buf_render(&s);
     let n = want.len();

@@ -4,7 +4,7 @@
 //! to cross the screen edges and the guard band), one to four directional
 //! and point lights, local and infinite viewers, exponents 1 to 1024.
 //!
-//! Bounds (DESIGN.md, "Accuracy"): each snapped vertex within one subpixel
+//! Bounds (ARCHITECTURE.md, "Accuracy"): each snapped vertex within one subpixel
 //! unit of the f64 projection, vertex Z within 1 of the f64 depth;
 //! coverage identical; flat and Gouraud colors within 1 LSB, Phong within
 //! 2 LSB, of the oracle's unrounded values.
@@ -140,12 +140,12 @@ fn phong_fast_matches_the_oracle() {
 
 #[test]
 fn the_reference_and_design_scenes_match_the_oracle() {
-    use fixel_host_tests::scene3d::{design_scene, reference_scene};
+    use fixel_host_tests::scene3d::{benchmark_sphere, design_scene};
     let mut scenes: Vec<(String, _)> = [Shading::Flat, Shading::Gouraud, Shading::Phong]
         .into_iter()
-        .map(|s| (format!("reference {s:?}"), reference_scene(s)))
+        .map(|s| (format!("reference {s:?}"), benchmark_sphere(s)))
         .collect();
-    scenes.push(("DESIGN.md".into(), design_scene()));
+    scenes.push(("contract example".into(), design_scene()));
     for (name, scene) in &scenes {
         for fast_mode in [false, true] {
             let c = if fast_mode {

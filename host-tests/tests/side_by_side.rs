@@ -1,5 +1,5 @@
 //! `euc` and the host tests' straightforward `f32` rasterizer against the
-//! f64 oracle on the reference scene: coverage, colour errors, holes and
+//! f64 oracle on the benchmark sphere: coverage, colour errors, holes and
 //! overlaps, and the report's records.
 
 use fixel_host_tests::f32raster::{self, Probe, Scene32, Target32};
@@ -7,7 +7,7 @@ use fixel_host_tests::oracle3d::{Cull, Shading};
 use fixel_host_tests::report::side::{
     measure_euc, measure_f32, oracle_reference, side_by_side, EucScene, Measured,
 };
-use fixel_host_tests::scene3d::{reference_scene, Scene3d};
+use fixel_host_tests::scene3d::{benchmark_sphere, Scene3d};
 
 const METHODS: [Shading; 3] = [Shading::Flat, Shading::Gouraud, Shading::Phong];
 
@@ -21,9 +21,9 @@ fn both(s: &Scene3d) -> [(&'static str, Measured); 2] {
 }
 
 #[test]
-fn both_draw_the_reference_scene_close_to_the_oracle() {
+fn both_draw_the_benchmark_sphere_close_to_the_oracle() {
     for method in METHODS {
-        for (name, m) in both(&reference_scene(method)) {
+        for (name, m) in both(&benchmark_sphere(method)) {
             let j = &m.judgement;
             let what = format!("{name} {method:?}: {j:?}");
             // The sphere covers 17432 pixels.
@@ -69,7 +69,7 @@ fn an_odd_target_puts_shared_edges_on_pixel_centres() {
     // 321 x 241: the meridian facing the camera projects onto x = 160.5
     // and the equator onto y = 120.5, pixel centres. The inclusive edge
     // test of both renderers (no top-left rule) draws such pixels twice.
-    let mut s = reference_scene(Shading::Gouraud);
+    let mut s = benchmark_sphere(Shading::Gouraud);
     s.scene.width = 321;
     s.scene.height = 241;
     let [(_, euc), (_, f32)] = both(&s);
@@ -94,7 +94,7 @@ fn an_odd_target_puts_shared_edges_on_pixel_centres() {
 fn without_culling_both_counters_see_the_back_faces() {
     // A check of the counting itself: with no culling every pixel of the
     // sphere is covered by a front and a back face.
-    let mut s = reference_scene(Shading::Flat);
+    let mut s = benchmark_sphere(Shading::Flat);
     s.meshes[0].mesh.cull = Cull::None;
     let scene = Scene32::new(&s);
     let mut target = Target32::new(scene.width, scene.height);
@@ -114,8 +114,8 @@ fn without_culling_both_counters_see_the_back_faces() {
 
 #[test]
 fn side_by_side_gives_one_record_for_each_renderer() {
-    let s = reference_scene(Shading::Phong);
-    let records = side_by_side("reference", &s, "phong", 3);
+    let s = benchmark_sphere(Shading::Phong);
+    let records = side_by_side("benchmark sphere", &s, "phong", 3);
     let names: Vec<&str> = records.iter().map(|r| r.renderer.as_str()).collect();
     assert_eq!(names, ["euc", "f32"]);
     for r in &records {
@@ -125,7 +125,7 @@ fn side_by_side_gives_one_record_for_each_renderer() {
         );
         assert_eq!(r.scenes.len(), 1);
         let sc = &r.scenes[0];
-        assert_eq!(sc.scene, "reference");
+        assert_eq!(sc.scene, "benchmark sphere");
         assert!(sc.median_ms > 0.0 && r.median_ms == sc.median_ms);
         assert_eq!(sc.holes_and_overlaps, Some(0));
         assert_eq!(sc.coverage_mismatches, 0);

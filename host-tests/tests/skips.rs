@@ -9,7 +9,7 @@ use fixel::raster::DepthMode;
 use fixel::{Exact, Fast, Interpolation, Rgba, RgbaZ};
 use fixel_host_tests::oracle3d::{Cull, Light, Projection, Shading, Viewer};
 use fixel_host_tests::scene3d::{
-    compare_with, design_scene, random_scene, reference_scene, render, uv_sphere, Scene3d,
+    benchmark_sphere, compare_with, design_scene, random_scene, render, uv_sphere, Scene3d,
 };
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
@@ -120,8 +120,8 @@ fn exact_skips_on<M: Interpolation>(s: &Scene3d, what: &str) -> usize {
 fn exact_skips_draw_the_general_frame() {
     let mut covered = 0;
     for shading in METHODS {
-        covered += exact_skips_on::<Exact>(&reference_scene(shading), "reference");
-        covered += exact_skips_on::<Fast>(&reference_scene(shading), "reference, fast");
+        covered += exact_skips_on::<Exact>(&benchmark_sphere(shading), "benchmark sphere");
+        covered += exact_skips_on::<Fast>(&benchmark_sphere(shading), "benchmark sphere, fast");
     }
     covered += exact_skips_on::<Exact>(&design_scene(), "design");
     let mut rng = Pcg64::seed_from_u64(0x5c1f);

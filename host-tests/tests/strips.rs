@@ -11,7 +11,7 @@ use fixel::pipeline::{RowSpan, VertexSlot};
 use fixel::target::band::{Band, BandError};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
 use fixel_host_tests::oracle3d::Shading as Method3d;
-use fixel_host_tests::scene3d::{design_scene, random_scene, reference_scene, Scene3d};
+use fixel_host_tests::scene3d::{benchmark_sphere, design_scene, random_scene, Scene3d};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -388,9 +388,9 @@ fn bands_equal_frame_any<M: Interpolation>(
 }
 
 #[test]
-fn reference_scene_bands_equal_the_frame() {
+fn benchmark_sphere_bands_equal_the_frame() {
     for method in [Method3d::Flat, Method3d::Gouraud, Method3d::Phong] {
-        let s = reference_scene(method);
+        let s = benchmark_sphere(method);
         let heights = band_heights(s.scene.height);
         for vertices in ALL_VERTICES {
             for &bh in &heights {

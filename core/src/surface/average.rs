@@ -1,4 +1,4 @@
-//! Area-weighted vertex normals of any indexed triangle mesh (DESIGN.md,
+//! Area-weighted vertex normals of any indexed triangle mesh (ARCHITECTURE.md,
 //! "Illumination": where no analytic normal is known).
 //!
 //! A vertex's normal is the sum of the unnormalized face normals

@@ -23,7 +23,7 @@ pub struct RgbaZ {
     pub z: u16,
 }
 
-// The 48-bit budget of DESIGN.md: a frame must never grow past it silently.
+// The 48-bit budget of the contract (ARCHITECTURE.md): a frame must never grow past it silently.
 const _: () = assert!(core::mem::size_of::<RgbaZ>() == 6);
 const _: () = assert!(core::mem::align_of::<RgbaZ>() == 2);
 

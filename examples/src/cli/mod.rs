@@ -48,8 +48,8 @@ Options:
 
 No two output files may be the same; the hash is printed after they are written.
 
-The scene format is described in DESIGN.md, section \"Scene files\": screen-space
-`triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
+The scene format is described in fixel's ARCHITECTURE.md, section \"Scene
+files\": screen-space `triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
 `materials` and `meshes`. 3D defaults: no ambient light, no lights, viewer
 \"local\", camera up [0, 1, 0], material colors [1, 1, 1] and alpha 1, shading
 \"gouraud\", normals \"analytic\" for generated surfaces and averaged for

@@ -19,7 +19,7 @@ pub(super) struct SceneFile {
     pub background: [u8; 4],
     /// The screen-space triangles; required unless the scene is 3D.
     pub triangles: Option<Vec<TriangleFile>>,
-    // The keys of DESIGN.md's 3D scenes. (Not a flattened struct: flattening
+    // The keys of the contract's 3D scenes. (Not a flattened struct: flattening
     // buffers the map and loses the line and column of later errors.)
     pub camera: Option<CameraFile>,
     pub ambient: Option<[f64; 3]>,
@@ -30,7 +30,7 @@ pub(super) struct SceneFile {
 }
 
 impl SceneFile {
-    /// The 3D keys present, in the order DESIGN.md lists them.
+    /// The 3D keys present, in the order the contract lists them.
     pub fn three_d_keys(&self) -> Vec<&'static str> {
         [
             (self.camera.is_some(), "camera"),

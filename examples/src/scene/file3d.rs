@@ -1,5 +1,5 @@
 //! The 3D keys of a scene file as JSON spells them, before any range is
-//! checked (DESIGN.md: "3D scenes add camera, ambient, lights, materials and
+//! checked (ARCHITECTURE.md: "3D scenes add camera, ambient, lights, materials and
 //! meshes").
 //!
 //! Like the screen-space structs, every struct denies unknown fields. Keys

@@ -1,7 +1,7 @@
 //! Scene files: parsing, validation and the checked scenes, screen-space
 //! ([`Scene`]) or 3D ([`World`]).
 //!
-//! A scene file is the JSON format of DESIGN.md's "Scene files" section.
+//! A scene file is the JSON format of the contract's "Scene files" section (ARCHITECTURE.md).
 //! A screen-space scene lists triangles in pixels:
 //!
 //! ```json
@@ -14,7 +14,7 @@
 //!
 //! A file with any of the 3D keys (`camera`, `ambient`, `lights`, `viewer`,
 //! `materials`, `meshes`) is a 3D scene ([`World`]); it may not also have
-//! `triangles`. `examples/scenes/design.json` is DESIGN.md's example.
+//! `triangles`. `examples/scenes/design.json` is the contract's example.
 //!
 //! # 3D keys and their defaults
 //!

@@ -1,4 +1,4 @@
-//! Draws the reference scene once (frame clear included), for counting
+//! Draws the benchmark sphere once (frame clear included), for counting
 //! instructions under `valgrind --tool=callgrind`:
 //!
 //! ```text
@@ -14,7 +14,7 @@ use std::process::ExitCode;
 use fixel::pipeline::{draw_mesh, draw_mesh_cached, DrawStats, MeshDraw, VertexSlot};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ};
 use fixel_host_tests::oracle3d::Shading;
-use fixel_host_tests::scene3d::{reference_scene, Scene3d, LIGHTS};
+use fixel_host_tests::scene3d::{benchmark_sphere, Scene3d, LIGHTS};
 
 /// The counted part: clear, then draw.
 #[inline(never)]
@@ -51,7 +51,7 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let scene = reference_scene(shading);
+    let scene = benchmark_sphere(shading);
     let storage = scene.meshes[0].storage();
     let draw = scene.draw(0, &storage).expect("mesh");
     let mut pixels = vec![RgbaZ::cleared(Rgba::BLACK); 320 * 240];

@@ -19,7 +19,7 @@ use fixel::target::band::Band;
 use fixel::{Fast, FrameBuf, Rasterizer, Rgba, RgbaZ, Target};
 use fixel_host_tests::oracle3d::{Light, Shading, Viewer};
 use fixel_host_tests::report::measure::median;
-use fixel_host_tests::scene3d::{reference_scene, uv_sphere, Scene3d, LIGHTS};
+use fixel_host_tests::scene3d::{benchmark_sphere, uv_sphere, Scene3d, LIGHTS};
 use glam::DVec3;
 
 const OPAQUE: Rgba = Rgba::new(0, 0, 0, 255);
@@ -59,7 +59,7 @@ fn without(f: impl Fn(&mut Skips)) -> DrawOptions {
 }
 
 fn reference_without_specular(shading: Shading) -> Scene3d {
-    let mut s = reference_scene(shading);
+    let mut s = benchmark_sphere(shading);
     s.meshes[0].mesh.material.ks = 0.0;
     s
 }
@@ -68,7 +68,7 @@ fn reference_without_specular(shading: Shading) -> Scene3d {
 /// directional light and the infinite viewer, n = 256: a small highlight
 /// on triangles of about 22 pixels.
 fn fine_sphere() -> Scene3d {
-    let mut s = reference_scene(Shading::Phong);
+    let mut s = benchmark_sphere(Shading::Phong);
     s.scene.camera.eye = DVec3::new(0.0, 0.0, 2.6);
     s.scene.viewer = Viewer::Infinite;
     s.scene.lights = vec![Light::Directional {
@@ -95,7 +95,7 @@ fn cases() -> Vec<Case> {
         Case {
             name: "kernels-phong",
             what: "Phong, n = 32, directional light (no attenuation)",
-            scene: reference_scene(Shading::Phong),
+            scene: benchmark_sphere(Shading::Phong),
             on: all,
             off: no_kernels,
         },
@@ -109,21 +109,21 @@ fn cases() -> Vec<Case> {
         Case {
             name: "early-reject",
             what: "Gouraud: back faces dropped before lighting and setup",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: all,
             off: frame(without(|s| s.early_reject = false)),
         },
         Case {
             name: "pixel-loops",
             what: "Gouraud: the pixel loop compiled for its operations",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: all,
             off: frame(without(|s| s.pixel_loops = false)),
         },
         Case {
             name: "depth-write",
             what: "Gouraud, one convex mesh: no depth test (Z written)",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: frame(DrawOptions {
                 depth: DepthMode::Write,
                 ..DrawOptions::DEFAULT
@@ -133,7 +133,7 @@ fn cases() -> Vec<Case> {
         Case {
             name: "no-alpha",
             what: "Gouraud, opaque target: A not written",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: frame(DrawOptions {
                 write_alpha: false,
                 ..DrawOptions::DEFAULT
@@ -143,7 +143,7 @@ fn cases() -> Vec<Case> {
         Case {
             name: "no-depth",
             what: "Gouraud, depth unread: no test, no Z write, no Z clear",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: Draw::Frame {
                 options: DrawOptions {
                     depth: DepthMode::Off,
@@ -166,7 +166,7 @@ fn cases() -> Vec<Case> {
         Case {
             name: "band-bins",
             what: "Gouraud in 16-row bands: each band visits its triangles only",
-            scene: reference_scene(Shading::Gouraud),
+            scene: benchmark_sphere(Shading::Gouraud),
             on: Draw::Bands { binned: true },
             off: Draw::Bands { binned: false },
         },

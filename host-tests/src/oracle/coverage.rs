@@ -27,7 +27,7 @@ pub fn edge_function(a: DVec2, b: DVec2, p: DVec2) -> f64 {
 }
 
 /// Whether the edge `a`-`b` of a triangle whose third vertex is `c` is a top
-/// or a left edge (DESIGN.md, y down): a top edge is exactly horizontal with
+/// or a left edge (ARCHITECTURE.md, y down): a top edge is exactly horizontal with
 /// `c` below it; a left edge is not horizontal and has the interior on its
 /// right when walked from its lower end to its upper end.
 ///

@@ -1,5 +1,5 @@
 //! The camera: `gluLookAt`, `gluPerspective`, symmetric `glOrtho`, the
-//! viewport and the 16-bit depth mapping, in f64 (DESIGN.md, "Camera" and
+//! viewport and the 16-bit depth mapping, in f64 (ARCHITECTURE.md, "Camera" and
 //! "Depth").
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
@@ -112,7 +112,7 @@ pub fn depth(z_ndc: f64) -> f64 {
 ///
 /// Near-plane clipping keeps `z_ndc >= -1`; the far plane is not clipped,
 /// so a vertex beyond it (of a triangle that crosses it) saturates at 65535
-/// (see [`crate::oracle3d`], "Rules where DESIGN.md is silent").
+/// (see [`crate::oracle3d`], "Rules where the contract is silent").
 pub fn vertex_z(z_ndc: f64) -> u16 {
     // The clamp keeps the value in u16's range before the cast.
     round_half_up(depth(z_ndc)).clamp(0.0, 65535.0) as u16

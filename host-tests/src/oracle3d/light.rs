@@ -1,4 +1,4 @@
-//! Lights, materials and the Phong illumination model of DESIGN.md, in f64.
+//! Lights, materials and the Phong illumination model of the contract (ARCHITECTURE.md), in f64.
 //!
 //! Lighting is done in view space: the scene's world-space light directions
 //! and positions are moved there by the view matrix ([`ViewLights::new`]),
@@ -154,7 +154,7 @@ impl ViewLights {
             }
             let v_r = 2.0 * cos_alpha * n - v_l;
             let cos_psi = v_r.dot(v_e).max(0.0);
-            // n <= 2^31 - 1 for any exponent a scene uses (DESIGN asks up to 1024).
+            // n <= 2^31 - 1 for any exponent a scene uses (the contract asks up to 1024).
             let spec = cos_psi.powi(m.n as i32);
             i += f_att
                 * color

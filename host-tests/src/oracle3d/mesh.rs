@@ -5,7 +5,7 @@ use glam::{DMat4, DVec3};
 
 use super::light::Material;
 
-/// How a mesh is shaded (DESIGN.md, "Illumination").
+/// How a mesh is shaded (ARCHITECTURE.md, "Illumination").
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shading {
     /// One face normal per triangle (the normalized cross product of its

@@ -1,4 +1,4 @@
-//! The f64 oracle of the 3D contract (DESIGN.md, "Camera", "Depth",
+//! The f64 oracle of the 3D contract (ARCHITECTURE.md, "Camera", "Depth",
 //! "Illumination"), written from the contract alone, without the core's
 //! code. The screen-space part is [`crate::oracle`]'s coverage.
 //!
@@ -19,7 +19,7 @@
 //! [`project`] runs stages 1 to 3 for a mesh, [`render_mesh`] all but the
 //! frame.
 //!
-//! # Rules where DESIGN.md is silent
+//! # Rules where the contract is silent
 //!
 //! - Lighting is done in view space: light directions and positions are
 //!   moved there by the view matrix; the local viewer's `V_e` is

@@ -1,5 +1,5 @@
 //! Vertex normals by area-weighted averaging of the face normals
-//! (DESIGN.md, "Illumination": where no analytic normal is known).
+//! (ARCHITECTURE.md, "Illumination": where no analytic normal is known).
 
 use glam::DVec3;
 

@@ -3,15 +3,16 @@
 use glam::DVec3;
 
 use crate::oracle3d::{Cull, Light, Mesh, Scene, Shading, Viewer};
-use crate::scene3d::{design_scene, material, reference_scene, uv_sphere, Scene3d};
+use crate::scene3d::{benchmark_sphere, design_scene, material, uv_sphere, Scene3d};
 
 /// The report's scenes, by name, each with all its meshes shaded with
 /// `method`:
 ///
-/// - `reference`: the reference scene (960-triangle UV sphere, 320 x 240);
-/// - `design`: DESIGN.md's 3D example (a sphere and a triangle, a point
+/// - `benchmark sphere`: the benchmark sphere (960-triangle UV sphere, 320 x 240,
+///   orange, infinite viewer: not the scene files' teal reference scene);
+/// - `design`: the contract's 3D example (a sphere and a triangle, a point
 ///   light, local viewer);
-/// - `highlight`: the reference sphere with `n = 1024` and `ks = 1`, a
+/// - `highlight`: the benchmark sphere with `n = 1024` and `ks = 1`, a
 ///   highlight a few pixels wide;
 /// - `small`: a UV sphere of 64 x 128 (16,128 triangles), most of a pixel
 ///   or two each;
@@ -21,7 +22,7 @@ use crate::scene3d::{design_scene, material, reference_scene, uv_sphere, Scene3d
 ///   merit's triangles).
 pub fn scene_set(method: Shading) -> Vec<(&'static str, Scene3d)> {
     vec![
-        ("reference", reference_scene(method)),
+        ("benchmark sphere", benchmark_sphere(method)),
         ("design", shaded(design_scene(), method)),
         ("highlight", highlight(method)),
         ("small", small_triangles(method)),
@@ -38,10 +39,10 @@ fn shaded(mut s: Scene3d, method: Shading) -> Scene3d {
     s
 }
 
-/// The reference scene with another sphere: `stacks x slices`, material
+/// The benchmark sphere's camera and light with another sphere: `stacks x slices`, material
 /// `(ks, n)`.
 fn sphere_scene(method: Shading, stacks: u32, slices: u32, ks: f64, n: u32) -> Scene3d {
-    let base = reference_scene(method);
+    let base = benchmark_sphere(method);
     let m = material(0.2, 0.7, ks, n, DVec3::new(0.9, 0.3, 0.2));
     Scene3d::new(base.scene, vec![uv_sphere(1.0, stacks, slices, m, method)])
 }
@@ -54,9 +55,9 @@ fn small_triangles(method: Shading) -> Scene3d {
     sphere_scene(method, 64, 128, 0.5, 32)
 }
 
-/// The reference scene's camera and lights with a point light added.
+/// The benchmark sphere's camera and lights with a point light added.
 fn base_scene() -> Scene {
-    let mut scene = reference_scene(Shading::Gouraud).scene;
+    let mut scene = benchmark_sphere(Shading::Gouraud).scene;
     scene.lights.push(Light::Point {
         position: DVec3::new(0.5, 0.5, 2.0),
         color: DVec3::splat(0.8),

@@ -1,5 +1,5 @@
 //! fixel side by side with `euc` and the host tests' straightforward `f32`
-//! rasterizer ([`crate::f32raster`]) on the reference scene: each timed the
+//! rasterizer ([`crate::f32raster`]) on the benchmark sphere: each timed the
 //! same way ([`median_ms`]) and judged against the f64 oracle
 //! ([`judge`]).
 //!
@@ -14,7 +14,7 @@
 //! linearly in screen space, as the oracle's contract does; with the clip
 //! `w` it would interpolate perspective-correctly and differ from the
 //! oracle by the model, not by its precision. `euc` does not clip, so only
-//! scenes in front of the near plane are drawn right (the reference scene
+//! scenes in front of the near plane are drawn right (the benchmark sphere
 //! is). It culls back faces itself (clockwise in NDC); a mesh culled
 //! `Front` is handed over with its triangles reversed. Its coverage test is
 //! inclusive (every barycentric weight in `0..=1`), without a top-left

@@ -719,14 +719,14 @@ mod tests {
             phong_to_gouraud: false,
         };
         let scenes = vec![
-            scene("reference", ms * 0.6, err),
+            scene("benchmark sphere", ms * 0.6, err),
             scene("many small", ms * 0.4, err * 0.5),
         ];
         Record::new("fixel", Some(knobs), default, method, scenes)
     }
 
     fn other(renderer: &str, method: &str, ms: f64, err: f64) -> Record {
-        let mut s = scene("reference", ms, err);
+        let mut s = scene("benchmark sphere", ms, err);
         s.instructions = None;
         Record::new(renderer, None, false, method, vec![s])
     }
@@ -857,13 +857,13 @@ mod tests {
         // One per-scene table per method's default, two scenes each.
         let scenes = md
             .lines()
-            .filter(|l| l.starts_with("| reference |") || l.starts_with("| many small |"))
+            .filter(|l| l.starts_with("| benchmark sphere |") || l.starts_with("| many small |"))
             .count();
         assert_eq!(scenes, 6);
-        // euc twice and f32 twice beside fixel's default on the reference scene.
+        // euc twice and f32 twice beside fixel's default on the benchmark sphere.
         let side = section_rows(&md, "Other renderers beside fixel's default");
         assert_eq!(side.len(), 4, "{side:#?}");
-        assert!(side[0].starts_with("| Flat | euc | reference | 2.00 | 1.67 |"));
+        assert!(side[0].starts_with("| Flat | euc | benchmark sphere | 2.00 | 1.67 |"));
         done(&w);
     }
 

@@ -28,7 +28,7 @@ use crate::oracle3d::{self, Camera, Cull, Light, Material, Mesh, Projection, Sce
 pub use compare::{compare, compare_tuned, compare_with, method_index, Comparison, MethodErrors};
 pub use cylinder::cylinder;
 pub use random::random_scene;
-pub use reference::{design_scene, reference_scene};
+pub use reference::{benchmark_sphere, design_scene};
 pub use render::{render, Rendered};
 pub use sphere::uv_sphere;
 

@@ -1,5 +1,5 @@
-//! The fixed scenes: the reference scene that fixel is compared with other
-//! renderers on, and the 3D example scene of DESIGN.md.
+//! The fixed scenes: the benchmark sphere that fixel is compared with other
+//! renderers on, and the 3D example scene of the contract.
 
 use glam::{DMat4, DVec3};
 
@@ -22,13 +22,17 @@ fn camera() -> Camera {
     }
 }
 
-/// The reference scene: a UV sphere of 32 slices and 16 stacks (960
+/// The benchmark sphere: a UV sphere of 32 slices and 16 stacks (960
 /// triangles, radius 1, at the origin), 320 x 240, seen from `(0, 0, 4)`
 /// with a 45-degree field of view, one white directional light travelling
 /// along `(-1, -1, -1)`, ambient + diffuse + specular with `n = 32`, an
-/// infinite viewer, back faces culled; shaded with `shading` (the
-/// reference is Gouraud).
-pub fn reference_scene(shading: Shading) -> Scene3d {
+/// infinite viewer, back faces culled, an orange material; shaded with
+/// `shading` (the benchmarks' default is Gouraud).
+///
+/// It is not the reference scene of `examples/scenes/reference-*.json`
+/// (the same sphere and camera, a local viewer and a teal material), which
+/// the firmware draws and the Cortex-M counts are taken on.
+pub fn benchmark_sphere(shading: Shading) -> Scene3d {
     let scene = Scene {
         width: 320,
         height: 240,
@@ -45,7 +49,7 @@ pub fn reference_scene(shading: Shading) -> Scene3d {
     Scene3d::new(scene, vec![uv_sphere(1.0, 16, 32, m, shading)])
 }
 
-/// DESIGN.md's 3D example: a red sphere (16 stacks, 32 slices) shaded
+/// the contract's 3D example: a red sphere (16 stacks, 32 slices) shaded
 /// Phong and one Gouraud triangle, under a directional and a point light,
 /// local viewer, 320 x 240.
 pub fn design_scene() -> Scene3d {

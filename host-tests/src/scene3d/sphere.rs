@@ -1,4 +1,4 @@
-//! The UV sphere of the reference scene, in f64.
+//! The UV sphere of the benchmark sphere and the report's scenes, in f64.
 
 use std::f64::consts::PI;
 

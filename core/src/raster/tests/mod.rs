@@ -8,7 +8,7 @@
 //! pictures are then overlaid. Every expected picture and value is worked out
 //! by hand from the contract in the comment above it.
 //!
-//! The contract used throughout (DESIGN.md): pixel `(i, j)` is sampled at
+//! The contract used throughout (ARCHITECTURE.md, "The contract"): pixel `(i, j)` is sampled at
 //! `(i + 1/2, j + 1/2)`, x right, y down. A sample is inside when it is
 //! strictly inside all three edges, or on a top edge (horizontal, the third
 //! vertex below) or a left edge (the interior to its right when walked from its
