@@ -49,16 +49,16 @@ Options:
 No two output files may be the same; the hash is printed after they are written.
 
 The scene format is described in fixel's ARCHITECTURE.md, section \"Scene
-files\": screen-space `triangles`, or a 3D scene with `camera`, `ambient`, `lights`, `viewer`,
-`materials` and `meshes`. 3D defaults: no ambient light, no lights, viewer
-\"local\", camera up [0, 1, 0], material colors [1, 1, 1] and alpha 1, shading
-\"gouraud\", normals \"analytic\" for generated surfaces and averaged for
-triangle meshes and OBJ files without normals, cull \"back\" for closed
-surfaces and \"none\" for the others; at most 8 lights. A mesh is one of
+files\": screen-space `triangles`, or a 3D scene with `camera`, `ambient`,
+`lights`, `viewer`, `materials` and `meshes`. 3D defaults: no ambient light,
+no lights, viewer \"local\", camera up [0, 1, 0], material colors [1, 1, 1] and
+alpha 1, shading \"gouraud\", normals \"analytic\" for generated surfaces and
+averaged for triangle meshes and OBJ files without normals, cull \"back\" for
+closed surfaces and \"none\" for the others; at most 8 lights. A mesh is one of
 `sphere`, `triangles`, `obj` { \"path\": FILE.obj } (relative to the scene
-file), `cylinder`, `cone`, `torus` or `teapot`, moved by `translate`,
-`scale` and `rotate_deg` [x, y, z, degrees].
-The fixel_examples::scene docs list every key and range.
+file), `cylinder`, `cone`, `torus` or `teapot`, moved by `translate`, `scale`
+and `rotate_deg` [x, y, z, degrees]. The fixel_examples::scene docs list every
+key and range.
 
 Exit status: 0 on success; 2 on bad input (arguments or scene), with nothing
 written; 1 on any other failure (a file that cannot be read or written).
