@@ -1,10 +1,10 @@
 //! `report.json`, `report.md`, `pareto.svg` and `pareto.png`: the
 //! [`Record`]s of a report run turned into the files of `target/report/`.
 //!
-//! The plot's text needs a TrueType font at run time: DejaVu Sans from
-//! [`DEFAULT_FONT`] (Debian's `fonts-dejavu-core`), or the file named by the
-//! environment variable [`FONT_VAR`]. A missing or unreadable font is an
-//! [`io::Error`] that names the path.
+//! The plot's text is set in DejaVu Sans, built into the binary by the
+//! `dejavu` crate, so nothing is read from the system; the environment
+//! variable [`FONT_VAR`] may name another TrueType file, and a missing or
+//! unreadable one is an [`io::Error`] that names the path.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -21,10 +21,8 @@ use serde::Serialize;
 
 use super::{Knobs, Record, SceneResult};
 
-/// The font the plot's text is set in, unless [`FONT_VAR`] names another.
-pub const DEFAULT_FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-
-/// The environment variable that overrides [`DEFAULT_FONT`].
+/// The environment variable that names a TrueType file to set the plots'
+/// text in instead of the built-in DejaVu Sans.
 pub const FONT_VAR: &str = "FIXEL_REPORT_FONT";
 
 /// The shading methods, in the order the report lists them; records of any
@@ -97,9 +95,10 @@ pub fn plot_size(panels: usize) -> (u32, u32) {
     (PANEL.0.saturating_mul(panels), PANEL.1)
 }
 
-/// The font file the plot uses: [`FONT_VAR`] if set, else [`DEFAULT_FONT`].
-pub fn font_path() -> PathBuf {
-    std::env::var_os(FONT_VAR).map_or_else(|| PathBuf::from(DEFAULT_FONT), PathBuf::from)
+/// The font file named by [`FONT_VAR`], if it is set: `None` means the
+/// built-in DejaVu Sans.
+pub fn font_path() -> Option<PathBuf> {
+    std::env::var_os(FONT_VAR).map(PathBuf::from)
 }
 
 /// Reads the font at `path`, with an error that names the path and the way
@@ -109,29 +108,37 @@ pub fn read_font(path: &Path) -> io::Result<Vec<u8>> {
         io::Error::new(
             e.kind(),
             format!(
-                "cannot read the report's font {}: {e} (install fonts-dejavu-core, \
-                 or set {FONT_VAR} to a TrueType font)",
+                "cannot read the report's font {}: {e} (named by {FONT_VAR}; \
+                 unset it to use the built-in DejaVu Sans)",
                 path.display()
             ),
         )
     })
 }
 
-/// Registers the font of [`font_path`] as plotters' `"sans-serif"`, once a
-/// process; later calls return the first call's outcome.
+/// Registers the plots' font as plotters' `"sans-serif"`, once a process:
+/// the file of [`font_path`] if [`FONT_VAR`] is set, else the built-in
+/// DejaVu Sans. Later calls return the first call's outcome.
 pub fn register_font() -> io::Result<()> {
     static REGISTERED: OnceLock<Result<(), (io::ErrorKind, String)>> = OnceLock::new();
     REGISTERED
         .get_or_init(|| {
-            let path = font_path();
-            let bytes = read_font(&path).map_err(|e| (e.kind(), e.to_string()))?;
-            // plotters keeps a `&'static` font for the life of the process;
-            // this runs once, so one font file is leaked once.
-            let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+            let (bytes, name): (&'static [u8], String) = match font_path() {
+                Some(path) => {
+                    let bytes = read_font(&path).map_err(|e| (e.kind(), e.to_string()))?;
+                    // plotters keeps a `&'static` font for the life of the
+                    // process; this runs once, so one font file is leaked once.
+                    (
+                        Box::leak(bytes.into_boxed_slice()),
+                        path.display().to_string(),
+                    )
+                }
+                None => (dejavu::sans::regular(), "the built-in DejaVu Sans".into()),
+            };
             plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).map_err(|_| {
                 (
                     io::ErrorKind::InvalidData,
-                    format!("{} is not a font the plot can use", path.display()),
+                    format!("{name} is not a font the plot can use"),
                 )
             })
         })
@@ -759,8 +766,7 @@ mod tests {
         dir
     }
 
-    /// [`write_report`], failing with the font lookup's message if the font
-    /// is missing.
+    /// [`write_report`], failing with its message.
     fn write(name: &str, records: &[Record]) -> Written {
         match write_report(&temp_dir(name), records, "test machine | x86_64") {
             Ok(w) => w,
