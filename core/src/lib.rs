@@ -44,9 +44,9 @@
 //! target) and which skips of work the scene does not need the pass takes;
 //! each exact skip draws the general path's frame bit for bit.
 //!
-//! The conventions (screen space, coverage, depth, color) are those of the
-//! project's design contract; `ARCHITECTURE.md` records the formats, the
-//! error bounds and the guard band.
+//! The conventions (screen space, coverage, depth, color, illumination)
+//! are the contract written down in the repository's `ARCHITECTURE.md`
+//! ("The contract"), with the formats, the error bounds and the guard band.
 //!
 //! ```
 //! use fixel::{fixed::types::I16F16, Fast, Frame, Rasterizer, Rgba, ScreenVertex, Shading, Target};

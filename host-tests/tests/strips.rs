@@ -397,7 +397,7 @@ fn benchmark_sphere_bands_equal_the_frame() {
                 let start = std::time::Instant::now();
                 let (bands, set_up) = bands_equal_frame_any::<Exact>(&s, vertices, &[bh]);
                 println!(
-                    "reference {method:?} {vertices:?}, band height {bh}: {bands} bands, \
+                    "benchmark sphere {method:?} {vertices:?}, band height {bh}: {bands} bands, \
                      {set_up} primitives set up, {:.1} ms with the checks",
                     start.elapsed().as_secs_f64() * 1e3
                 );

@@ -1,4 +1,4 @@
-//! The f64 oracle of the screen-space contract (ARCHITECTURE.md, "Conventions").
+//! The f64 oracle of the screen-space contract (ARCHITECTURE.md, "The contract").
 //!
 //! Written from the contract alone, without any of the core's raster code:
 //! vertices are snapped to the subpixel grid ([`snap`]) and checked against
