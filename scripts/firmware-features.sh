@@ -26,8 +26,8 @@
 #
 # Writes $CARGO_TARGET_DIR/footprint/features-<board>.md and .json (default
 # target/footprint) and the ELFs beside them. Thumb builds use Debian's rustc
-# with -Zbuild-std (see ../shared/EMBEDDED.md); with rustup's thumb targets,
-# set THUMB_CARGO=cargo. With the firmware built once before (as
+# with -Zbuild-std (see EMBEDDED.md); with rustup's thumb targets, set
+# THUMB_CARGO=cargo. With the firmware built once before (as
 # scripts/firmware.sh leaves it), each build recompiles only the core and the
 # firmware crate.
 set -euo pipefail
@@ -74,6 +74,7 @@ needs() {
   case $1 in
     exact | fast) echo flat gouraud depth ;;
     flat | gouraud | phong) echo "$1" lighting depth ;;
+    reference-*-fast) n=${1#reference-} && echo "${n%-fast}" lighting depth ;;
     reference-*) echo "${1#reference-}" lighting depth ;;
     checksum) echo flat gouraud phong lighting depth ;;
     probe-2d-*) echo "$(cut -d- -f3 <<<"$1")" ;;

@@ -10,14 +10,18 @@
 #   they differ from the pins);
 # - each `reference-*=` hash must equal `fixel-render --hash --mode exact` of the scene
 #   file of that name in examples/scenes (full frames on the host; bands on
-#   the micro:bit and the LM3S6965, a full frame on the AN386);
+#   the micro:bit and the LM3S6965, a full frame on the AN386), and on the
+#   AN386 `reference-gouraud-fast=` (the frame it also draws in the fast
+#   mode; the other boards' 256 KiB of flash do not hold the fast mode's
+#   code beside the exact one's) `fixel-render --hash --mode fast` of
+#   reference-gouraud.json;
 # - on lm3s6965evb the firmware shows examples/scenes/oled.json on the
 #   board's emulated OLED; scripts/oled-capture.sh takes QEMU's screen and
 #   `oled-check` compares it, pixel for pixel, with `fixel-render --gray4`
 #   of the same file. The capture is written to target/oled/capture.png.
 #
-# Thumb builds use Debian's rustc with -Zbuild-std (see ../shared/EMBEDDED.md);
-# with rustup's thumb targets, set THUMB_CARGO=cargo.
+# Thumb builds use Debian's rustc with -Zbuild-std (see EMBEDDED.md); with
+# rustup's thumb targets, set THUMB_CARGO=cargo.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -53,12 +57,16 @@ fail() {
 echo "host: fixel-render --hash of the reference scene files"
 cargo build --release --locked -q -p fixel-examples --bin fixel-render
 render=$host_target/release/fixel-render
-scenes=(reference-flat reference-gouraud reference-phong)
+# The hashes every board prints: NAME in exact mode, NAME-fast in fast mode,
+# for the scene file examples/scenes/NAME.json.
+scenes=(reference-flat reference-gouraud reference-phong reference-gouraud-fast)
 declare -A host
 for name in "${scenes[@]}"; do
-  host[$name]=$("$render" "examples/scenes/$name.json" --hash --mode exact | sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
-  [ -n "${host[$name]}" ] || fail "fixel-render printed no hash for $name.json"
-  echo "  $name=${host[$name]}"
+  file=${name%-fast} mode=exact
+  [ "$file" = "$name" ] || mode=fast
+  host[$name]=$("$render" "examples/scenes/$file.json" --hash --mode "$mode" | sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
+  [ -n "${host[$name]}" ] || fail "fixel-render printed no hash for $file.json (--mode $mode)"
+  echo "  $name=${host[$name]}  ($file.json, --mode $mode)"
 done
 
 checksum=
@@ -92,12 +100,18 @@ for board in "${boards[@]}"; do
   [ -z "$checksum" ] || [ "$sum" = "$checksum" ] ||
     fail "checksums differ between boards: $checksum, $sum ($board)"
   checksum=$sum
+  checked=()
   for name in "${scenes[@]}"; do
     got=$(sed -n "s/^$name=\([0-9a-f]\{8\}\)$/\1/p" <<<"$out")
+    if [ "$name" != "${name%-fast}" ] && [ "$board" != mps2-an386 ]; then
+      [ -z "$got" ] || fail "$board: printed $name=$got, drawn on the AN386 alone"
+      continue
+    fi
     [ "$got" = "${host[$name]}" ] ||
       fail "$board: $name=${got:-(none)}, the host's fixel-render --hash is ${host[$name]}"
+    checked+=("$name")
   done
-  echo "$board: checksum=$sum; ${scenes[*]} equal to the host's"
+  echo "$board: checksum=$sum; ${checked[*]} equal to the host's"
   if [ "$board" = lm3s6965evb ]; then
     expected=$host_target/oled/expected.png
     "$render" examples/scenes/oled.json --gray4 "$expected" --mode exact

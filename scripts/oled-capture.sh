@@ -58,6 +58,9 @@ fail() {
 }
 
 rm -f "$out"
+# Created here, not by the background job's redirection, so the loop below
+# never looks for a file that is not there yet.
+: >"$log"
 timeout "$limit" qemu-system-arm -machine lm3s6965evb -display none \
   -monitor "unix:$sock,server,nowait" \
   -semihosting-config enable=on,target=native \

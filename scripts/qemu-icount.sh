@@ -1,25 +1,34 @@
 #!/usr/bin/env bash
 # Guest instructions the Cortex-M0 firmware (examples/cortex-m) executes
 # under QEMU's `microbit` machine, counted exactly by the qemu-icount plugin
-# (see EMBEDDED.md): the whole run, and the part spent in each of fixel's
-# functions that draw (the rasterizer's `draw` and the `span` pixel loops).
+# scripts/qemu-icount/icount.c (see EMBEDDED.md): the whole run, and the
+# part spent in each of fixel's functions that draw (the rasterizer's `draw`
+# and the `span` pixel loops).
 #
 #   scripts/qemu-icount.sh [path/to/icount.c]
 #
 # Needs what .ci/run installs (Debian's rustc-web, cargo-web, rust-web-src,
-# qemu-system-arm, binutils-arm-none-eabi) and gcc. The plugin source
-# defaults to ../shared/tools/qemu-icount/icount.c beside the repository.
+# qemu-system-arm, binutils-arm-none-eabi) and gcc; with rustup's thumb
+# targets instead, set THUMB_CARGO=cargo. The plugin source defaults to
+# scripts/qemu-icount/icount.c.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 root=$PWD
-plugin_src=${1:-$root/../shared/tools/qemu-icount/icount.c}
+plugin_src=${1:-$root/scripts/qemu-icount/icount.c}
 thumb_target=${CARGO_TARGET_DIR:-$root/target}/thumb
 t=thumbv6m-none-eabi
 
-(cd examples/cortex-m &&
-  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo build -q --release --locked --target "$t" --features microbit \
-    -Zbuild-std=core --target-dir "$thumb_target")
+thumb_cargo() {
+  if [ -n "${THUMB_CARGO:-}" ]; then
+    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
+    return
+  fi
+  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
+    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
+    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
+    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
+}
+(cd examples/cortex-m && thumb_cargo build -q --release --locked --target "$t" --features microbit)
 elf=$thumb_target/$t/release/fixel-cortex-m
 plugin=$thumb_target/libicount.so
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$plugin" "$plugin_src"

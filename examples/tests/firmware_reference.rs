@@ -2,8 +2,10 @@
 //! included as source) is the scene of `examples/scenes/reference-*.json`
 //! and `oled.json` as `fixel-render` reads them: every constant equal, and
 //! the frames it draws, in bands of any height or whole, hash to what
-//! `fixel-render --hash` prints for the files. `scripts/firmware.sh`
-//! checks the firmware's printed hashes against that same command.
+//! `fixel-render --hash --mode exact` prints for the files, and those of
+//! `FAST_SCENES` in the fast mode to what `--mode fast` prints.
+//! `scripts/firmware.sh` checks the firmware's printed hashes against that
+//! same command.
 
 #[path = "../cortex-m/src/reference.rs"]
 #[allow(dead_code)]
@@ -108,7 +110,7 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         let host = Fnv1a::of_frame(&rendered).value();
         let whole = reference::frame_hash(sphere.mesh(), method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame");
-        // 2 and 16 are the firmware's band heights; 7 does not divide 240.
+        // 1 and 16 are the firmware's band heights; 7 does not divide 240.
         let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
         for rows in [1, 2, 7, 16, 240] {
             let mesh = sphere.mesh();
@@ -117,6 +119,35 @@ fn bands_and_full_frames_hash_as_fixel_render() {
             let bins = Some(&mut bins[..]);
             let binned = reference::banded_hash(mesh, method, rows, &mut storage, bins).unwrap();
             assert_eq!(binned, host, "{name}: bands of {rows} rows, binned");
+        }
+    }
+}
+
+#[test]
+fn fast_bands_and_full_frames_hash_as_fixel_render_fast() {
+    let sphere = Sphere::new();
+    let pixels = usize::from(reference::WIDTH) * usize::from(reference::HEIGHT);
+    let mut storage = vec![RgbaZ::default(); pixels];
+    let mut cache = vec![VertexSlot::EMPTY; sphere.positions.len()];
+    for (name, method) in reference::FAST_SCENES {
+        assert!(reference::SCENES.contains(&(name, method)), "{name}");
+        let rendered = render_world(&world(name), Mode::Fast).unwrap();
+        let host = Fnv1a::of_frame(&rendered).value();
+        let exact = Fnv1a::of_frame(&render_world(&world(name), Mode::Exact).unwrap()).value();
+        assert_ne!(host, exact, "{name}: the modes draw the same frame");
+        let mesh = sphere.mesh();
+        let whole = reference::frame_hash_fast(mesh, method, &mut storage, &mut cache).unwrap();
+        assert_eq!(whole, host, "{name}: full frame, fast");
+        // 1 and 16 are the firmware's band heights; 7 does not divide 240.
+        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        for rows in [1, 7, 16, 240] {
+            let banded =
+                reference::banded_hash_fast(mesh, method, rows, &mut storage, None).unwrap();
+            assert_eq!(banded, host, "{name}: bands of {rows} rows, fast");
+            let bins = Some(&mut bins[..]);
+            let binned =
+                reference::banded_hash_fast(mesh, method, rows, &mut storage, bins).unwrap();
+            assert_eq!(binned, host, "{name}: bands of {rows} rows, binned, fast");
         }
     }
 }

@@ -5,9 +5,11 @@
 //! Every board draws the 2D scene of [`scene`] in both interpolation modes
 //! and the small 3D sphere of [`scene3d`] in flat, Gouraud and Phong
 //! shading (hashes pinned in those files), then the 320 x 240 reference
-//! scene of [`reference`] in the three methods, whose hashes
-//! `scripts/firmware.sh` compares with `fixel-render --hash` of the same
-//! scene files on the host:
+//! scene of [`reference`] in the three methods in exact mode and, on the
+//! AN386 (the board with the flash for it, [`FAST_ON_BOARD`]), in Gouraud
+//! shading in fast mode too (`reference-gouraud-fast=`), whose hashes
+//! `scripts/firmware.sh` compares with `fixel-render --hash --mode exact`
+//! and `--mode fast` of the same scene files on the host:
 //!
 //! | feature | board (QEMU machine) | core | reference scene |
 //! |---|---|---|---|
@@ -115,6 +117,27 @@ const METHODS_3D: [(&str, Method, u32, bool); 3] = [
 /// [`reference::SCENES`] needs, in their order: as [`METHODS_3D`].
 const REFERENCE: [bool; 3] = [METHODS_3D[0].3, METHODS_3D[1].3, METHODS_3D[2].3];
 
+/// The same for the scenes of [`reference::FAST_SCENES`] (Gouraud's), on
+/// the boards with the flash for them ([`FAST_ON_BOARD`]).
+const REFERENCE_FAST: [bool; 1] = [METHODS_3D[1].3 && FAST_ON_BOARD];
+
+/// Whether the board draws the reference scenes of
+/// [`reference::FAST_SCENES`]: the AN386 alone. The pipeline's code for the
+/// fast mode costs about 70 KB of flash beside the exact mode's (at the
+/// release profile's opt-level 3), which overflows the 256 KiB of the
+/// micro:bit and of the LM3S6965 (by 55,776 and 51,656 bytes), so their
+/// builds leave it out (`reference_hashes` of the banded boards has no
+/// call to it).
+const FAST_ON_BOARD: bool = cfg!(feature = "mps2-an386");
+
+/// Hashes of the reference scenes: of [`reference::SCENES`] in exact mode
+/// and of [`reference::FAST_SCENES`] in fast mode, each `None` when not
+/// drawn.
+struct ReferenceHashes {
+    exact: [Option<u32>; 3],
+    fast: [Option<u32>; 1],
+}
+
 /// Prints the drawn ones of `hashes` as `name=hash` on one line, separated
 /// by spaces; nothing when none was drawn.
 fn print_hashes(hashes: &[(&str, Option<u32>)]) {
@@ -171,18 +194,23 @@ const REFERENCE_ROWS: u16 = 1;
 #[cfg(feature = "lm3s6965evb")]
 const REFERENCE_ROWS: u16 = 16;
 
-/// The reference scene's hashes, flat, Gouraud, Phong, each `drawn` or
-/// not, drawn in bands in a stack frame of their own.
+/// The reference scene's hashes, each `drawn` or not, drawn in bands in a
+/// stack frame of their own: the exact scenes alone (`drawn_fast` is all
+/// `false` on these boards, [`FAST_ON_BOARD`]).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
-fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
+fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes {
     use fixel::pipeline::RowSpan;
     use fixel::RgbaZ;
     let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
-    let mut hashes = [None; 3];
-    for ((hash, &(name, method)), on) in hashes.iter_mut().zip(&reference::SCENES).zip(drawn) {
+    let mut hashes = ReferenceHashes {
+        exact: [None; 3],
+        fast: [None; 1],
+    };
+    let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
+    for ((&(name, method), on), hash) in scenes {
         if !on {
             continue;
         }
@@ -192,15 +220,17 @@ fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
             Err(e) => panic!("{}: {}", name, e),
         };
     }
+    // No fast frames on these boards: see FAST_ON_BOARD.
+    let _ = drawn_fast;
     hashes
 }
 
-/// The reference scene's hashes, flat, Gouraud, Phong, each `drawn` or
-/// not, each drawn as one full frame in static RAM with a vertex cache of
-/// one slot a vertex.
+/// The reference scene's hashes, each `drawn` or not (the exact scenes,
+/// then the fast ones), each drawn as one full frame in static RAM with a
+/// vertex cache of one slot a vertex.
 #[cfg(feature = "mps2-an386")]
 #[inline(never)]
-fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
+fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes {
     use fixel::pipeline::VertexSlot;
     use fixel::RgbaZ;
     const PIXELS: usize = reference::WIDTH as usize * reference::HEIGHT as usize;
@@ -213,14 +243,28 @@ fn reference_hashes(drawn: [bool; 3]) -> [Option<u32>; 3] {
         panic!("reference frame taken twice");
     };
     let mesh = flash_mesh::mesh();
-    let mut hashes = [None; 3];
-    for ((hash, &(name, method)), on) in hashes.iter_mut().zip(&reference::SCENES).zip(drawn) {
+    let mut hashes = ReferenceHashes {
+        exact: [None; 3],
+        fast: [None; 1],
+    };
+    let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
+    for ((&(name, method), on), hash) in scenes {
         if !on {
             continue;
         }
         *hash = match reference::frame_hash(mesh, method, storage, cache) {
             Ok(h) => Some(h),
             Err(e) => panic!("{}: {}", name, e),
+        };
+    }
+    let scenes = reference::FAST_SCENES.iter().zip(drawn_fast);
+    for ((&(name, method), on), hash) in scenes.zip(&mut hashes.fast) {
+        if !on {
+            continue;
+        }
+        *hash = match reference::frame_hash_fast(mesh, method, storage, cache) {
+            Ok(h) => Some(h),
+            Err(e) => panic!("{} (fast): {}", name, e),
         };
     }
     hashes
@@ -266,10 +310,17 @@ fn main() -> ! {
         debug::exit(debug::EXIT_FAILURE);
     }
     let drawn = REFERENCE.map(has);
-    if drawn.contains(&true) {
-        for ((name, _), hash) in reference::SCENES.iter().zip(reference_hashes(drawn)) {
+    let drawn_fast = REFERENCE_FAST.map(has);
+    if drawn.contains(&true) || drawn_fast.contains(&true) {
+        let hashes = reference_hashes(drawn, drawn_fast);
+        for ((name, _), hash) in reference::SCENES.iter().zip(hashes.exact) {
             if let Some(hash) = hash {
                 hprintln!("{}={:08x}", name, hash);
+            }
+        }
+        for ((name, _), hash) in reference::FAST_SCENES.iter().zip(hashes.fast) {
+            if let Some(hash) = hash {
+                hprintln!("{}-fast={:08x}", name, hash);
             }
         }
     }

@@ -7,7 +7,8 @@
 //! and on the host (`examples/tests/firmware_reference.rs` includes it with
 //! `#[path]`, checks every constant against the scene files as
 //! `fixel-render` reads them, and draws it to the hashes `fixel-render
-//! --hash` prints).
+//! --hash` prints: `--mode exact` for every scene, `--mode fast` for those
+//! of [`FAST_SCENES`]).
 //!
 //! The scene: a teal UV sphere of radius 1 at the origin ([`STACKS`] x
 //! [`SLICES`], 482 vertices, 960 triangles, analytic normals, back faces
@@ -26,10 +27,10 @@ use fixel::fixed::types::{I16F16, I32F32};
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
 use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, RowSpan, VertexSlot};
-use fixel::{FrameBuf, Rgba, RgbaZ, Target};
+use fixel::{FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
 
 use crate::scene::Fnv1a;
-use crate::scene3d::{sphere_draw, BandedScene, SceneError, RASTER};
+use crate::scene3d::{sphere_draw, BandedScene, SceneError, RASTER, RASTER_FAST};
 
 /// Width of the reference frame in pixels.
 pub const WIDTH: u16 = 320;
@@ -57,6 +58,13 @@ pub const SCENES: [(&str, Method); 3] = [
     ("reference-gouraud", Method::Gouraud),
     ("reference-phong", Method::Phong),
 ];
+
+/// The scenes the firmware also draws in the fast mode ([`RASTER_FAST`],
+/// as `fixel-render --mode fast`), after the exact ones, and reports as
+/// `<name>-fast=<hash>`. Gouraud's alone: each method in a second mode
+/// costs flash (the rasterizer's code for it), and Gouraud is where the
+/// modes differ most (its `span` loop steps three channels and Z).
+pub const FAST_SCENES: [(&str, Method); 1] = [("reference-gouraud", Method::Gouraud)];
 
 /// `I16F16` from raw bits (resolution 2^-16).
 const fn q16(bits: i32) -> I16F16 {
@@ -171,7 +179,36 @@ pub fn banded_hash(
     storage: &mut [RgbaZ],
     bins: Option<&mut [RowSpan]>,
 ) -> Result<u32, SceneError> {
-    banded_scene(mesh, method, (WIDTH, HEIGHT))?.hash_bands(rows, storage, bins)
+    banded_hash_with(&RASTER, mesh, method, rows, storage, bins)
+}
+
+/// [`banded_hash`] in the fast mode: what `fixel-render --hash --mode
+/// fast` prints for the scene file.
+///
+/// # Errors
+///
+/// As [`banded_hash`].
+#[inline(never)] // A phase of its own for scripts/qemu-icount-3d.sh.
+pub fn banded_hash_fast(
+    mesh: Mesh<'_>,
+    method: Method,
+    rows: u16,
+    storage: &mut [RgbaZ],
+    bins: Option<&mut [RowSpan]>,
+) -> Result<u32, SceneError> {
+    banded_hash_with(&RASTER_FAST, mesh, method, rows, storage, bins)
+}
+
+/// [`banded_hash`] with the rasterizer `raster`.
+fn banded_hash_with<M: Interpolation>(
+    raster: &Rasterizer<M, 4>,
+    mesh: Mesh<'_>,
+    method: Method,
+    rows: u16,
+    storage: &mut [RgbaZ],
+    bins: Option<&mut [RowSpan]>,
+) -> Result<u32, SceneError> {
+    banded_scene(mesh, method, (WIDTH, HEIGHT))?.hash_bands_with(raster, rows, storage, bins)
 }
 
 /// The FNV-1a of the [`WIDTH`] x [`HEIGHT`] frame drawn with `method` in
@@ -189,6 +226,33 @@ pub fn frame_hash(
     storage: &mut [RgbaZ],
     cache: &mut [VertexSlot],
 ) -> Result<u32, SceneError> {
+    frame_hash_with(&RASTER, mesh, method, storage, cache)
+}
+
+/// [`frame_hash`] in the fast mode: what `fixel-render --hash --mode fast`
+/// prints for the scene file.
+///
+/// # Errors
+///
+/// As [`frame_hash`].
+#[inline(never)] // A phase of its own for scripts/qemu-icount-3d.sh.
+pub fn frame_hash_fast(
+    mesh: Mesh<'_>,
+    method: Method,
+    storage: &mut [RgbaZ],
+    cache: &mut [VertexSlot],
+) -> Result<u32, SceneError> {
+    frame_hash_with(&RASTER_FAST, mesh, method, storage, cache)
+}
+
+/// [`frame_hash`] with the rasterizer `raster`.
+fn frame_hash_with<M: Interpolation>(
+    raster: &Rasterizer<M, 4>,
+    mesh: Mesh<'_>,
+    method: Method,
+    storage: &mut [RgbaZ],
+    cache: &mut [VertexSlot],
+) -> Result<u32, SceneError> {
     let camera = camera()?;
     let lights = lights(&camera)?;
     let draw = mesh_draw(mesh, method);
@@ -196,7 +260,7 @@ pub fn frame_hash(
     let storage = storage.get_mut(..pixels).ok_or(SceneError::Storage)?;
     let mut frame = FrameBuf::new(storage, WIDTH, HEIGHT).map_err(|_| SceneError::Storage)?;
     frame.clear(BACKGROUND);
-    draw_mesh_cached(&RASTER, &mut frame, &camera, &lights, &draw, cache)
+    draw_mesh_cached(raster, &mut frame, &camera, &lights, &draw, cache)
         .map_err(SceneError::Draw)?;
     let mut hash = Fnv1a::new();
     hash.frame(&frame);

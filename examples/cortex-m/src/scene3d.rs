@@ -37,7 +37,7 @@ use fixel::mesh::Mesh;
 use fixel::pipeline::{Camera, DrawError, MeshDraw, MeshPass, Method, RowSpan};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
-use fixel::{Cull, Exact, Rasterizer, Rgba, RgbaZ};
+use fixel::{Cull, Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ};
 
 use crate::scene::Fnv1a;
 
@@ -226,6 +226,10 @@ pub fn sphere_draw(mesh: Mesh<'_>, material: Material, method: Method) -> MeshDr
 /// The rasterizer: exact interpolation, 1/16 pixel subpixel grid.
 pub const RASTER: Rasterizer<Exact, 4> = Rasterizer::<Exact, 4>::new();
 
+/// The rasterizer of the fast mode, on the same grid: what `fixel-render
+/// --mode fast` (its default) draws with.
+pub const RASTER_FAST: Rasterizer<Fast, 4> = Rasterizer::<Fast, 4>::new();
+
 /// What a frame drawn in bands shows: one mesh draw seen by a camera under
 /// lights, on a background, and the frame's size.
 #[derive(Debug)]
@@ -259,12 +263,29 @@ impl<const L: usize> BandedScene<'_, L> {
         &self,
         rows: u16,
         storage: &mut [RgbaZ],
+        bins: Option<&mut [RowSpan]>,
+        each: impl FnMut(&mut Band<'_>),
+    ) -> Result<(), SceneError> {
+        self.draw_bands_with(&RASTER, rows, storage, bins, each)
+    }
+
+    /// [`BandedScene::draw_bands`] with the rasterizer `raster` ([`RASTER`]
+    /// or [`RASTER_FAST`]).
+    ///
+    /// # Errors
+    ///
+    /// Any error of the band or the pipeline.
+    pub fn draw_bands_with<M: Interpolation>(
+        &self,
+        raster: &Rasterizer<M, 4>,
+        rows: u16,
+        storage: &mut [RgbaZ],
         mut bins: Option<&mut [RowSpan]>,
         mut each: impl FnMut(&mut Band<'_>),
     ) -> Result<(), SceneError> {
         let (width, height) = self.size;
         let pass = MeshPass::new(
-            &RASTER,
+            raster,
             &self.camera,
             &self.lights,
             &self.draw,
@@ -279,8 +300,8 @@ impl<const L: usize> BandedScene<'_, L> {
             let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
             band.clear(self.background);
             match bins.as_deref() {
-                Some(bins) => pass.draw_band_binned(&RASTER, &mut band, bins, None),
-                None => pass.draw_band(&RASTER, &mut band, None),
+                Some(bins) => pass.draw_band_binned(raster, &mut band, bins, None),
+                None => pass.draw_band(raster, &mut band, None),
             }
             .map_err(SceneError::Draw)?;
             each(&mut band);
@@ -301,8 +322,23 @@ impl<const L: usize> BandedScene<'_, L> {
         storage: &mut [RgbaZ],
         bins: Option<&mut [RowSpan]>,
     ) -> Result<u32, SceneError> {
+        self.hash_bands_with(&RASTER, rows, storage, bins)
+    }
+
+    /// [`BandedScene::hash_bands`] with the rasterizer `raster`.
+    ///
+    /// # Errors
+    ///
+    /// As [`BandedScene::draw_bands`].
+    pub fn hash_bands_with<M: Interpolation>(
+        &self,
+        raster: &Rasterizer<M, 4>,
+        rows: u16,
+        storage: &mut [RgbaZ],
+        bins: Option<&mut [RowSpan]>,
+    ) -> Result<u32, SceneError> {
         let mut hash = Fnv1a::new();
-        self.draw_bands(rows, storage, bins, |band| {
+        self.draw_bands_with(raster, rows, storage, bins, |band| {
             for y in band.rows() {
                 hash.pixels(band.row(y).unwrap_or(&[]));
             }
