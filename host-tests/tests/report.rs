@@ -27,6 +27,30 @@ fn find(interpolation: &str, s: u32, steps: u32, table: usize, swap: bool) -> Co
         .expect("a configuration of the full run")
 }
 
+/// README.md, BENCHMARKS.md and ARCHITECTURE.md say the full run measures
+/// 34 configurations and `--quick` 5; so must the code.
+#[test]
+fn the_runs_measure_the_configurations_the_docs_count() {
+    assert_eq!(full_configs().len(), 34);
+    assert_eq!(quick_configs().len(), 5);
+    // Every quick configuration is one of the full run's.
+    let knobs = |c: &Config| {
+        (
+            c.subpixel_bits,
+            c.interpolation,
+            c.rsqrt_steps,
+            c.table,
+            c.phong_to_gouraud,
+        )
+    };
+    for q in quick_configs() {
+        assert!(
+            full_configs().iter().any(|f| knobs(f) == knobs(&q)),
+            "{q:?}"
+        );
+    }
+}
+
 #[test]
 fn the_default_meets_the_pipeline_bounds_on_every_scene() {
     let default = config("fast", 4, 3, 0);

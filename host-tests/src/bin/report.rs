@@ -4,8 +4,9 @@
 //! `report.md`, `pareto.svg` and `pareto.png` into DIR (default
 //! `target/report`). See `fixel_host_tests::report`.
 //!
-//! `--quick` measures four configurations with three repeats (CI runs it);
-//! the full run 28 configurations with 31.
+//! `--quick` measures the 5 configurations of `quick_configs` with three
+//! repeats (CI runs it); the full run the 34 of `full_configs` with 31
+//! (`tests/report.rs` holds both counts).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
