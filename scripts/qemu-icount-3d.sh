@@ -75,15 +75,20 @@ measure() {
     "$(addr "$fast\$")" $(after_bl "$fast")
   )
   local args="out=$tmp/phases,syms=$tmp/syms"
-  # (The fast frame's marks are empty on the M0, which does not draw it.)
+  # The fast frame's marks are empty on the M0, which does not draw it: its
+  # run ends after the reference Phong frame's return.
   for m in "${marks[@]}"; do [ -z "$m" ] || args+=",mark=$m"; done
+  local labels=("${phases[@]}")
+  if [ -z "$(addr "$fast\$")" ]; then
+    labels=("${phases[@]:0:${#phases[@]}-3}" "end, print")
+  fi
   timeout 60 qemu-system-arm -machine "$machine" -nographic -semihosting-config enable=on,target=native \
     -kernel "$elf" -plugin "$tmp/phase.so,$args" -d plugin </dev/null >"$tmp/stdout" 2>&1
   timeout 60 qemu-system-arm -machine "$machine" -nographic -semihosting-config enable=on,target=native \
     -kernel "$elf" -plugin "$tmp/icount.so,out=$tmp/exact" -d plugin </dev/null >/dev/null 2>&1
   echo "== $t on QEMU $machine ($(grep -o 'checksum=[0-9a-f]*' "$tmp/stdout"))"
   echo "exact count: $(sed -n 's/^insns: \([0-9]*\) .*/\1/p' "$tmp/exact")"
-  awk -v names="$tmp/names" -v labels="$(IFS=';'; echo "${phases[*]}")" '
+  awk -v names="$tmp/names" -v labels="$(IFS=';'; echo "${labels[*]}")" '
     BEGIN { n = 0; while ((getline line < names) > 0) N[n++] = line; N[n] = "(outside any function)"
             split(labels, P, ";") }
     function group(f) {
@@ -98,7 +103,7 @@ measure() {
     { I[$1, $2] += $3; E[$1, $2] += $4; T[$1] += $3; tot += $3; if ($1 > maxp) maxp = $1 }
     END {
       printf "total (tb-granular): %.0f\n", tot
-      for (p = 0; p <= maxp; p++) printf "  phase %d %-18s %12.0f\n", p, P[p + 1], T[p]
+      for (p = 0; p <= maxp; p++) printf "  phase %d %-22s %12.0f\n", p, P[p + 1], T[p]
       for (p = 0; p <= maxp; p++) {
         if (P[p + 1] !~ /^(reference )?(flat|gouraud|phong)( fast)?$/) continue
         printf "-- %s frame: %.0f instructions\n", P[p + 1], T[p]

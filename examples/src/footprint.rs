@@ -59,8 +59,8 @@ usage: fixel-footprint [--width W --height H [--band ROWS [--bins]] [--cache]]
 
 Without --width/--height: the documented configurations (128 x 64, 240 x 240,
 320 x 240), each as a full frame and as 16-row bands, with and without the
-vertex cache, and in 2-row bands, binned, with the mesh in flash (the
-micro:bit's configuration, which its firmware draws in 1-row bands).
+vertex cache, and in 1-row bands, binned, with the mesh in flash (the
+micro:bit's firmware's configuration for the 320 x 240 reference scene).
 
   --width W, --height H  target size in pixels, 1..=65535 (both or neither)
   --band ROWS            strip rendering in bands of ROWS rows (1..=H);
@@ -96,9 +96,10 @@ pub const SPHERE_TRIANGLES: u32 = 960;
 pub const DOCUMENTED_BAND: u16 = 16;
 
 /// The band height of the documented binned configurations, with the mesh
-/// in flash: the micro:bit's configuration (its firmware draws the
-/// reference scene in 1-row bands, which leave the pipeline more stack).
-pub const DOCUMENTED_BINNED_BAND: u16 = 2;
+/// in flash: the micro:bit's configuration, as its firmware draws the
+/// reference scene (`REFERENCE_ROWS` in `examples/cortex-m/src/main.rs`:
+/// 2-row bands leave the pipeline's deepest calls too little stack).
+pub const DOCUMENTED_BINNED_BAND: u16 = 1;
 
 /// The target sizes the project documents.
 pub const DOCUMENTED_SIZES: [(u16, u16); 3] = [(128, 64), (240, 240), (320, 240)];

@@ -97,10 +97,10 @@ fn band_320x16_is_30720_bytes_and_options_add_up() {
     assert_eq!(flat.mesh, 482 * 12 + 960 * 6);
 }
 
-/// The micro:bit's reference scene: 320 x 240 in 2-row bands, binned, the
-/// mesh in flash.
+/// The micro:bit's reference scene, as its firmware draws it: 320 x 240 in
+/// 1-row bands, binned, the mesh in flash.
 const MICROBIT: Config = Config {
-    band: Some(2),
+    band: Some(1),
     bins: true,
     mesh_in_flash: true,
     ..Config::new(320, 240)
@@ -110,13 +110,13 @@ const MICROBIT: Config = Config {
 fn row_bins_are_one_row_span_a_triangle() {
     let c = MICROBIT;
     let f = footprint(&c).unwrap();
-    assert_eq!(f.frame, 320 * 2 * 6);
+    assert_eq!(f.frame, 320 * 6);
     assert_eq!(f.bins, 960 * std::mem::size_of::<RowSpan>() as u64);
     assert_eq!(f.bins, 3_840);
     assert_eq!(f.cache, 0);
     assert_eq!(f.mesh, 0);
     let lights = std::mem::size_of::<fixel::light::Lights<1>>() as u64;
-    assert_eq!(f.total, 3_840 + 3_840 + lights);
+    assert_eq!(f.total, 1_920 + 3_840 + lights);
     // The bins follow the triangle count, not the vertices or the band.
     let other = footprint(&Config {
         triangles: 100,
@@ -217,10 +217,10 @@ fn default_run_prints_the_documented_table() {
         text.contains("| 320 x 240 | 16-row bands | 1 | 482 / 960 | 30,720 | - | - | - | 17,328 |")
     );
     assert!(text.contains(
-        "| 320 x 240 | 2-row bands, binned | 1 | 482 / 960, in flash | 3,840 | - | - | 3,840 | 0 |"
+        "| 320 x 240 | 1-row bands, binned | 1 | 482 / 960, in flash | 1,920 | - | - | 3,840 | 0 |"
     ));
     assert!(text.contains(
-        "| 128 x 64 | 2-row bands, binned | 1 | 482 / 960, in flash | 1,536 | - | - | 3,840 | 0 |"
+        "| 128 x 64 | 1-row bands, binned | 1 | 482 / 960, in flash | 768 | - | - | 3,840 | 0 |"
     ));
     assert!(text.contains("| 128 x 64 | full frame | 1 | 482 / 960 | 49,152 |"));
     assert!(text.contains("| 240 x 240 | 16-row bands | 1 | 482 / 960 | 23,040 |"));
@@ -269,7 +269,7 @@ fn json_holds_the_same_numbers() {
         "--height",
         "240",
         "--band",
-        "2",
+        "1",
         "--bins",
         "--mesh-in-flash",
     ]);
@@ -279,7 +279,7 @@ fn json_holds_the_same_numbers() {
     let f = footprint(&MICROBIT).unwrap();
     assert_eq!(row["config"]["bins"], true);
     assert_eq!(row["bins"], 3_840);
-    assert_eq!(row["frame"], 3_840);
+    assert_eq!(row["frame"], 1_920);
     assert_eq!(row["mesh"], 0);
     assert_eq!(row["total"], f.total);
 
@@ -294,8 +294,8 @@ fn json_holds_the_same_numbers() {
     assert_eq!(
         frames,
         [
-            49_152, 49_152, 12_288, 12_288, 1_536, 345_600, 345_600, 23_040, 23_040, 2_880,
-            460_800, 460_800, 30_720, 30_720, 3_840
+            49_152, 49_152, 12_288, 12_288, 768, 345_600, 345_600, 23_040, 23_040, 1_440,
+            460_800, 460_800, 30_720, 30_720, 1_920
         ]
     );
 }
