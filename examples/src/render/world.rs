@@ -1,6 +1,6 @@
 //! Rendering a checked [`World`] with the core's 3D pipeline.
 
-use fixel::pipeline::{DrawOptions, MeshDraw, MeshPass};
+use fixel::pipeline::{DrawOptions, MeshDraw, MeshPass, VertexSlot};
 use fixel::raster::DepthMode;
 use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ};
 
@@ -35,7 +35,9 @@ pub fn draw_options(world: &World, i: usize) -> DrawOptions {
 
 /// Draws every mesh of `world`, in order, with the depth test, into a frame
 /// cleared to its background; `options` gives each mesh's draw options
-/// (from its index).
+/// (from its index). Each vertex is transformed and lit once a mesh, through
+/// a vertex cache of one slot a vertex of the largest mesh (the frame is the
+/// uncached pass's, bit for bit).
 pub(super) fn render_world_with<M: Interpolation>(
     world: &World,
     options: impl Fn(usize) -> DrawOptions,
@@ -52,6 +54,7 @@ pub(super) fn render_world_with<M: Interpolation>(
         .core_lights(&camera.view)
         .map_err(|e| SceneError::new("lights", e.to_string()))?;
     let raster = Rasterizer::<M, SUBPIXEL_BITS>::new();
+    let mut cache = Vec::new();
     for (i, m) in world.meshes.iter().enumerate() {
         let path = || format!("meshes[{i}]");
         let mesh = m
@@ -71,7 +74,11 @@ pub(super) fn render_world_with<M: Interpolation>(
         let pass = MeshPass::new(&raster, &camera, &lights, &draw, width, height)
             .map_err(|e| SceneError::new(path(), e.to_string()))?
             .with_options(options(i));
-        pass.for_each(|prim| pass.draw(&raster, &mut frame, prim))
+        let vertices = draw.mesh.positions().len();
+        if cache.len() < vertices {
+            cache.resize(vertices, VertexSlot::EMPTY);
+        }
+        pass.for_each_cached(&mut cache, |prim| pass.draw(&raster, &mut frame, prim))
             .map_err(|e| SceneError::new(path(), e.to_string()))?;
     }
     Ok(Rendered {
