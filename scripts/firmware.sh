@@ -3,7 +3,14 @@
 # floating point slipped into it, runs it under QEMU and compares what it
 # drew with the host:
 #
-#   scripts/firmware.sh [BOARD ...]    (default: microbit mps2-an386 lm3s6965evb)
+#   scripts/firmware.sh [BOARD ...]
+#
+# (default: mps2-an386-m0 microbit mps2-an386 lm3s6965evb). `mps2-an386-m0`
+# is the AN386's firmware built for the Cortex-M0 (thumbv6m-none-eabi): QEMU
+# runs Armv6-M code on the AN386 unchanged, and its flash holds the fast
+# mode's code, so the M0's instruction set draws the fast frame too. It is
+# built first, so that the micro:bit's build, which shares its output path,
+# is the one left in target/thumb/thumbv6m-none-eabi.
 #
 # - every board must print the same `checksum=` (the 2D scene and the small
 #   3D sphere, pinned in scene.rs and scene3d.rs: the firmware exits 1 when
@@ -11,10 +18,10 @@
 # - each `reference-*=` hash must equal `fixel-render --hash --mode exact` of the scene
 #   file of that name in examples/scenes (full frames on the host; bands on
 #   the micro:bit and the LM3S6965, a full frame on the AN386), and on the
-#   AN386 `reference-gouraud-fast=` (the frame it also draws in the fast
-#   mode; the other boards' 256 KiB of flash do not hold the fast mode's
-#   code beside the exact one's) `fixel-render --hash --mode fast` of
-#   reference-gouraud.json;
+#   AN386 (in both builds) `reference-gouraud-fast=` (the frame it also
+#   draws in the fast mode; the other boards' 256 KiB of flash do not hold
+#   the fast mode's code beside the exact one's) `fixel-render --hash
+#   --mode fast` of reference-gouraud.json;
 # - on lm3s6965evb the firmware shows examples/scenes/oled.json on the
 #   board's emulated OLED; scripts/oled-capture.sh takes QEMU's screen and
 #   `oled-check` compares it, pixel for pixel, with `fixel-render --gray4`
@@ -30,11 +37,19 @@ host_target=${CARGO_TARGET_DIR:-$root/target}
 thumb_target=$host_target/thumb
 
 boards=("$@")
-[ ${#boards[@]} -gt 0 ] || boards=(microbit mps2-an386 lm3s6965evb)
+[ ${#boards[@]} -gt 0 ] || boards=(mps2-an386-m0 microbit mps2-an386 lm3s6965evb)
 declare -A triple=(
+  [mps2-an386-m0]=thumbv6m-none-eabi
   [microbit]=thumbv6m-none-eabi
   [mps2-an386]=thumbv7em-none-eabihf
   [lm3s6965evb]=thumbv7m-none-eabi
+)
+# The QEMU machine and the firmware feature of each board.
+declare -A machine=(
+  [mps2-an386-m0]=mps2-an386
+  [microbit]=microbit
+  [mps2-an386]=mps2-an386
+  [lm3s6965evb]=lm3s6965evb
 )
 
 thumb_cargo() {
@@ -72,10 +87,11 @@ done
 checksum=
 for board in "${boards[@]}"; do
   t=${triple[$board]:-}
-  [ -n "$t" ] || fail "unknown board '$board' (microbit, mps2-an386, lm3s6965evb)"
+  [ -n "$t" ] || fail "unknown board '$board' (mps2-an386-m0, microbit, mps2-an386, lm3s6965evb)"
+  m=${machine[$board]}
   echo
-  echo "== $board ($t)"
-  (cd examples/cortex-m && thumb_cargo build --release --locked --target "$t" --features "$board")
+  echo "== $board ($t on QEMU's $m)"
+  (cd examples/cortex-m && thumb_cargo build --release --locked --target "$t" --features "$m")
   elf=$thumb_target/$t/release/fixel-cortex-m
   arm-none-eabi-size "$elf"
   .ci/check-no-float.sh "$elf"
@@ -87,7 +103,7 @@ for board in "${boards[@]}"; do
       fail "$board: the OLED capture failed"
     }
   else
-    out=$(timeout 120 qemu-system-arm -machine "$board" -nographic \
+    out=$(timeout 120 qemu-system-arm -machine "$m" -nographic \
       -semihosting-config enable=on,target=native -kernel "$elf") || {
       status=$?
       printf '%s\n' "$out"
@@ -103,7 +119,7 @@ for board in "${boards[@]}"; do
   checked=()
   for name in "${scenes[@]}"; do
     got=$(sed -n "s/^$name=\([0-9a-f]\{8\}\)$/\1/p" <<<"$out")
-    if [ "$name" != "${name%-fast}" ] && [ "$board" != mps2-an386 ]; then
+    if [ "$name" != "${name%-fast}" ] && [ "$m" != mps2-an386 ]; then
       [ -z "$got" ] || fail "$board: printed $name=$got, drawn on the AN386 alone"
       continue
     fi
