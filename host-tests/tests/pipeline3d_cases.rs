@@ -49,7 +49,8 @@ fn check(name: &str, s: &Scene3d) -> Comparison {
     assert_eq!(c.primitive_mismatches, 0, "{name}");
     assert_eq!(c.coverage_mismatches, 0, "{name}");
     assert_eq!(c.z_mismatches, 0, "{name}");
-    assert!(c.max_position <= 1.0 && c.max_vertex_z <= 1.0, "{name}");
+    assert_eq!(c.z_unexplained, 0, "{name}");
+    c.assert_projection_rounds_to_nearest(name);
     for (k, m) in c.colors.iter().enumerate() {
         assert!(m.max <= if k == 2 { 2.0 } else { 1.0 }, "{name}: {}", m.max);
     }

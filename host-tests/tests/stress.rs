@@ -111,8 +111,8 @@ fn check(name: &str, s: &Scene3d) -> (Comparison, Seen) {
         assert_eq!(c.primitive_mismatches, 0, "{what}: primitives");
         assert_eq!(c.coverage_mismatches, 0, "{what}: coverage");
         assert_eq!(c.alpha_mismatches, 0, "{what}: alpha");
-        assert!(c.max_position <= 1.0, "{what}: position {}", c.max_position);
-        assert!(c.max_vertex_z <= 1.0, "{what}: vertex Z {}", c.max_vertex_z);
+        assert_eq!(c.z_unexplained, 0, "{what}: a Z no fragment explains");
+        c.assert_projection_rounds_to_nearest(&what);
         if mode == "exact" {
             assert_eq!(c.z_mismatches, 0, "{what}: Z");
         }

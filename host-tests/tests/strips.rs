@@ -272,14 +272,14 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
         .map(|d| MeshPass::new(&raster, &camera, &lights, d, w, h).unwrap())
         .collect();
     // The primitives of each mesh and their rows, found independently.
-    let prims: Vec<Vec<(i64, i64)>> = passes
+    let prims: Vec<Vec<(usize, (i64, i64))>> = passes
         .iter()
         .map(|p| {
             let mut rows = Vec::new();
             p.for_each(|prim| {
                 let r = rows_f64(prim);
                 assert_eq!(sample_rows(&prim.positions, S), (r.0 as i32, r.1 as i32));
-                rows.push(r);
+                rows.push((prim.triangle, r));
                 Ok(true)
             })
             .unwrap();
@@ -355,15 +355,24 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         "mesh {k}: the frame's statistics"
                     );
                 }
+                // Binned, a triangle whose bin (the rows of its pieces the
+                // rasterizer keeps) misses the band is passed over whole,
+                // with any culled piece of it that meets the band.
+                let binned_in = |t: usize| {
+                    vertices != Vertices::Binned || bins[k][t].meets((rows.start, rows.end))
+                };
                 let touching = prims[k]
                     .iter()
-                    .filter(|&&(a, b)| {
-                        a <= b && a < i64::from(rows.end) && b >= i64::from(rows.start)
+                    .filter(|&&(t, (a, b))| {
+                        a <= b
+                            && a < i64::from(rows.end)
+                            && b >= i64::from(rows.start)
+                            && binned_in(t)
                     })
                     .count();
                 assert_eq!(
                     stats.set_up, touching,
-                    "mesh {k}, band {rows:?}: primitives set up"
+                    "mesh {k}, band {rows:?} of {w} x {h} at S = {S}, {vertices:?}: primitives set up"
                 );
                 set_up_total += stats.set_up;
             }
@@ -382,7 +391,10 @@ fn bands_equal_frame_any<M: Interpolation>(
 ) -> (usize, usize) {
     match s.scene.subpixel_bits {
         4 => bands_equal_frame::<M, 4>(s, vertices, heights),
+        5 => bands_equal_frame::<M, 5>(s, vertices, heights),
         6 => bands_equal_frame::<M, 6>(s, vertices, heights),
+        7 => bands_equal_frame::<M, 7>(s, vertices, heights),
+        8 => bands_equal_frame::<M, 8>(s, vertices, heights),
         b => panic!("no test for {b} subpixel bits"),
     }
 }

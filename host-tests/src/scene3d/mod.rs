@@ -25,9 +25,12 @@ use glam::{DMat4, DVec3, DVec4};
 
 use crate::oracle3d::{self, Camera, Cull, Light, Material, Mesh, Projection, Scene, Shading};
 
-pub use compare::{compare, compare_tuned, compare_with, method_index, Comparison, MethodErrors};
+pub use compare::{
+    compare, compare_tuned, compare_with, fast_z_slack, method_index, Comparison, MethodErrors,
+    POSITION_EPSILON, VERTEX_Z_EPSILON,
+};
 pub use cylinder::cylinder;
-pub use random::random_scene;
+pub use random::{largest_side, random_scene, LARGEST_TARGET, SUBPIXEL_BITS};
 pub use reference::{benchmark_sphere, design_scene};
 pub use render::{render, Rendered};
 pub use sphere::uv_sphere;

@@ -1,6 +1,7 @@
 //! Seeded random lit scenes: spheres and triangle soups under random
 //! cameras, lights and materials, some crossing the near plane or the
-//! screen edges.
+//! screen edges, at every subpixel precision the core takes (4 to 8 bits)
+//! and on targets up to 1024 x 768 where the guard band allows them.
 
 use glam::{DMat4, DQuat, DVec3};
 use rand::Rng;
@@ -120,12 +121,40 @@ fn soup(rng: &mut impl Rng, count: usize, size: f64, m: Material, shading: Shadi
 
 /// A random lit scene whose meshes are all shaded with `shading`.
 ///
+/// The subpixel bits of the random scenes, drawn uniformly from this list:
+/// the contract's minimum 4 half the time, each of 5 to 8 an eighth.
+pub const SUBPIXEL_BITS: [u32; 8] = [4, 4, 4, 4, 5, 6, 7, 8];
+
+/// The largest target of the random scenes, where the guard band allows
+/// it: a target side is at most `2^(15 - S)` pixels (ARCHITECTURE.md,
+/// "Guard band"), 2048 at `S = 4`, 1024 at 5, 128 at 8.
+pub const LARGEST_TARGET: (u16, u16) = (1024, 768);
+
+/// The largest target side the core takes at `s` subpixel bits.
+pub fn largest_side(s: u32) -> u16 {
+    1 << (15 - s)
+}
+
+/// A random lit scene whose meshes are all shaded with `shading`.
+///
 /// About a third of the cameras stand close to or inside the geometry, so
 /// triangles cross the near plane; soups are large enough now and then to
-/// cross the screen edges and the guard band.
+/// cross the screen edges and the guard band. The subpixel bits come from
+/// [`SUBPIXEL_BITS`]; most targets are small (16 to 80 x 12 to 64 pixels),
+/// one in 32 is the largest the bits allow up to [`LARGEST_TARGET`], and one
+/// in 16 lies between a quarter of that and it.
 pub fn random_scene(rng: &mut impl Rng, shading: Shading) -> Scene3d {
-    let width = rng.random_range(16..=80);
-    let height = rng.random_range(12..=64);
+    let subpixel_bits = SUBPIXEL_BITS[rng.random_range(0..SUBPIXEL_BITS.len())];
+    let side = largest_side(subpixel_bits);
+    let (wmax, hmax) = (side.min(LARGEST_TARGET.0), side.min(LARGEST_TARGET.1));
+    let (width, height) = match rng.random_range(0..32) {
+        0 => (wmax, hmax),
+        1 | 2 => (
+            rng.random_range(wmax / 4..=wmax),
+            rng.random_range(hmax / 4..=hmax),
+        ),
+        _ => (rng.random_range(16..=80), rng.random_range(12..=64)),
+    };
     let close = rng.random_bool(0.3);
     let distance = if close {
         rng.random_range(0.8..=2.5)
@@ -160,7 +189,7 @@ pub fn random_scene(rng: &mut impl Rng, shading: Shading) -> Scene3d {
     let scene = Scene {
         width,
         height,
-        subpixel_bits: if rng.random_bool(0.8) { 4 } else { 6 },
+        subpixel_bits,
         camera: Camera {
             eye: target + dir * distance,
             target,
