@@ -8,6 +8,7 @@ use fixel_host_tests::compare::Report;
 use fixel_host_tests::harness::Canvas;
 use fixel_host_tests::measure::{fast_bound, FAST_FRAC_COLOR, FAST_FRAC_Z};
 use proptest::prelude::*;
+use proptest::test_runner::{FileFailurePersistence, RngAlgorithm, RngSeed};
 
 /// The target of every property: odd-sized and small.
 const SIZE: (u16, u16) = (33, 17);
@@ -93,8 +94,26 @@ fn fast_within_bound(r: &Report) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Every run draws the same cases: a fixed seed for the ChaCha generator,
+/// whatever `PROPTEST_RNG_SEED` says, so CI and a local run see the same
+/// triangles (and a failure found once is found again). Cases that failed
+/// before are replayed first from `proptest_raster.proptest-regressions`
+/// beside this file when it exists (proptest writes it on a failure; commit
+/// it with the fix).
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        cases: 2_000,
+        rng_algorithm: RngAlgorithm::ChaCha,
+        rng_seed: RngSeed::Fixed(0x5eed_f1e1),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..ProptestConfig::default()
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2_000))]
+    #![proptest_config(config())]
 
     #[test]
     fn exact_s4_matches_the_oracle((v, s) in triangle()) {
