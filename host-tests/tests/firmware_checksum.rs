@@ -6,7 +6,14 @@
 //! its banded hashes are checked against the pins and against full-frame
 //! renders of the same scene.
 //!
-//! The checksums are pinned in `scene.rs` and `scene3d.rs`: this test checks them on the
+//! The checksums are regression pins, recorded from the code's own output
+//! and written into `scene.rs` and `scene3d.rs` (their `EXPECTED_*`
+//! constants, imported here as `PINNED_*`): not an independent reference.
+//! They say that a frame did not change, bit for bit, on the host and on
+//! every core, never that it is right; that is what the oracle comparisons
+//! judge (`pipeline3d.rs`, `coverage.rs`, ...), and the scenes' content is
+//! checked here by `scene_draws_what_it_describes` and
+//! `scene_3d_draws_what_it_describes`. This test checks the pins on the
 //! host, the firmware on the target (it exits QEMU with a failure when they
 //! differ), and `.ci/run` runs the firmware on a Cortex-M0 and a Cortex-M4F.
 
@@ -18,8 +25,18 @@ mod scene3d;
 
 use fixel::pipeline::{draw_mesh, Method};
 use fixel::{Exact, Fast, Frame, Rgba, Target, Z_FAR};
-use scene::{Checksums, SceneFrame, BACKGROUND, EXPECTED_EXACT, EXPECTED_FAST, EXPECTED_REJECTED};
-use scene3d::{Hashes3d, Sphere, EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG};
+use scene::{
+    Checksums, SceneFrame, BACKGROUND, EXPECTED_EXACT as PINNED_EXACT,
+    EXPECTED_FAST as PINNED_FAST, EXPECTED_REJECTED,
+};
+use scene3d::{
+    Hashes3d, Sphere, EXPECTED_FLAT as PINNED_FLAT, EXPECTED_GOURAUD as PINNED_GOURAUD,
+    EXPECTED_PHONG as PINNED_PHONG,
+};
+
+/// The screen-space scene's frames hash to their regression pins (recorded
+/// from the code; a change of the core's output on purpose means pinning
+/// the new values).
 
 #[test]
 fn host_draws_the_pinned_frames() {
@@ -27,7 +44,7 @@ fn host_draws_the_pinned_frames() {
     println!("checksum={:08x} ({sums:x?})", sums.combined);
     assert_eq!(
         (sums.exact, sums.fast, sums.rejected),
-        (EXPECTED_EXACT, EXPECTED_FAST, 2 * EXPECTED_REJECTED),
+        (PINNED_EXACT, PINNED_FAST, 2 * EXPECTED_REJECTED),
         "the scene's frames changed: if the core's output changed on purpose, pin the new values in scene.rs"
     );
     assert!(sums.as_expected());
@@ -71,6 +88,8 @@ fn full_frame_3d(sphere: &Sphere, method: Method) -> Box<Frame<64, 48>> {
     frame
 }
 
+/// The 3D scene's frames, drawn in bands as the firmware draws them, hash
+/// to their regression pins.
 #[test]
 fn host_draws_the_pinned_3d_frames_in_bands() {
     let hashes = Hashes3d::compute().unwrap();
@@ -81,17 +100,19 @@ fn host_draws_the_pinned_3d_frames_in_bands() {
     );
     assert_eq!(
         hashes.to_array(),
-        [EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG],
+        [PINNED_FLAT, PINNED_GOURAUD, PINNED_PHONG],
         "the 3D scene's frames changed: if the core's output changed on purpose, pin the new values in scene3d.rs"
     );
     assert!(hashes.as_expected());
 }
 
-/// The bands, hashed one after the other, hash as the full frame does.
+/// The full frames hash to the same pins as the bands, hashed one after the
+/// other: banding changes nothing (a comparison of two renders through a
+/// pin, not a check of either against a reference).
 #[test]
 fn full_frame_3d_hashes_equal_the_pins() {
     let sphere = Sphere::new().unwrap();
-    let pins = [EXPECTED_FLAT, EXPECTED_GOURAUD, EXPECTED_PHONG];
+    let pins = [PINNED_FLAT, PINNED_GOURAUD, PINNED_PHONG];
     for (method, pin) in scene3d::METHODS.into_iter().zip(pins) {
         let frame = full_frame_3d(&sphere, method);
         let mut h = scene::Fnv1a::new();
