@@ -1,13 +1,18 @@
 //! The host's frame hash is the firmware's: `fixel_examples::hash::Fnv1a`
-//! against the firmware's own `Fnv1a` and its pinned value, on the
+//! against the firmware's own `Fnv1a` and its regression pin, on the
 //! firmware's scene (`examples/cortex-m/src/scene.rs`, included as source
-//! as `host-tests` does).
+//! as `host-tests` does). The pins (`EXPECTED_*` there, `PINNED_*` here)
+//! were recorded from the code's own output: they show that both hashers
+//! agree and that the frame did not change, not that it is right (the
+//! oracle comparisons of `host-tests` judge that).
 
 #[path = "../cortex-m/src/scene.rs"]
 #[allow(dead_code)]
 mod firmware;
 
-use firmware::{SceneFrame, BACKGROUND, EXPECTED_EXACT, EXPECTED_FAST};
+use firmware::{
+    SceneFrame, BACKGROUND, EXPECTED_EXACT as PINNED_EXACT, EXPECTED_FAST as PINNED_FAST,
+};
 use fixel::{Exact, Fast, Interpolation, Target};
 use fixel_examples::hash::Fnv1a;
 
@@ -22,8 +27,8 @@ fn both_hashes<M: Interpolation>() -> (u32, u32) {
 
 #[test]
 fn the_host_hash_is_the_firmware_hash_and_its_pin() {
-    assert_eq!(both_hashes::<Exact>(), (EXPECTED_EXACT, EXPECTED_EXACT));
-    assert_eq!(both_hashes::<Fast>(), (EXPECTED_FAST, EXPECTED_FAST));
+    assert_eq!(both_hashes::<Exact>(), (PINNED_EXACT, PINNED_EXACT));
+    assert_eq!(both_hashes::<Fast>(), (PINNED_FAST, PINNED_FAST));
 }
 
 #[test]
@@ -37,5 +42,5 @@ fn rows_fed_one_by_one_hash_as_the_frame() {
         rows.pixels(frame.row(y));
     }
     assert_eq!(rows, Fnv1a::of_frame(&frame));
-    assert_eq!(rows.to_string(), format!("fnv1a={EXPECTED_EXACT:08x}"));
+    assert_eq!(rows.to_string(), format!("fnv1a={PINNED_EXACT:08x}"));
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use fixel::{Target, Z_FAR};
-use fixel_examples::mesh::uv_sphere;
+use fixel_examples::mesh::{uv_sphere, F64Mesh};
 use fixel_examples::png_out::{color_png, depth_png};
 use fixel_examples::render::{render_world, Mode, Rendered};
 use fixel_examples::scene::{ProjectionSpec, World};
@@ -213,7 +213,16 @@ fn reference_phong_f64(pixel: [f64; 2], world: &World) -> Option<[f64; 3]> {
     }
     let t = (-b - disc.sqrt()) / (2.0 * a);
     let p = [e[0] + t * d[0], e[1] + t * d[1], e[2] + t * d[2]];
-    let n = p; // unit: on the unit sphere
+    // The normal is unit: on the unit sphere.
+    Some(phong_model_f64(p, p, world))
+}
+
+/// The contract's Phong model in f64 for the reference scene (one
+/// directional light travelling (-1, -1, -1), a local viewer at (0, 0, 4))
+/// at world point `p` with unit normal `n`, on the 8-bit scale.
+fn phong_model_f64(p: [f64; 3], n: [f64; 3], world: &World) -> [f64; 3] {
+    let e = [0.0, 0.0, 4.0];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let unit = |v: [f64; 3]| {
         let l = dot(v, v).sqrt();
         v.map(|c| c / l)
@@ -228,23 +237,78 @@ fn reference_phong_f64(pixel: [f64; 2], world: &World) -> Option<[f64; 3]> {
     } else {
         0.0
     };
-    Some([0, 1, 2].map(|k| {
+    [0, 1, 2].map(|k| {
         (world.ambient[k] * m.ka * m.ambient_color[k]
             + m.kd * m.diffuse_color[k] * cos_a
             + m.ks * m.specular_color[k] * cos_p.powi(m.n as i32))
         .clamp(0.0, 1.0)
             * 255.0
-    }))
+    })
+}
+
+/// The reference mesh (16 stacks, 32 slices) as the contract shades it
+/// with Phong's method, in f64: at the sample `pixel`, the nearest
+/// triangle covering it on screen (vertices projected and snapped to the
+/// 1/16-pixel grid), its vertex normals and positions interpolated
+/// linearly in screen space, the normal renormalized, the model evaluated
+/// there. `None` where no triangle covers the sample.
+fn mesh_phong_f64(
+    pixel: [f64; 2],
+    world: &World,
+    mesh: &F64Mesh,
+    screen: &[[f64; 2]],
+) -> Option<[f64; 3]> {
+    let edge = |a: [f64; 2], b: [f64; 2], p: [f64; 2]| {
+        (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+    };
+    let mut best: Option<(f64, [f64; 3])> = None;
+    for t in &mesh.indices {
+        let [a, b, c] = t.map(|i| screen[i as usize]);
+        let area = edge(a, b, c);
+        if area == 0.0 {
+            continue;
+        }
+        let w = [edge(b, c, pixel), edge(c, a, pixel), edge(a, b, pixel)].map(|e| e / area);
+        if w.iter().any(|&x| x < 0.0) {
+            continue;
+        }
+        let lerp =
+            |v: [[f64; 3]; 3]| [0, 1, 2].map(|k| w[0] * v[0][k] + w[1] * v[1][k] + w[2] * v[2][k]);
+        let p = lerp(t.map(|i| mesh.positions[i as usize]));
+        // Nearest to the eye at (0, 0, 4), looking down -z.
+        let depth = 4.0 - p[2];
+        if best.is_some_and(|(d, _)| d <= depth) {
+            continue;
+        }
+        let n = lerp(t.map(|i| mesh.normals[i as usize]));
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        best = Some((depth, phong_model_f64(p, n.map(|c| c / l), world)));
+    }
+    best.map(|(_, rgb)| rgb)
 }
 
 #[test]
 fn the_phong_highlight_matches_the_model_at_its_peak() {
     let world = load("reference-phong.json");
     let frame = render_world(&world, Mode::Exact).unwrap();
+    let ProjectionSpec::Perspective { fov_y_deg, .. } = world.camera.projection else {
+        panic!("perspective")
+    };
+    let focal = ProjectionSpec::focal(fov_y_deg);
+    let (w, h) = (f64::from(world.width), f64::from(world.height));
+    let mesh = uv_sphere([0.0; 3], 1.0, 16, 32);
+    // Snapped to the 1/16-pixel grid, round to nearest (DESIGN.md).
+    let screen: Vec<[f64; 2]> = mesh
+        .positions
+        .iter()
+        .map(|&p| project(p, focal, w, h).map(|c| (c * 16.0 + 0.5).floor() / 16.0))
+        .collect();
     let mut best_f64: f64 = 0.0;
     let mut max_error: f64 = 0.0;
     let mut sum_error = 0.0;
     let mut count = 0usize;
+    let mut mesh_max: f64 = 0.0;
+    let mut mesh_count = 0usize;
     for y in 0..frame.height() {
         for x in 0..frame.width() {
             let p = frame.pixel(x, y).unwrap();
@@ -262,6 +326,15 @@ fn the_phong_highlight_matches_the_model_at_its_peak() {
                 .zip(model)
                 .map(|(&c, m)| (f64::from(c) - m).abs())
                 .fold(0.0, f64::max);
+            if let Some(on_mesh) = mesh_phong_f64(center, &world, &mesh, &screen) {
+                let err = [r, g, b]
+                    .iter()
+                    .zip(on_mesh)
+                    .map(|(&c, m)| (f64::from(c) - m).abs())
+                    .fold(0.0, f64::max);
+                mesh_max = mesh_max.max(err);
+                mesh_count += 1;
+            }
             let dx = center[0] - 160.0;
             let dy = center[1] - 120.0;
             if (dx * dx + dy * dy).sqrt() < 60.0 {
@@ -283,7 +356,39 @@ fn the_phong_highlight_matches_the_model_at_its_peak() {
     // the contract's 2 LSB per channel summed over R, G, B, less the
     // rounding (measured: 683 against 683.1).
     assert!((peak - best_f64).abs() <= 3.0, "{peak} vs {best_f64}");
+    // Against the true sphere the frame is not bounded by the contract:
+    // the mesh's normals, interpolated over facets of 11.25 degrees, lean
+    // away from the sphere's at the same pixel by a fraction of a degree,
+    // and the specular term (n = 32, k_s = 0.6) changes by several steps a
+    // degree on the highlight's flanks (measured: max 6.14, mean 0.61 in
+    // the disc). Against the same model on the mesh as the contract
+    // shades it (screen-space interpolation of the normals and positions
+    // of the snapped vertices, in f64) the contract's bound for Phong
+    // shading holds, 2 LSB per channel (DESIGN.md, "Accuracy"), at every
+    // covered pixel.
+    println!("mesh model: max {mesh_max:.3} per channel over {mesh_count} pixels");
+    assert!(count > 10_000, "only {count} pixels in the disc");
+    assert!(mesh_count > 17_000, "only {mesh_count} pixels on the mesh");
+    assert!(
+        mesh_max <= PHONG_BOUND,
+        "error {mesh_max} against the mesh's model, beyond {PHONG_BOUND} LSB"
+    );
+    // And within the accuracy the README quotes, measured against the
+    // host's oracle on random scenes (`host-tests/tests/pipeline3d.rs`,
+    // `MEASURED_MAX`): the final rounding and a hundredth (measured
+    // 0.504 here, the f64 mesh's positions being a little off the core's
+    // `I16F16` ones).
+    assert!(
+        mesh_max <= STATED_ACCURACY,
+        "error {mesh_max} against the mesh's model, beyond {STATED_ACCURACY}"
+    );
 }
+
+/// The colour accuracy against the f64 oracle that the README states.
+const STATED_ACCURACY: f64 = 0.51;
+
+/// The contract's bound for Phong shading, per channel, in 8-bit steps.
+const PHONG_BOUND: f64 = 2.0;
 
 #[test]
 fn fixel_render_writes_what_the_library_renders() {
@@ -343,7 +448,19 @@ fn exact_and_fast_modes_agree_on_coverage() {
             max_z = max_z.max(e.z.abs_diff(f.z));
         }
         println!("{name}: fast vs exact at most {max_color} per channel, {max_z} in Z");
-        // The fast steppers are within 1 of the exact ones (ARCHITECTURE.md).
+        // The fast steppers are within 1 of the exact ones (ARCHITECTURE.md,
+        // "Interpolation"): Z, and Gouraud's 8.8 intensities, whose bytes
+        // are within one of the correctly rounded value in both modes
+        // (`fixel::raster`, "Bound"). Flat colors are one value a primitive
+        // and Phong lights the exact numerators in both modes, and each of
+        // these scenes is one sphere culled to its front faces, one
+        // fragment a pixel (the design scene's Gouraud triangle lies inside
+        // its sphere, hidden by thousands of Z units): the same colors.
         assert!(max_z <= 1, "{name}: {max_z}");
+        let bound = if name.contains("gouraud") { 1 } else { 0 };
+        assert!(
+            max_color <= bound,
+            "{name}: fast vs exact {max_color} beyond {bound}"
+        );
     }
 }
