@@ -360,6 +360,10 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
 
     /// Snaps the vertices, applies the cull rule to the snapped triangle,
     /// orders it clockwise and finds the samples to visit.
+    ///
+    /// Never inlined: `scripts/budget.sh` counts the triangle setups of a
+    /// frame as the entries of this function.
+    #[inline(never)]
     fn setup<T: RowWindow + ?Sized>(
         target: &T,
         xy: [(I16F16, I16F16); 3],

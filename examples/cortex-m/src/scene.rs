@@ -60,6 +60,10 @@ impl Fnv1a {
 
     /// Feeds every pixel of `frame`, row after row, as R, G, B, A and Z
     /// (little-endian): 6 bytes a pixel.
+    ///
+    /// Never inlined (nor [`Fnv1a::pixels`]): `scripts/budget.sh` takes the
+    /// hash's instructions out of a frame's count by these functions.
+    #[inline(never)]
     pub fn frame<T: Target + ?Sized>(&mut self, frame: &T) {
         for y in 0..frame.height() {
             self.pixels(frame.row(y));
@@ -68,6 +72,7 @@ impl Fnv1a {
 
     /// Feeds `pixels` in order as R, G, B, A and Z (little-endian): a row
     /// of a frame or of a band.
+    #[inline(never)]
     pub fn pixels(&mut self, pixels: &[RgbaZ]) {
         for p in pixels {
             for b in p.color.to_array() {
