@@ -297,7 +297,7 @@ fn the_phong_highlight_matches_the_model_at_its_peak() {
     let focal = ProjectionSpec::focal(fov_y_deg);
     let (w, h) = (f64::from(world.width), f64::from(world.height));
     let mesh = uv_sphere([0.0; 3], 1.0, 16, 32);
-    // Snapped to the 1/16-pixel grid, round to nearest (DESIGN.md).
+    // Snapped to the 1/16-pixel grid, round to nearest (ARCHITECTURE.md, "Screen space").
     let screen: Vec<[f64; 2]> = mesh
         .positions
         .iter()
@@ -364,7 +364,7 @@ fn the_phong_highlight_matches_the_model_at_its_peak() {
     // the disc). Against the same model on the mesh as the contract
     // shades it (screen-space interpolation of the normals and positions
     // of the snapped vertices, in f64) the contract's bound for Phong
-    // shading holds, 2 LSB per channel (DESIGN.md, "Accuracy"), at every
+    // shading holds, 2 LSB per channel (ARCHITECTURE.md, "Accuracy"), at every
     // covered pixel.
     println!("mesh model: max {mesh_max:.3} per channel over {mesh_count} pixels");
     assert!(count > 10_000, "only {count} pixels in the disc");

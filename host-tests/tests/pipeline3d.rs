@@ -5,7 +5,7 @@
 //! and point lights, local and infinite viewers, exponents 1 to 1024, 4 to
 //! 8 subpixel bits, targets from 16 x 12 up to 1024 x 768.
 //!
-//! Bounds (DESIGN.md, "Accuracy"; ARCHITECTURE.md, "Snapping"): each
+//! Bounds (ARCHITECTURE.md, "Accuracy" and "Snapping"): each
 //! snapped vertex the f64 projection rounded to nearest (within `1/2 +`
 //! `POSITION_EPSILON` subpixel units, and equal to its rounding away from
 //! ties), vertex Z likewise; coverage identical; flat and Gouraud colors
