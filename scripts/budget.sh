@@ -48,7 +48,7 @@
 #
 # Each key of scripts/budget.json holds `budget` (the ceiling CI holds,
 # about 1 % above the value measured when it was set, ratcheted down as
-# the pipeline gets cheaper), `goal` (the issue's final target, or null)
+# the pipeline gets cheaper), `goal` (the final target, or null)
 # and `baseline` (the value measured when the budget was set). Writes
 # target/budget/budget.json and budget.md (key, measured, budget, goal,
 # ok), prints the table and how far each key is from its goal, and two
@@ -69,7 +69,8 @@
 # scripts/firmware.sh does, into $CARGO_TARGET_DIR/thumb (default
 # target/thumb; with rustup's thumb targets, set THUMB_CARGO=cargo). Needs
 # valgrind, qemu-system-arm (7.2 or later), the ARM binutils, gcc and
-# python3. Takes about three minutes with the builds cached.
+# python3. Takes about 35 s with the builds cached (a cold build of the
+# thumb targets adds a few minutes).
 set -euo pipefail
 
 usage() {
