@@ -68,7 +68,7 @@
 # Builds fixel-render (host, release) and the firmware as
 # scripts/firmware.sh does, into $CARGO_TARGET_DIR/thumb (default
 # target/thumb; with rustup's thumb targets, set THUMB_CARGO=cargo). Needs
-# valgrind, qemu-system-arm (7.2 or later), the ARM binutils, gcc and
+# valgrind, qemu-system-arm (tried with 7.2), the ARM binutils, gcc and
 # python3. Takes about 35 s with the builds cached (a cold build of the
 # thumb targets adds a few minutes).
 set -euo pipefail

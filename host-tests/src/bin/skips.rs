@@ -155,7 +155,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             name: "phong-to-gouraud",
-            what: "Phong, 4,032 triangles of ~22 px, n = 256: Gouraud where no highlight",
+            what: "Phong, 3,968 triangles of ~22 px, n = 256: Gouraud where no highlight",
             scene: fine_sphere(),
             on: frame(DrawOptions {
                 skips: Skips::ALL,
