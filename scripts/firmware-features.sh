@@ -51,16 +51,8 @@ features=(flat gouraud phong lighting depth)
 # overrides.
 opt_level=${FIRMWARE_OPT_LEVEL:-s}
 
-thumb_cargo() {
-  if [ -n "${THUMB_CARGO:-}" ]; then
-    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
-    return
-  fi
-  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
-}
+# shellcheck source=scripts/thumb-cargo.sh
+. "$root/scripts/thumb-cargo.sh"
 
 fail() {
   echo "firmware-features.sh: $*" >&2

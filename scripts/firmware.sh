@@ -52,17 +52,8 @@ declare -A machine=(
   [lm3s6965evb]=lm3s6965evb
 )
 
-thumb_cargo() {
-  if [ -n "${THUMB_CARGO:-}" ]; then
-    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
-    return
-  fi
-  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
-}
+# shellcheck source=scripts/thumb-cargo.sh
+. "$root/scripts/thumb-cargo.sh"
 
 fail() {
   echo "firmware.sh: $*" >&2

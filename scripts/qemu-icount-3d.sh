@@ -29,16 +29,8 @@ thumb_target=${CARGO_TARGET_DIR:-$root/target}/thumb
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-thumb_cargo() {
-  if [ -n "${THUMB_CARGO:-}" ]; then
-    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
-    return
-  fi
-  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
-}
+# shellcheck source=scripts/thumb-cargo.sh
+. "$root/scripts/thumb-cargo.sh"
 (cd examples/cortex-m && for tb in thumbv6m-none-eabi:microbit thumbv7em-none-eabihf:mps2-an386; do
   thumb_cargo build -q --release --locked --target "${tb%%:*}" --features "${tb#*:}"
 done)

@@ -18,16 +18,8 @@ plugin_src=${1:-$root/scripts/qemu-icount/icount.c}
 thumb_target=${CARGO_TARGET_DIR:-$root/target}/thumb
 t=thumbv6m-none-eabi
 
-thumb_cargo() {
-  if [ -n "${THUMB_CARGO:-}" ]; then
-    "$THUMB_CARGO" "$@" --target-dir "$thumb_target"
-    return
-  fi
-  RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_THUMBV6M_NONE_EABI_LINKER=arm-none-eabi-ld \
-    CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=arm-none-eabi-ld \
-    /usr/bin/cargo "$@" -Zbuild-std=core --target-dir "$thumb_target"
-}
+# shellcheck source=scripts/thumb-cargo.sh
+. "$root/scripts/thumb-cargo.sh"
 (cd examples/cortex-m && thumb_cargo build -q --release --locked --target "$t" --features microbit)
 elf=$thumb_target/$t/release/fixel-cortex-m
 plugin=$thumb_target/libicount.so
