@@ -51,7 +51,9 @@
 # the pipeline gets cheaper), `goal` (the final target, or null)
 # and `baseline` (the value measured when the budget was set). Writes
 # target/budget/budget.json and budget.md (key, measured, budget, goal,
-# ok), prints the table and how far each key is from its goal, and two
+# ok) and, for each firmware frame, NAME.METHOD.functions (instructions,
+# entries and name of every function the frame ran, costliest first),
+# prints the table and how far each key is from its goal, and two
 # reported checks that do not change the exit status: flat no dearer than
 # Gouraud on each platform, Phong no dearer than its baseline.
 #
@@ -282,13 +284,14 @@ measure_firmware() {
       fail "$name: reference-$m=${got:-(none)}, the host's is ${host_hash[$m]}: not the frame measured"
   done
   grep -qx 'depth 0' "$tmp/$name.phases" || fail "$name: the count ended paused (a hash call not returned to)"
-  awk -v name="$name" -v names="$names" '
+  awk -v name="$name" -v names="$names" -v out="$out" '
     BEGIN { n = 0; while ((getline line < names) > 0) N[n++] = line; N[n] = "(outside any function)"
             M[1] = "flat"; M[3] = "gouraud"; M[5] = "phong" }
     $1 == "paused" { P[$2] += $3; next }
     $1 == "stack" { print name ".stack_lowest", $2; next }
     $1 == "depth" || $1 == "pauses" { next }
     { T[$1] += $3; if ($1 > maxp) maxp = $1
+      if ($1 % 2 == 1) { F[$1, $2] += $3; C[$1, $2] += $4; fns[$2] = 1 }
       if (N[$2] ~ /fixel::raster::traverse::span/) S[$1] += $3
       if (N[$2] ~ /fixel::raster::Rasterizer.*>::setup::</ && N[$2] !~ /closure/) E[$1] += $4 }
     END {
@@ -298,6 +301,12 @@ measure_firmware() {
         print name "." M[p] ".hash", P[p] + 0
         print name "." M[p] ".span", S[p] + 0
         print name "." M[p] ".setups", E[p] + 0
+        # Every function of the frame, costliest first: the profile beside
+        # the budget (target/budget/NAME.METHOD.functions).
+        file = out "/" name "." M[p] ".functions"
+        cmd = "sort -k1,1nr > " file
+        for (f in fns) if (F[p, f] > 0) printf "%d %d %s\n", F[p, f], C[p, f], N[f] | cmd
+        close(cmd)
       }
     }' "$tmp/$name.phases" >>"$results"
   ! grep -q '^error' "$results" || fail "$name: $(grep '^error' "$results")"

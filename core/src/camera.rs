@@ -9,7 +9,7 @@
 use fixed::types::I32F32;
 
 use crate::geom::{cross_raw, raw, round_raw, Affine, Vec3};
-use crate::num::normalize_wide;
+use crate::num::{mul_i64, normalize_wide};
 
 /// Why a camera could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -232,7 +232,7 @@ impl ClipMap {
     /// Clip-space `[x, y, z, w]` (raw `I32F32`) of view-space `p` (raw),
     /// or `None` when a coordinate leaves `I32F32`.
     pub(crate) fn clip(&self, p: [i64; 3]) -> Option<[i64; 4]> {
-        let m = |k: i64, v: i64| i128::from(k) * i128::from(v);
+        let m = mul_i64;
         // Each product is below 2^126; adding b 2^32 (below 2^95) keeps the
         // sum below 2^127.
         let x = round_raw(m(self.sx, p[0]))?;

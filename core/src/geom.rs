@@ -15,6 +15,8 @@
 
 use fixed::types::I32F32;
 
+use crate::num::mul_i64;
+
 /// A point or vector: `[x, y, z]`.
 pub type Vec3 = [I32F32; 3];
 
@@ -31,7 +33,7 @@ pub(crate) fn round_raw(p: i128) -> Option<i64> {
 /// Each product of two `i64` is below `2^126` in magnitude, each difference
 /// below `2^127`: no overflow.
 pub(crate) fn cross_raw(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
-    let m = |x: i64, y: i64| i128::from(x) * i128::from(y);
+    let m = mul_i64;
     [
         m(a[1], b[2]) - m(a[2], b[1]),
         m(a[2], b[0]) - m(a[0], b[2]),
@@ -125,7 +127,7 @@ impl Affine {
             // translation may not fit i128: the sum is checked.
             let mut s: i128 = 0;
             for (j, &c) in v.iter().enumerate() {
-                s = s.checked_add(i128::from(self.at(i, j)) * i128::from(c))?;
+                s = s.checked_add(mul_i64(self.at(i, j), c))?;
             }
             if point {
                 s = s.checked_add(i128::from(self.at(i, 3)) << 32)?;
@@ -158,7 +160,7 @@ impl Affine {
             for (j, e) in row.iter_mut().enumerate() {
                 let mut s: i128 = 0;
                 for k in 0..3 {
-                    s = s.checked_add(i128::from(after.at(i, k)) * i128::from(self.at(k, j)))?;
+                    s = s.checked_add(mul_i64(after.at(i, k), self.at(k, j)))?;
                 }
                 if j == 3 {
                     s = s.checked_add(i128::from(after.at(i, 3)) << 32)?;

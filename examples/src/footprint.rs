@@ -22,9 +22,10 @@
 //! - the lights, `size_of::<Lights<L>>()`.
 //!
 //! The sizes are those of the host that runs the tool. [`RgbaZ`], [`Rgba`],
-//! [`RowSpan`] and the mesh element types have the same size on every target;
-//! [`VertexSlot`] and [`Lights`] hold `i64` and `usize` fields, so on a
-//! 32-bit Cortex-M they can be smaller (never larger) than reported here.
+//! [`VertexSlot`] (14 bytes, asserted at compile time), [`RowSpan`] and the
+//! mesh element types have the same size on every target; [`Lights`] holds
+//! `i64` and `usize` fields, so on a 32-bit Cortex-M it can be smaller
+//! (never larger) than reported here.
 //!
 //! The flash cost is measured from a built firmware ELF with
 //! `arm-none-eabi-size -A` ([`measure_elf`], [`parse_size_a`]).
@@ -573,8 +574,9 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
     out.push_str(
         "\nThe front plane of double buffering (`fixel::DoubleBuffer`) is modelled as 4 bytes \
          (Rgba) a pixel over the whole frame; a front of display colors such as Rgb565 takes \
-         less. VertexSlot and Lights hold i64 and usize fields: on a 32-bit target they \
-         can be smaller than on this host, never larger. Row bins (bands only) are one \
+         less. VertexSlot is 14 bytes on every target; Lights holds i64 and usize \
+         fields: on a 32-bit target it can be smaller than on this host, never larger. \
+         Row bins (bands only) are one \
          RowSpan a triangle, filled by `MeshPass::bin` so that each band visits only the \
          triangles that meet it.\n",
     );

@@ -31,12 +31,14 @@
 //! has no 64-bit multiply). None panics: out-of-range inputs are clipped by
 //! the rule each function states or give `None`.
 
+mod divisor;
 mod pow;
 mod recip;
 mod rsqrt;
 mod trig;
 mod wide;
 
+pub(crate) use divisor::Divisor;
 pub use pow::{powi_unit, PowTable};
 pub use recip::{recip, recip_u64, Recip};
 pub use rsqrt::{
@@ -44,3 +46,4 @@ pub use rsqrt::{
     normalize_wide, rsqrt, rsqrt_steps, Rsqrt,
 };
 pub use trig::{sin_cos, sin_cos_frac, turn_fraction, HALF_TURN, QUARTER_TURN};
+pub(crate) use wide::{mul_i32, mul_i64, mul_u32};

@@ -149,7 +149,7 @@ const GUESS: [u32; 32] = {
 
 /// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
 /// `U1F31` value `d`, in (2^30, 2^31].
-fn recip_mantissa(d: u32) -> u32 {
+pub(super) fn recip_mantissa(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
     let mut r = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so

@@ -1,5 +1,20 @@
-//! The widening product `u32 x u32 -> u64` that every function here is
-//! built on.
+//! The widening products: `u32 x u32 -> u64`, which every function here
+//! is built on, and the signed `i32 x i32 -> i64` and `i64 x i64 -> i128`
+//! made of it.
+//!
+//! On a Cortex-M0 a 64-bit product is a call of `__aeabi_lmul` (about 37
+//! instructions), and an `i128` product of two `i64` is about ten such
+//! calls; [`mul_i64`] is four [`mul_u32`] of 16-bit halves, inline, and
+//! skips the partial products of zero high words.
+//!
+//! The split forms (`mul_u32_split` and those built on it) are compiled on
+//! every target, so that the host's tests check the Cortex-M0's arithmetic;
+//! off ARMv6-M only the tests call them.
+
+#![cfg_attr(
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+    allow(dead_code)
+)]
 
 /// `a b` exactly, as a `u64` (at most `(2^32 - 1)^2 = 2^64 - 2^33 + 1`).
 ///
@@ -21,11 +36,87 @@ pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
     }
 }
 
+/// `a b` exactly, as an `i64` (`|a b| <= 2^62`): on a Cortex-M0 by
+/// [`mul_i32_split`], elsewhere natively (`SMULL`, `IMUL`).
+#[inline(always)]
+pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i32_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        i64::from(a) * i64::from(b)
+    }
+}
+
+/// `a b` exactly, as an `i128` (`|a b| <= 2^126`): on a Cortex-M0 by
+/// [`mul_i64_split`], elsewhere natively.
+#[inline(always)]
+pub(crate) fn mul_i64(a: i64, b: i64) -> i128 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i64_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        i128::from(a) * i128::from(b)
+    }
+}
+
+/// [`mul_i32`] from the magnitudes' [`mul_u32`] and the sign: `|a| |b| <=
+/// 2^62`, so the magnitude and its negation are `i64`s.
+#[inline(always)]
+fn mul_i32_split(a: i32, b: i32) -> i64 {
+    signed(
+        mul_u32(a.unsigned_abs(), b.unsigned_abs()) as i64,
+        a < 0,
+        b < 0,
+    )
+}
+
+/// [`mul_i64`] from the magnitudes' [`mul_u64`] and the sign: `|a| |b| <=
+/// 2^126`, so the magnitude and its negation are `i128`s.
+#[inline(always)]
+fn mul_i64_split(a: i64, b: i64) -> i128 {
+    signed(
+        mul_u64(a.unsigned_abs(), b.unsigned_abs()) as i128,
+        a < 0,
+        b < 0,
+    )
+}
+
+/// The magnitude `m` of a product, signed by its factors' signs.
+#[inline(always)]
+fn signed<T: core::ops::Neg<Output = T>>(m: T, a_negative: bool, b_negative: bool) -> T {
+    if a_negative != b_negative {
+        -m
+    } else {
+        m
+    }
+}
+
+/// `a b` exactly, as a `u128`, from the products of the 32-bit halves
+/// (those of a zero high half skipped).
+#[inline(always)]
+fn mul_u64(a: u64, b: u64) -> u128 {
+    let (al, ah) = (a as u32, (a >> 32) as u32);
+    let (bl, bh) = (b as u32, (b >> 32) as u32);
+    // a b = ah bh 2^64 + (ah bl + al bh) 2^32 + al bl < 2^128.
+    let mut p = u128::from(mul_u32(al, bl));
+    if bh != 0 {
+        p += u128::from(mul_u32(al, bh)) << 32;
+    }
+    if ah != 0 {
+        p += u128::from(mul_u32(ah, bl)) << 32;
+        if bh != 0 {
+            p += u128::from(mul_u32(ah, bh)) << 64;
+        }
+    }
+    p
+}
+
 /// `a b` from four 16 x 16 -> 32-bit products (`MULS`) and two carries.
-#[cfg_attr(
-    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
-    allow(dead_code)
-)]
 #[inline(always)]
 fn mul_u32_split(a: u32, b: u32) -> u64 {
     let (al, ah) = (a & 0xffff, a >> 16);
@@ -70,7 +161,39 @@ mod tests {
                 let want = u64::from(a) * u64::from(b);
                 assert_eq!(mul_u32(a, b), want, "{a} * {b}");
                 assert_eq!(mul_u32_split(a, b), want, "{a} * {b}");
+                let (sa, sb) = (a as i32, b as i32);
+                let want = i64::from(sa) * i64::from(sb);
+                assert_eq!((mul_i32(sa, sb), mul_i32_split(sa, sb)), (want, want));
             }
         }
+        // 64-bit operands from pairs of the 32-bit ones: every sign, and
+        // high halves zero, one, all ones and the extremes.
+        for &ah in &values[..24] {
+            for &al in &values[..24] {
+                let a = (u64::from(ah) << 32) | u64::from(al);
+                for &b in &values {
+                    let b = (u64::from(b) << 32) | u64::from(b.rotate_left(7));
+                    for (x, y) in [(a, b), (a >> 32, b), (a, b >> 32), (a >> 32, b >> 33)] {
+                        assert_eq!(mul_u64(x, y), u128::from(x) * u128::from(y));
+                        let (sx, sy) = (x as i64, y as i64);
+                        let nx = sx.wrapping_neg();
+                        for (p, q) in [(sx, sy), (nx, sy), (sy, nx)] {
+                            let want = i128::from(p) * i128::from(q);
+                            assert_eq!((mul_i64(p, q), mul_i64_split(p, q)), (want, want));
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(mul_i64_split(i64::MIN, i64::MIN), 1 << 126);
+        assert_eq!(
+            mul_i64_split(i64::MIN, i64::MAX),
+            -(1i128 << 126) + (1i128 << 63)
+        );
+        assert_eq!(mul_i32_split(i32::MIN, i32::MIN), 1 << 62);
+        assert_eq!(
+            mul_i32_split(i32::MIN, i32::MAX),
+            -(1i64 << 62) + (1i64 << 31)
+        );
     }
 }

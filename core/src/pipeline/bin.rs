@@ -6,7 +6,8 @@
 //! mesh 60 times. [`MeshPass::bin`] projects it once and keeps, for each
 //! triangle, the rows of samples it can cover ([`RowSpan`], 4 bytes a
 //! triangle: 3,840 bytes for the 960 triangles of the reference sphere,
-//! against about 100 bytes a vertex for the vertex cache);
+//! against 14 bytes a vertex, 6,748 for its 482 vertices, for the vertex
+//! cache);
 //! [`MeshPass::draw_band_binned`] then visits only the triangles whose rows
 //! meet the band, so each triangle is projected once more for each band it
 //! crosses, and the others cost one comparison.
@@ -177,7 +178,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             }
             Ok(kept)
         };
-        self.run(&mut Uncached([None; 3]), |_| false, wanted, visit)
+        self.run(&mut Uncached(None), |_| false, wanted, visit)
     }
 
     /// [`MeshPass::draw_band`] over the triangles whose `bins` (from

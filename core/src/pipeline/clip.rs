@@ -12,6 +12,7 @@
 use heapless::Vec;
 
 use super::vertex::ClipVertex;
+use crate::num::mul_i64;
 
 /// A clip-space half-space `[a, b, c, e] . (x, y, z, w) >= 0`.
 pub(crate) type Plane = [i64; 4];
@@ -29,8 +30,10 @@ pub(crate) const NEAR: Plane = [0, 0, 1, 1];
 pub(crate) fn distance(plane: &Plane, clip: &[i64; 4]) -> i128 {
     // Coefficients below 2^19 and coordinates below 2^63: each term is
     // below 2^82, the sum below 2^84.
+    // The guard-band planes have two zero coefficients: skipped.
     (0..4)
-        .map(|k| i128::from(plane[k]) * i128::from(clip[k]))
+        .filter(|&k| plane[k] != 0)
+        .map(|k| mul_i64(plane[k], clip[k]))
         .sum()
 }
 

@@ -1,6 +1,6 @@
-//! Mesh vertices after projection: the clip-space vertex, the planes it
-//! lies outside of, its snapped screen position; and the cache that keeps
-//! them for the triangles sharing a vertex.
+//! Mesh vertices after projection: the planes each lies outside of, its
+//! snapped screen position and, once needed, its Gouraud intensity; and
+//! the cache that keeps them for the triangles sharing a vertex.
 
 use fixed::types::I16F16;
 
@@ -20,16 +20,33 @@ const GUARD_SHIFT: u32 = 6;
 const UNSNAPPED: u16 = 1 << 10;
 /// A triangle with any of these bits at a vertex needs clipping.
 pub(crate) const CLIP_MASK: u16 = NEAR_BIT | (0xf << GUARD_SHIFT) | UNSNAPPED;
+/// The outcode's bits, [`VIEW_MASK`] and [`CLIP_MASK`].
+const OUT_MASK: u16 = VIEW_MASK | CLIP_MASK;
+/// Flag: `rgb` holds the vertex's Gouraud intensity.
+const LIT: u16 = 1 << 14;
+/// Flag: the slot holds no vertex.
+const EMPTY: u16 = 1 << 15;
 
-/// A mesh vertex through projection, and lighting once it is needed.
+/// A mesh vertex through projection, and its Gouraud intensity once it
+/// is needed: 14 bytes. Everything else a vertex has (its clip-space and
+/// view-space positions, its view-space normal) is recomputed from the
+/// mesh vertex by the paths that need it (clipping, flat faces, Phong),
+/// the same deterministic functions of the same inputs, so the same bits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Corner {
-    pub v: ClipVertex,
-    pub out: u16,
-    /// The snapped position; meaningful when `out & CLIP_MASK == 0`.
-    pub pos: Position,
-    /// Whether `v.normal` and `v.intensity` are computed.
-    pub lit: bool,
+    /// The snapped position relative to the target's centre pixel corner
+    /// `((W / 2) 2^s, (H / 2) 2^s)`, in subpixel units; meaningful when
+    /// `out & CLIP_MASK == 0`. A vertex inside the guard band's four planes
+    /// snaps to `-2^14..2^14` units from the centre (see [`Corner::new`]),
+    /// half the range of an `i16`.
+    x: i16,
+    y: i16,
+    /// The snapped depth.
+    z: u16,
+    /// The outcode (bits 0..=10), [`LIT`] and [`EMPTY`].
+    out: u16,
+    /// Gouraud: the clamped intensities R, G, B in 8.8 when `out & LIT`.
+    rgb: [u16; 3],
 }
 
 /// The outcode of clip-space `c`: the bits of the planes it lies outside.
@@ -54,24 +71,88 @@ fn outcode(c: &[i64; 4], guard: &[Plane; 4]) -> u16 {
     out
 }
 
+/// The target's centre pixel corner, `(side / 2) 2^s` subpixel units (below
+/// `2^23`).
+fn centre(side: u16, s: u32) -> i32 {
+    i32::from(side / 2) << s
+}
+
 impl Corner {
+    /// An empty cache slot.
+    pub const EMPTY: Self = Self {
+        x: 0,
+        y: 0,
+        z: 0,
+        out: EMPTY,
+        rgb: [0; 3],
+    };
+
     /// `v` with its outcode and, when it needs no clipping, its snapped
     /// position on a `width x height` target with `s` subpixel bits.
-    pub fn new(v: ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) -> Self {
-        let mut out = outcode(&v.clip, guard);
-        let mut pos = Position::new(I16F16::ZERO, I16F16::ZERO, 0);
-        if out & CLIP_MASK == 0 {
+    ///
+    /// Why the position fits an `i16` from the centre: with no guard-band
+    /// bit set, `XL <= X <= XH` holds for the exact `X = K (x / w + 1)`,
+    /// `XL = C - 2^14`, `XH = C + 2^14 - 1` (`C` the centre, the planes of
+    /// [`super::clip::guard_band_planes`]); [`snap`] is within `2^-15` units
+    /// of the exact `X` before rounding to nearest, so the snapped `X` is an
+    /// integer in `XL..=XH`, and `X - C` in `-2^14..2^14`: the rasterizer's
+    /// guard band (`GUARD` of `raster/snap.rs`), in an `i16` with a factor
+    /// two to spare. The conversion is checked all the same: a position
+    /// that did not fit would be marked unsnapped and clipped.
+    pub fn new(v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) -> Self {
+        let mut c = Self {
+            x: 0,
+            y: 0,
+            z: 0,
+            out: outcode(&v.clip, guard),
+            rgb: [0; 3],
+        };
+        if c.out & CLIP_MASK == 0 {
+            // Grid values: the I16F16 bits are whole subpixel units, `2^(16
+            // - s)` each, below 2^31.
+            let rel = |p: I16F16, side: u16| {
+                i16::try_from((p.to_bits() >> (16 - s)) - centre(side, s)).ok()
+            };
             match snap(&v.clip, width, height, s) {
-                Some(p) => pos = p,
-                None => out |= UNSNAPPED,
+                Some(p) => match (rel(p.x, width), rel(p.y, height)) {
+                    (Some(x), Some(y)) => (c.x, c.y, c.z) = (x, y, p.z),
+                    _ => c.out |= UNSNAPPED,
+                },
+                None => c.out |= UNSNAPPED,
             }
         }
-        Self {
-            v,
-            out,
-            pos,
-            lit: false,
-        }
+        c
+    }
+
+    /// Whether the slot holds no vertex.
+    pub fn is_empty(&self) -> bool {
+        self.out & EMPTY != 0
+    }
+
+    /// The outcode.
+    pub fn out(&self) -> u16 {
+        self.out & OUT_MASK
+    }
+
+    /// The snapped position on the `width x height` target with `s`
+    /// subpixel bits, as [`snap`] made it; meaningful when
+    /// `out() & CLIP_MASK == 0`.
+    pub fn position(&self, width: u16, height: u16, s: u32) -> Position {
+        // Below 2^14 + 2^23 units, times 2^(16 - s) <= 2^12: below 2^31.
+        let bits =
+            |v: i16, side: u16| I16F16::from_bits((i32::from(v) + centre(side, s)) << (16 - s));
+        Position::new(bits(self.x, width), bits(self.y, height), self.z)
+    }
+
+    /// The Gouraud intensity, if computed.
+    pub fn rgb(&self) -> Option<[u16; 3]> {
+        (self.out & LIT != 0).then_some(self.rgb)
+    }
+
+    /// Keeps the Gouraud intensity `rgb`.
+    pub fn set_rgb(&mut self, rgb: [u16; 3]) {
+        self.rgb = rgb;
+        self.out |= LIT;
     }
 }
 
@@ -90,11 +171,33 @@ pub(crate) fn area2(p: &[Position; 3], s: u32) -> i64 {
 /// A cache entry for one mesh vertex, for
 /// [`MeshPass::for_each_cached`](super::MeshPass::for_each_cached):
 /// each vertex shared by several triangles is transformed, projected and
-/// lit once. About 100 bytes an entry.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct VertexSlot(pub(crate) Option<Corner>);
+/// lit once. 14 bytes an entry: the snapped position and depth, the
+/// outcode and the Gouraud intensity; what clipping, flat faces and Phong
+/// need besides is recomputed from the mesh vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexSlot(pub(crate) Corner);
 
 impl VertexSlot {
     /// An empty slot.
-    pub const EMPTY: Self = Self(None);
+    pub const EMPTY: Self = Self(Corner::EMPTY);
+}
+
+// 14 bytes on every target: seven `u16`-sized fields, no pointer or
+// `usize` (the firmware's thumbv6m build checks it too).
+const _: () = assert!(core::mem::size_of::<VertexSlot>() == 14);
+
+impl Default for VertexSlot {
+    fn default() -> Self {
+        Self::EMPTY
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_slot_is_14_bytes() {
+        assert_eq!(core::mem::size_of::<VertexSlot>(), 14);
+    }
 }

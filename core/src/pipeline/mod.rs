@@ -82,7 +82,7 @@ pub use options::{DrawOptions, Skips};
 use screen::snap_in_band;
 use shade::shade_primitive;
 pub use strip::{draw_band, sample_rows, BandStats};
-use vertex::{ClipVertex, Needs, Transforms};
+use vertex::{ClipVertex, Needs, PhongVertex, Transforms};
 
 /// The camera: the view transform (world to view space, e.g. from
 /// [`crate::camera::look_at`]) and the projection.
@@ -254,12 +254,27 @@ pub struct Primitive {
     /// Its snapped positions and vertex depths, in the mesh triangle's
     /// winding.
     pub positions: [Position; 3],
-    vertices: [ClipVertex; 3],
-    /// Flat shading: the mesh triangle's intensity, shared by its pieces.
-    flat: [u16; 3],
+    /// What the mesh's method shades it with.
+    shading: Shading,
     /// Whether it is a piece of a clipped triangle (its normals are
     /// interpolants, not unit).
     clipped: bool,
+}
+
+/// What a primitive is shaded with, by its mesh's method: only what that
+/// method reads is built and copied.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    not(all(feature = "flat", feature = "gouraud", feature = "phong")),
+    allow(dead_code)
+)]
+enum Shading {
+    /// The mesh triangle's intensity, shared by its pieces.
+    Flat([u16; 3]),
+    /// The vertex intensities.
+    Gouraud([[u16; 3]; 3]),
+    /// The vertex normals and view-space positions.
+    Phong([PhongVertex; 3]),
 }
 
 /// One mesh prepared for one target: its transforms, its material's
@@ -390,7 +405,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         &self,
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        self.run(&mut Uncached([None; 3]), |_| false, |_, _| true, visit)
+        self.run(&mut Uncached(None), |_| false, |_, _| true, visit)
     }
 
     /// [`MeshPass::for_each`], transforming and lighting each vertex once:
@@ -419,29 +434,55 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             .ok_or(DrawError::CacheTooSmall { needed: n })
     }
 
-    /// Mesh vertex `i` projected, unlit.
-    fn corner(&self, i: usize) -> Option<Corner> {
-        let p = *self.draw.mesh.positions().get(i)?;
-        let v = self.tf.project(p)?;
-        Some(Corner::new(
-            v,
-            &self.planes,
-            self.width,
-            self.height,
-            self.subpixel_bits,
-        ))
+    /// Mesh vertex `i` projected, unlit (normal and intensity zero).
+    fn project(&self, i: usize) -> Option<ClipVertex> {
+        self.tf.project(*self.draw.mesh.positions().get(i)?)
     }
 
-    /// Lights corner `c` of mesh vertex `i`, unless it is lit already.
-    fn light(&self, c: &mut Corner, i: usize) {
-        if c.lit {
-            return;
-        }
+    /// The screen corner of projected vertex `v`.
+    fn corner(&self, v: &ClipVertex) -> Corner {
+        Corner::new(v, &self.planes, self.width, self.height, self.subpixel_bits)
+    }
+
+    /// Projected vertex `v` of mesh vertex `i` lit as the method needs
+    /// (its normal, and its intensity for Gouraud).
+    fn light(&self, v: &mut ClipVertex, i: usize) {
         let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
-        self.tf.light(&mut c.v, n, self.needs, |n, p| {
+        self.tf.light(v, n, self.needs, |n, p| {
             shade::intensity(&self.shader, self.kernel, n, p)
         });
-        c.lit = true;
+    }
+
+    /// The Gouraud intensity of mesh vertex `i` at view-space position
+    /// `view`, as [`MeshPass::light`] computes it.
+    fn intensity(&self, i: usize, view: [i64; 3]) -> [u16; 3] {
+        let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
+        shade::intensity(&self.shader, self.kernel, self.tf.unit_normal(n), view)
+    }
+
+    /// The per-vertex shading of a primitive with vertices `v`, lit.
+    fn vertex_shading(&self, v: &[ClipVertex; 3], flat: [u16; 3]) -> Shading {
+        match self.draw.method {
+            Method::Flat => Shading::Flat(flat),
+            Method::Gouraud => Shading::Gouraud(v.map(|v| v.intensity)),
+            Method::Phong => Shading::Phong(v.each_ref().map(PhongVertex::of)),
+        }
+    }
+
+    /// Lights the projected vertices `v` of mesh vertices `idx` as the
+    /// method needs, and returns the flat intensity of their triangle for
+    /// flat shading (zero for the other methods); `None` when a view-space
+    /// edge leaves `I32F32`.
+    fn light_triangle(&self, v: &mut [ClipVertex; 3], idx: [usize; 3]) -> Option<[u16; 3]> {
+        for (v, i) in v.iter_mut().zip(idx) {
+            self.light(v, i);
+        }
+        match self.draw.method {
+            Method::Flat => flat_intensity(v.map(|v| v.view), |n, p| {
+                shade::intensity(&self.shader, self.kernel, n, p)
+            }),
+            _ => Some([0; 3]),
+        }
     }
 
     /// The primitive stage over the mesh's triangles, the vertices from
@@ -493,20 +534,23 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     continue;
                 }
             }
-            let v = corners.lit(self, idx).ok_or(out_of_range)?;
-            let flat = match self.draw.method {
-                Method::Flat => flat_intensity(v.map(|v| v.view), |n, p| {
-                    shade::intensity(&self.shader, self.kernel, n, p)
-                })
-                .ok_or(out_of_range)?,
-                _ => [0; 3],
-            };
             if !clipped {
+                // The common path: Gouraud from the corners' intensities,
+                // lit once; flat and Phong from the vertices recomputed.
+                let shading = match self.draw.method {
+                    Method::Gouraud => {
+                        Shading::Gouraud(corners.intensities(self, idx).ok_or(out_of_range)?)
+                    }
+                    _ => {
+                        let mut v = corners.unclipped(self, idx).ok_or(out_of_range)?;
+                        let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
+                        self.vertex_shading(&v, flat)
+                    }
+                };
                 let prim = Primitive {
                     triangle: k,
                     positions: pos,
-                    vertices: v,
-                    flat,
+                    shading,
                     clipped: false,
                 };
                 if visit(&prim)? {
@@ -517,6 +561,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 continue;
             }
             stats.clipped += 1;
+            let mut v = corners.vertices(self, idx).ok_or(out_of_range)?;
+            let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
             let poly = clip_polygon_to(v, &self.planes);
             for j in 1..poly.len().saturating_sub(1) {
                 let vertices = [poly[0], poly[j], poly[j + 1]];
@@ -531,8 +577,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 let prim = Primitive {
                     triangle: k,
                     positions: [p0, p1, p2],
-                    vertices,
-                    flat,
+                    shading: self.vertex_shading(&vertices, flat),
                     clipped: true,
                 };
                 if visit(&prim)? {
@@ -581,17 +626,35 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])>;
-    /// The same vertices, lit; called after [`Corners::screen`] with the
-    /// same `idx`.
-    fn lit(
+    /// The Gouraud intensities of the same vertices; called after
+    /// [`Corners::screen`] with the same `idx`.
+    fn intensities(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[[u16; 3]; 3]>;
+    /// The same vertices projected, unlit (for clipping, flat faces and
+    /// Phong); called after [`Corners::screen`] with the same `idx`.
+    fn vertices(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]>;
+    /// [`Corners::vertices`] for a triangle that needs no clipping: only
+    /// the view-space positions are meaningful (flat faces and Phong read
+    /// nothing else), the clip-space ones may be left zero.
+    fn unclipped(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]> {
+        self.vertices(pass, idx)
+    }
 }
 
-/// Every triangle's vertices computed afresh (no storage).
-struct Uncached([Option<Corner>; 3]);
+/// Every triangle's vertices computed afresh (no storage): the projected
+/// vertices of the last triangle.
+struct Uncached(Option<[ClipVertex; 3]>);
 
 impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TABLE> for Uncached {
     fn screen(
@@ -599,22 +662,30 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
-        self.0 = idx.map(|i| pass.corner(i));
-        let c = all3(self.0)?;
-        Some((c.map(|c| c.out), c.map(|c| c.pos)))
+        self.0 = None;
+        let v = all3(idx.map(|i| pass.project(i)))?;
+        let c = v.each_ref().map(|v| pass.corner(v));
+        let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
+        let screen = (c.map(|c| c.out()), c.map(|c| c.position(w, h, s)));
+        self.0 = Some(v);
+        Some(screen)
     }
 
-    fn lit(
+    fn intensities(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
+    ) -> Option<[[u16; 3]; 3]> {
+        let v = self.0.as_ref()?;
+        Some(core::array::from_fn(|k| pass.intensity(idx[k], v[k].view)))
+    }
+
+    fn vertices(
+        &mut self,
+        _pass: &MeshPass<'_, L, STEPS, TABLE>,
+        _idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
-        let corners = &mut self.0;
-        all3(core::array::from_fn(|k| {
-            let c = corners[k].as_mut()?;
-            pass.light(c, idx[k]);
-            Some(c.v)
-        }))
+        self.0
     }
 }
 
@@ -630,24 +701,56 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         let slots = &mut self.0;
         let c = all3(core::array::from_fn(|k| {
             let slot = slots.get_mut(idx[k])?;
-            if slot.0.is_none() {
-                slot.0 = Some(pass.corner(idx[k])?);
+            if slot.0.is_empty() {
+                slot.0 = pass.corner(&pass.project(idx[k])?);
             }
-            slot.0
+            Some(slot.0)
         }))?;
-        Some((c.map(|c| c.out), c.map(|c| c.pos)))
+        let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
+        Some((c.map(|c| c.out()), c.map(|c| c.position(w, h, s))))
     }
 
-    fn lit(
+    fn intensities(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[[u16; 3]; 3]> {
+        let slots = &mut self.0;
+        all3(core::array::from_fn(|k| {
+            let i = idx[k];
+            let c = &mut slots.get_mut(i)?.0;
+            if let Some(rgb) = c.rgb() {
+                return Some(rgb);
+            }
+            // The view-space position, recomputed: the projection's.
+            let rgb = pass.intensity(i, pass.tf.view(*pass.draw.mesh.positions().get(i)?)?);
+            c.set_rgb(rgb);
+            Some(rgb)
+        }))
+    }
+
+    fn vertices(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
-        let slots = &mut self.0;
-        all3(core::array::from_fn(|k| {
-            let c = slots.get_mut(idx[k])?.0.as_mut()?;
-            pass.light(c, idx[k]);
-            Some(c.v)
+        all3(idx.map(|i| pass.project(i)))
+    }
+
+    fn unclipped(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]> {
+        // The view-space positions alone, by the projection's transform.
+        all3(idx.map(|i| {
+            let view = pass.tf.view(*pass.draw.mesh.positions().get(i)?)?;
+            Some(ClipVertex {
+                clip: [0; 4],
+                view,
+                normal: [0; 3],
+                intensity: [0; 3],
+            })
         }))
     }
 }

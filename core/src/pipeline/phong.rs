@@ -3,7 +3,7 @@
 //! viewer need it), the model evaluated by the shader's kernel.
 
 use super::shade::color;
-use super::vertex::ClipVertex;
+use super::vertex::PhongVertex;
 use crate::light::Shader;
 use crate::num::{normalize_i64_steps, recip_u64};
 use crate::raster::{Cull, Interpolation, PixelOps, Position, RasterError, Rasterizer, LINEAR_MAX};
@@ -18,7 +18,7 @@ pub(super) fn phong<T, M, const S: u32, const L: usize, const STEPS: u32, const 
     target: &mut T,
     pos: &[Position; 3],
     cull: Cull,
-    piece: &[ClipVertex; 3],
+    piece: &[PhongVertex; 3],
     shader: &Shader<'_, L, STEPS, TABLE>,
     k: [bool; 3],
     ops: PixelOps,
@@ -134,7 +134,7 @@ impl PositionMap {
 /// Phong's per-vertex values with positions: the normal, then the view
 /// position less vertex 0's, shifted right by `shift` so every component
 /// is within [`LINEAR_MAX`]; also vertex 0's position and the shift.
-fn phong_values(piece: &[ClipVertex; 3]) -> ([[i32; 6]; 3], [i64; 3], u32) {
+fn phong_values(piece: &[PhongVertex; 3]) -> ([[i32; 6]; 3], [i64; 3], u32) {
     let origin = piece[0].view;
     let off = piece.map(|v| {
         core::array::from_fn::<i128, 3, _>(|k| i128::from(v.view[k]) - i128::from(origin[k]))

@@ -3,7 +3,7 @@
 
 use fixed::types::I16F16;
 
-use crate::num::{recip_u64, Recip};
+use crate::num::{mul_i64, mul_u32, recip_u64, Recip};
 use crate::raster::Position;
 
 /// `round(x 2^-right)`, ties towards +infinity, for `right >= 1`.
@@ -14,12 +14,24 @@ fn shift_round(x: i128, right: u32) -> i128 {
     (x + (1 << (right - 1))) >> right
 }
 
+/// `k m`, exactly, for `|k| < 2^32` and a mantissa `m < 2^32` (`|k m| <
+/// 2^64`; the callers' `|k| < 2^19` keep it below `2^51`).
+fn times_mantissa(k: i64, r: Recip) -> i64 {
+    // |k| < 2^19 here: a u32; the product below 2^51 is an i64.
+    let m = mul_u32(k.unsigned_abs() as u32, r.mantissa().to_bits()) as i64;
+    if k < 0 {
+        -m
+    } else {
+        m
+    }
+}
+
 /// `round(k x / w)` from the reciprocal of `w`: `k x m 2^(e - 31)`.
 ///
-/// `|k| < 2^19`, `|x| < 2^64`, the mantissa `m < 2^32`: the product is
-/// below `2^115`.
-fn scaled_ratio(k: i64, x: i128, r: Recip) -> i128 {
-    let p = i128::from(k) * x * i128::from(r.mantissa().to_bits());
+/// `|k| < 2^19`, `|x| < 2^63`, the mantissa `m < 2^32`: `k m` is below
+/// `2^51` and the product below `2^114`.
+fn scaled_ratio(k: i64, x: i64, r: Recip) -> i128 {
+    let p = mul_i64(times_mantissa(k, r), x);
     // 1 / w = m 2^(exp - 31): shift right by 31 - exp, in 31..=94.
     shift_round(p, (31 - r.exp()) as u32)
 }
@@ -42,14 +54,12 @@ pub(crate) fn snap(c: &[i64; 4], width: u16, height: u16, s: u32) -> Option<Posi
     }
     let r = recip_u64(w as u64)?;
     let (kx, ky) = (i64::from(width) << (s - 1), i64::from(height) << (s - 1));
-    let xs = i128::from(kx) + scaled_ratio(kx, x.into(), r);
-    let ys = i128::from(ky) - scaled_ratio(ky, y.into(), r);
-    // 65535 (z + w) / (2 w); z + w is below 2^64.
-    let zw = i128::from(z) + i128::from(w);
-    let zs = shift_round(
-        i128::from(65535) * zw * i128::from(r.mantissa().to_bits()),
-        (32 - r.exp()) as u32,
-    );
+    let xs = i128::from(kx) + scaled_ratio(kx, x, r);
+    let ys = i128::from(ky) - scaled_ratio(ky, y, r);
+    // 65535 (z + w) m / 2^(32 - e), the product taken as 65535 m z +
+    // 65535 m w (z + w may pass 2^63): each term below 2^48 2^63.
+    let c = times_mantissa(65535, r);
+    let zs = shift_round(mul_i64(c, z) + mul_i64(c, w), (32 - r.exp()) as u32);
     let grid = |v: i128| {
         // On the grid of 2^-s pixel, as I16F16: shift left by 16 - s.
         i32::try_from(v)

@@ -2,8 +2,10 @@
 //! mesh's shading method, the model evaluated by the kernel the shader
 //! needs.
 
-#[cfg(any(feature = "flat", feature = "gouraud", feature = "phong"))]
+#[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
 use super::Method;
+#[cfg(any(feature = "flat", feature = "gouraud", feature = "phong"))]
+use super::Shading;
 use super::{DrawOptions, MeshDraw, Primitive};
 #[cfg(any(feature = "flat", feature = "phong"))]
 use crate::color::Rgba;
@@ -84,19 +86,17 @@ where
 {
     let alpha = shader.alpha();
     let cull = draw.cull;
-    let (pos, piece) = (&prim.positions, &prim.vertices);
+    let pos = &prim.positions;
     let ops = options.pixel_ops(pos.map(|p| p.z));
     // A build without some methods leaves some of these unread.
-    let _ = (&raster, &target, piece, cull, ops, alpha, shader, k);
-    match draw.method {
+    let _ = (&raster, &target, cull, ops, alpha, shader, k);
+    match &prim.shading {
         #[cfg(feature = "flat")]
-        Method::Flat => raster.draw_flat_ops(target, pos, cull, color(prim.flat, alpha), ops),
+        Shading::Flat(i) => raster.draw_flat_ops(target, pos, cull, color(*i, alpha), ops),
         #[cfg(feature = "gouraud")]
-        Method::Gouraud => {
-            raster.draw_intensity_ops(target, pos, cull, piece.map(|v| v.intensity), alpha, ops)
-        }
+        Shading::Gouraud(i) => raster.draw_intensity_ops(target, pos, cull, *i, alpha, ops),
         #[cfg(feature = "phong")]
-        Method::Phong => {
+        Shading::Phong(piece) => {
             #[cfg(all(feature = "gouraud", feature = "specialize"))]
             if options.skips.phong_to_gouraud && super::swap::worth_a_swap(prim, S) {
                 if let Some(i) = super::swap::gouraud_instead(shader, k, piece) {
@@ -118,12 +118,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> super::MeshPass<'_, L
     /// or `phong` feature.
     pub fn shades_as_gouraud(&self, prim: &Primitive) -> bool {
         #[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
-        if self.draw.method == Method::Phong
-            && self.options.skips.phong_to_gouraud
-            && super::swap::worth_a_swap(prim, self.subpixel_bits)
-        {
-            return super::swap::gouraud_instead(&self.shader, self.kernel, &prim.vertices)
-                .is_some();
+        if let (Method::Phong, Shading::Phong(piece)) = (self.draw.method, &prim.shading) {
+            if self.options.skips.phong_to_gouraud
+                && super::swap::worth_a_swap(prim, self.subpixel_bits)
+            {
+                return super::swap::gouraud_instead(&self.shader, self.kernel, piece).is_some();
+            }
         }
         let _ = prim;
         false

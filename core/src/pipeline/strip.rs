@@ -19,7 +19,7 @@
 //!   stages for the whole mesh: `bands x` the full frame's projections
 //!   (lighting only for the triangles that meet the band), and no RAM
 //!   beyond the band. Right for few bands, or when RAM is the limit.
-//! - With a cache of one [`VertexSlot`] a mesh vertex (about 100 bytes
+//! - With a cache of one [`VertexSlot`] a mesh vertex (14 bytes
 //!   each) kept between the bands ([`MeshPass::draw_band`] with `Some`,
 //!   cleared once a frame by [`MeshPass::clear_cache`]), each vertex is
 //!   transformed and lit once a frame, when the first band that needs it
@@ -226,7 +226,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         let wanted = |_, positions: &[Position; 3]| touches(positions, window, S);
         let frame = match cache {
             Some(cache) => self.run(&mut Cached(self.slots(cache)?), skip, wanted, visit)?,
-            None => self.run(&mut Uncached([None; 3]), skip, wanted, visit)?,
+            None => self.run(&mut Uncached(None), skip, wanted, visit)?,
         };
         Ok(BandStats { frame, set_up })
     }

@@ -3,7 +3,7 @@
 //! ([`Skips::phong_to_gouraud`]).
 
 use super::shade::intensity;
-use super::vertex::ClipVertex;
+use super::vertex::PhongVertex;
 use super::{Primitive, Skips};
 use crate::light::Shader;
 use crate::raster::INTENSITY_MAX;
@@ -29,7 +29,7 @@ const SWAP_MIN_PIXELS: u64 = 4;
 pub(super) fn gouraud_instead<const L: usize, const STEPS: u32, const TABLE: usize>(
     shader: &Shader<'_, L, STEPS, TABLE>,
     k: [bool; 3],
-    piece: &[ClipVertex; 3],
+    piece: &[PhongVertex; 3],
 ) -> Option<[[u16; 3]; 3]> {
     let bound = shader.gouraud_bound(&piece.map(|v| v.normal))?;
     if bound > Skips::PHONG_TO_GOURAUD_BUDGET {

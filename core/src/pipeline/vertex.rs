@@ -95,15 +95,31 @@ impl Transforms {
     /// left zero), or `None` when a coordinate leaves `I32F32`.
     pub fn project(&self, p: [I16F16; 3]) -> Option<ClipVertex> {
         // I16F16 to I32F32 raw: 16 more fraction bits, below 2^47.
-        let view = self
-            .model_view
-            .point_raw(p.map(|c| i64::from(c.to_bits()) << 16))?;
+        let view = self.view(p)?;
         Some(ClipVertex {
             clip: self.clip.clip(view)?,
             view,
             normal: [0; 3],
             intensity: [0; 3],
         })
+    }
+
+    /// Mesh position `p` to view space, as [`Transforms::project`] makes it.
+    pub fn view(&self, p: [I16F16; 3]) -> Option<[i64; 3]> {
+        self.model_view
+            .point_raw(p.map(|c| i64::from(c.to_bits()) << 16))
+    }
+
+    /// The view-space unit normal from mesh normal `n` (zero for none, a
+    /// zero normal or a singular transform: lit by the ambient term only).
+    pub fn unit_normal(&self, n: Option<[I2F30; 3]>) -> [i32; 3] {
+        let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
+        let m = self.normal.map(|row| {
+            // Entries below 2^94, components at most 2^30 in magnitude:
+            // each product below 2^124, the sum below 2^126.
+            (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
+        });
+        normalize_wide(m).unwrap_or([0; 3])
     }
 
     /// The view-space unit normal of `v` from its mesh normal `n`, and its
@@ -119,17 +135,27 @@ impl Transforms {
         if needs == Needs::Position {
             return;
         }
-        let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
-        let m = self.normal.map(|row| {
-            // Entries below 2^94, components at most 2^30 in magnitude:
-            // each product below 2^124, the sum below 2^126.
-            (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
-        });
-        // A zero normal (or a singular transform) stays zero: it is lit by
-        // the ambient term only.
-        v.normal = normalize_wide(m).unwrap_or([0; 3]);
+        v.normal = self.unit_normal(n);
         if needs == Needs::Intensity {
             v.intensity = model(v.normal, v.view);
+        }
+    }
+}
+
+/// What Phong shading interpolates at a primitive's vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PhongVertex {
+    /// View-space position, raw `I32F32`.
+    pub view: [i64; 3],
+    /// View-space normal, raw `I2F30`, as [`ClipVertex::normal`].
+    pub normal: [i32; 3],
+}
+
+impl PhongVertex {
+    pub fn of(v: &ClipVertex) -> Self {
+        Self {
+            view: v.view,
+            normal: v.normal,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Edge functions and the top-left fill rule.
 
 use super::snap::SubPoint;
+use crate::num::mul_i32;
 
 /// The edge function of the directed edge `a -> b`, biased by the fill rule
 /// and ready to step across pixels.
@@ -52,8 +53,7 @@ pub(crate) fn eval(a: SubPoint, b: SubPoint, p: SubPoint) -> i32 {
     // twice the area of a triangle in a square of side below 2^15 + 2^8 and
     // stays below 2^31. Each product alone can reach 2^30 and their difference 2^31, so they are
     // formed in i64 and the exact difference narrowed.
-    let e =
-        i64::from(b.x - a.x) * i64::from(p.y - a.y) - i64::from(b.y - a.y) * i64::from(p.x - a.x);
+    let e = mul_i32(b.x - a.x, p.y - a.y) - mul_i32(b.y - a.y, p.x - a.x);
     e as i32
 }
 

@@ -9,16 +9,17 @@
 //! Bounds used below (see [`super::snap::GUARD`]): `0 < D <= 2^30`, `|E| < 2^31`
 //! at every sample the traversal visits, attribute values below `2^16`. So
 //! `|N| < 3 * 2^47 < 2^49`, and its steps `|dN| < 3 * 2^(15 + 8) * 2^16 < 2^41`.
+//!
+//! Setup divides these by `D` without a divider: the triangle's
+//! [`Divisor`] holds `D`'s reciprocal, taken once per triangle, and each
+//! quotient and remainder is exact (the floor quotient and the remainder
+//! of `div_euclid` and `rem_euclid`, for any `i64`) from at most four
+//! `u32 x u32 -> u64` products, two when the quotient is below `2^32`.
+
+use crate::num::{mul_i64, Divisor};
 
 mod private {
     pub trait Sealed {}
-}
-
-/// `floor(n / d + 1/2)` for `d > 0`: division rounded to nearest, ties towards
-/// positive infinity. `n + d / 2` cannot overflow for the `|n| < 2^62` used here.
-#[inline(always)]
-pub(crate) fn div_round(n: i64, d: i64) -> i64 {
-    (n + d / 2).div_euclid(d)
 }
 
 /// The plane equation of one attribute over the traversal rectangle.
@@ -30,8 +31,9 @@ pub struct Plane {
     pub nx: i64,
     /// Change of `N` one pixel down.
     pub ny: i64,
-    /// The denominator, twice the area: `0 < d <= 2^30`.
-    pub d: i64,
+    /// The denominator, twice the area: `0 < d <= 2^30`, with its
+    /// reciprocal (one per triangle, shared by its planes).
+    pub div: Divisor,
 }
 
 impl Plane {
@@ -39,7 +41,13 @@ impl Plane {
     ///
     /// `i, j <= 2^11`, so each product is below `2^52`.
     pub fn at(&self, i: i64, j: i64) -> i64 {
-        self.n0 + i * self.nx + j * self.ny
+        self.n0 + mul_i64(i, self.nx) as i64 + mul_i64(j, self.ny) as i64
+    }
+
+    /// The denominator `d`.
+    #[inline(always)]
+    pub fn d(&self) -> i64 {
+        i64::from(self.div.get())
     }
 }
 
@@ -171,9 +179,16 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
 /// its extremes over a rectangle at the corners.
 #[inline(always)]
 fn corner_max(plane: &Plane, cols: i64, rows: i64) -> i64 {
-    [(0, 0), (cols, 0), (0, rows), (cols, rows)]
+    // The corners are n0, n0 + a, n0 + b and n0 + a + b: two products.
+    // Each below 2^52 (`Plane::at`), the sums below 2^53.
+    let (a, b) = (
+        mul_i64(cols, plane.nx) as i64,
+        mul_i64(rows, plane.ny) as i64,
+    );
+    let n0 = plane.n0;
+    [n0, n0 + a, n0 + b, n0 + a + b]
         .iter()
-        .map(|&(i, j)| plane.at(i, j).abs())
+        .map(|n| n.abs())
         .max()
         .unwrap_or(0)
 }
@@ -188,8 +203,10 @@ fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) 
         return true;
     }
     let steps = plane.nx.abs().max(plane.ny.abs());
-    (steps << shift) <= (Q::LIMIT - 1) * plane.d
-        && (corner_max(plane, cols, rows) << shift) <= limit * plane.d
+    let d = plane.d();
+    // Both products below 2^60: exact in an i64.
+    let (steps_limit, limit) = (mul_i64(Q::LIMIT - 1, d) as i64, mul_i64(limit, d) as i64);
+    (steps << shift) <= steps_limit && (corner_max(plane, cols, rows) << shift) <= limit
 }
 
 /// Exact interpolation: every covered sample gets `floor(v + 1/2)`, the
@@ -289,17 +306,21 @@ impl Interpolation for Exact {
     }
 
     fn stepper<Q: Word, const BITS: u32>(plane: &Plane) -> ExactStep<Q> {
-        let d = plane.d;
-        let start = plane.n0 + d / 2;
-        // Remainders lie in 0..d <= 2^30; quotients are bounded by `fits`.
+        let div = plane.div;
+        // d <= 2^30, so d / 2 + |N| < 2^50 and the remainders, in 0..d,
+        // fit an i32; quotients are bounded by `fits`.
+        let d = div.get() as i32;
+        let (q, r) = div.div_floor(plane.n0 + i64::from(d / 2));
+        let (qx, rx) = div.div_floor(plane.nx);
+        let (qy, ry) = div.div_floor(plane.ny);
         ExactStep {
-            q: Q::from_i64(start.div_euclid(d)),
-            s: (start.rem_euclid(d) - d) as i32,
-            qx: Q::from_i64(plane.nx.div_euclid(d)),
-            rx: plane.nx.rem_euclid(d) as i32,
-            qy: Q::from_i64(plane.ny.div_euclid(d)),
-            ry: plane.ny.rem_euclid(d) as i32,
-            d: d as i32,
+            q: Q::from_i64(q),
+            s: r as i32 - d,
+            qx: Q::from_i64(qx),
+            rx: rx as i32,
+            qy: Q::from_i64(qy),
+            ry: ry as i32,
+            d,
         }
     }
 
@@ -357,7 +378,7 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
 fn fast_fixed<Q: Word, const BITS: u32>(plane: &Plane, n: i64) -> i64 {
     // |N| < 2^49 with F <= 13 for 16-bit attributes, |N| < 2^41 with
     // F <= 21 for 8-bit ones: the shifted numerator stays below 2^62.
-    div_round(n << FastStep::<Q, BITS>::FRAC, plane.d)
+    plane.div.div_round(n << FastStep::<Q, BITS>::FRAC)
 }
 
 impl Interpolation for Fast {
@@ -420,14 +441,14 @@ mod tests {
         })
         .take(200)
         .map(|r| {
-            let d = (r % (1 << 20)) as i64 + 1;
+            let d = (r % (1 << 20)) as u32 + 1;
             let ny = ((r >> 20) % (1 << 16)) as i64 - (1 << 15);
             let n0 = ((r >> 36) % (1 << 24)) as i64 * 3;
             Plane {
                 n0,
                 nx: ny / 3,
                 ny: ny * 5,
-                d,
+                div: Divisor::new(d).unwrap(),
             }
         })
     }

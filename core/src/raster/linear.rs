@@ -21,6 +21,7 @@
 use super::interp::{Attributes, Stepper};
 use super::lit::LINEAR_MAX;
 use super::Setup;
+use crate::num::mul_i32;
 
 /// `N` numerators stepped together, exactly, in `i64`.
 #[derive(Clone, Copy, Debug)]
@@ -40,14 +41,16 @@ impl<const N: usize> Linear<N> {
         // is the edge function opposite position k.
         let a = setup
             .order
-            .map(|k| values[k].map(|c| i64::from(c.clamp(-LINEAR_MAX, LINEAR_MAX))));
+            .map(|k| values[k].map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
         let e0 = setup.e0;
-        let ex = setup.edges.map(|e| i64::from(e.step_x));
-        let ey = setup.edges.map(|e| i64::from(e.step_y));
+        let ex = setup.edges.map(|e| e.step_x);
+        let ey = setup.edges.map(|e| e.step_y);
         // |e0| < 2^31, |a| < 2^30: each product below 2^61, their sum below
         // 3 * 2^61 < 2^63 (and below 2^62 by the module's bounds). Steps are
         // below 2^23 * 2^30 each.
-        let combine = |e: [i64; 3], i: usize| e[0] * a[0][i] + e[1] * a[1][i] + e[2] * a[2][i];
+        let combine = |e: [i32; 3], i: usize| {
+            mul_i32(e[0], a[0][i]) + mul_i32(e[1], a[1][i]) + mul_i32(e[2], a[2][i])
+        };
         // Moved down to the first visited row: `skip * dy` is the difference
         // of two numerators inside the rectangle, below 2^63 (module docs),
         // and exact, so the numerators are the full frame's.

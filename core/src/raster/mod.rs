@@ -83,6 +83,7 @@ pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 pub use ops::{DepthMode, PixelOps};
 
 use crate::color::Rgba;
+use crate::num::{mul_i32, Divisor};
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
 use edge::{eval, Edge};
@@ -200,8 +201,10 @@ struct Setup {
     edges: [Edge; 3],
     /// Unbiased edge functions at `full`'s first sample, opposite each
     /// vertex: the origin of the attribute planes.
-    e0: [i64; 3],
+    e0: [i32; 3],
     d: i64,
+    /// `d`'s reciprocal, taken once per triangle for every plane's setup.
+    div: Divisor,
 }
 
 /// What setup found for a triangle.
@@ -221,22 +224,18 @@ impl Setup {
     fn plane(&self, a: [u16; 3]) -> Plane {
         // Winding position k holds the caller's vertex order[k]; the order
         // is [0, 1, 2] or [0, 2, 1].
-        let [a0, mut a1, mut a2] = a.map(i64::from);
+        let [a0, mut a1, mut a2] = a.map(i32::from);
         if self.order[1] == 2 {
             core::mem::swap(&mut a1, &mut a2);
         }
-        let [e0, e1, e2] = self.e0;
-        let [f0, f1, f2] = self.edges;
-        let (x0, x1, x2) = (f0.step_x, f1.step_x, f2.step_x);
-        let (y0, y1, y2) = (f0.step_y, f1.step_y, f2.step_y);
-        let [x0, x1, x2, y0, y1, y2] = [x0, x1, x2, y0, y1, y2].map(i64::from);
         // |E| < 2^31 and steps below 2^24, times values below 2^16: each
         // product below 2^47, sums below 2^49 (module bounds of interp).
+        let dot = |e: [i32; 3]| mul_i32(e[0], a0) + mul_i32(e[1], a1) + mul_i32(e[2], a2);
         Plane {
-            n0: e0 * a0 + e1 * a1 + e2 * a2,
-            nx: x0 * a0 + x1 * a1 + x2 * a2,
-            ny: y0 * a0 + y1 * a1 + y2 * a2,
-            d: self.d,
+            n0: dot(self.e0),
+            nx: dot(self.edges.map(|f| f.step_x)),
+            ny: dot(self.edges.map(|f| f.step_y)),
+            div: self.div,
         }
     }
 
@@ -443,7 +442,6 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             Edge::new(c, a, e[1], S),
             Edge::new(a, b, e[2], S),
         ];
-        let e0 = [i64::from(e0[0]), i64::from(e0[1]), i64::from(e0[2])];
         // x0..=x1 and y0..=y1 lie in 0..w and 0..h, both at most 65535, and
         // ry0..=ry1 inside y0..=y1.
         let full = Rect {
@@ -457,6 +455,10 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             y1: ry1 as u16,
             ..full
         };
+        // 0 < d <= 2^30 here (zero areas returned above): never `None`.
+        let Some(div) = Divisor::new(d.unsigned_abs()) else {
+            return Ok(Prepared::Culled);
+        };
         Ok(Prepared::Ready(Setup {
             order,
             rect,
@@ -465,6 +467,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             edges,
             e0,
             d: i64::from(d),
+            div,
         }))
     }
 }
