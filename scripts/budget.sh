@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The project's instruction and memory budgets: measures the reference
 # frames (examples/scenes/reference-{flat,gouraud,phong}.json: the
-# 960-triangle sphere at 320 x 240, exact mode) on x86-64 and on the
-# Cortex-M boards, compares each figure with its budget in
+# 960-triangle sphere at 320 x 240) in the fast mode (fixel-render's
+# default, the one a product draws with) and in the exact mode (the
+# reference) on x86-64 and on the Cortex-M boards, compares each figure with its budget in
 # scripts/budget.json and fails when one is over.
 #
 #   scripts/budget.sh [--budgets FILE] [--set-budgets] [--help]
@@ -12,17 +13,21 @@
 #
 # What is measured (keys of target/budget/budget.json):
 #
-# - x86_64.METHOD: valgrind's callgrind over `fixel-render SCENE --hash
-#   --mode exact`, collecting only inside fixel_examples' render_world_with
+# Keys PLATFORM.METHOD are the fast mode's frames, PLATFORM_exact.METHOD
+# the exact mode's; the micro:bit's flash holds one mode's code, so
+# m0_banded.METHOD are its exact frames (the ones it draws).
+#
+# - x86_64.METHOD, x86_64_exact.METHOD: valgrind's callgrind over
+#   `fixel-render SCENE --hash --mode fast|exact`, collecting only inside fixel_examples' render_world_with
 #   (--toggle-collect, inclusive of everything it calls): the frame's
 #   allocation and clear, camera and lights, the vertex cache and the draw.
 #   Parsing the scene file, the PNG or hash output and freeing the frame
 #   are not counted.
-# - m0_full.METHOD, m0_banded.METHOD, m4f_full.METHOD: guest instructions
-#   of one reference frame under QEMU, counted by the TCG plugin
-#   scripts/qemu-icount/phase.c from the entry of the firmware's
-#   reference::frame_hash (full frames) or reference::banded_hash (bands)
-#   to its return: camera and lights, the frame's (or each band's) clear,
+# - m0_full.METHOD, m4f_full.METHOD (and _exact), m0_banded.METHOD: guest
+#   instructions of one reference frame under QEMU, counted by the TCG
+#   plugin scripts/qemu-icount/phase.c from the entry of the firmware's
+#   reference::frame_hash_fast or ::frame_hash (full frames) or
+#   reference::banded_hash (bands) to its return: camera and lights, the frame's (or each band's) clear,
 #   binning and drawing. The FNV-1a hash the firmware computes of the frame
 #   is left out: the plugin pauses the count from the entry of
 #   scene::Fnv1a::frame and ::pixels (never inlined) until they return,
@@ -32,14 +37,15 @@
 #   mps2-an386 (full frame, vertex cache), m0_banded the micro:bit's
 #   (thumbv6m, 1-row bands with row bins, 16 KiB of RAM), m4f_full the
 #   AN386's for thumbv7em-none-eabihf.
-# - m0_span_gouraud_per_px: the instructions inside the span loops
-#   (fixel::raster::traverse::span, self) of m0_full's Gouraud frame,
+# - m0_span_gouraud_per_px (m0_span_exact_gouraud_per_px): the
+#   instructions inside the span loops (fixel::raster::traverse::span,
+#   self) of m0_full's fast (exact) Gouraud frame,
 #   divided by the frame's covered pixels: those whose Z differs from the
 #   clear value (Z_FAR, 65535) in `fixel-render --depth` of the same frame.
 # - banded_setups_per_triangle: the entries of the rasterizer's triangle
 #   setup (fixel::raster::Rasterizer::setup, never inlined) in the
-#   micro:bit's Gouraud frame, divided by those of m0_full's Gouraud frame
-#   (each triangle that reaches the rasterizer set up once).
+#   micro:bit's Gouraud frame, divided by those of m0_full's exact Gouraud
+#   frame (each triangle that reaches the rasterizer set up once).
 # - microbit_stack_bytes: the micro:bit firmware's stack high-water mark
 #   over its whole run: the top of RAM (_stack_start) minus the lowest
 #   address a store instruction wrote between the end of .bss (__sheap) and
@@ -51,7 +57,7 @@
 # the pipeline gets cheaper), `goal` (the final target, or null)
 # and `baseline` (the value measured when the budget was set). Writes
 # target/budget/budget.json and budget.md (key, measured, budget, goal,
-# ok) and, for each firmware frame, NAME.METHOD.functions (instructions,
+# ok) and, for each firmware frame, NAME.MODE.METHOD.functions (instructions,
 # entries and name of every function the frame ran, costliest first),
 # prints the table and how far each key is from its goal, and two
 # reported checks that do not change the exit status: flat no dearer than
@@ -140,11 +146,14 @@ methods=(flat gouraud phong)
 log "building fixel-render (release)"
 cargo build --release --locked -q -p fixel-examples --bin fixel-render
 render=$host_target/release/fixel-render
+# host_hash[MODE.METHOD]: fixel-render's hash of the reference scene file.
 declare -A host_hash
-for m in "${methods[@]}"; do
-  host_hash[$m]=$("$render" "examples/scenes/reference-$m.json" --hash --mode exact |
-    sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
-  [ -n "${host_hash[$m]}" ] || fail "fixel-render printed no hash for reference-$m.json"
+for mode in exact fast; do
+  for m in "${methods[@]}"; do
+    host_hash[$mode.$m]=$("$render" "examples/scenes/reference-$m.json" --hash --mode $mode |
+      sed -n 's/^fnv1a=\([0-9a-f]\{8\}\)$/\1/p')
+    [ -n "${host_hash[$mode.$m]}" ] || fail "fixel-render printed no hash for reference-$m.json (--mode $mode)"
+  done
 done
 
 # NAME TRIPLE FEATURE: the firmware, copied to $out/NAME.elf (the micro:bit's
@@ -160,19 +169,21 @@ build_firmware m4f_full thumbv7em-none-eabihf mps2-an386
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/phase.so" scripts/qemu-icount/phase.c
 
 # --- x86-64 -----------------------------------------------------------------
-for m in "${methods[@]}"; do
-  log "x86-64: callgrind over fixel-render reference-$m.json --hash --mode exact"
-  cg=$tmp/callgrind-$m.out
-  printed=$(valgrind --tool=callgrind --callgrind-out-file="$cg" \
-    --toggle-collect='*render_world_with*' \
-    "$render" "examples/scenes/reference-$m.json" --hash --mode exact 2>"$tmp/valgrind.log") ||
-    fail "valgrind failed on reference-$m.json: $(tail -5 "$tmp/valgrind.log")"
-  [ "$printed" = "fnv1a=${host_hash[$m]}" ] || fail "fixel-render under valgrind printed '$printed'"
-  # render_world_with must have been entered: callgrind names it once collected.
-  grep -q 'render_world_with' "$cg" || fail "callgrind saw no render_world_with (the toggle matched nothing)"
-  n=$(awk '/^totals:/ { print $2 }' "$cg")
-  [ -n "$n" ] && [ "$n" -gt 0 ] || fail "callgrind counted nothing for reference-$m.json"
-  echo "x86_64.$m $n" >>"$results"
+for mode in fast exact; do
+  for m in "${methods[@]}"; do
+    log "x86-64: callgrind over fixel-render reference-$m.json --hash --mode $mode"
+    cg=$tmp/callgrind-$mode-$m.out
+    printed=$(valgrind --tool=callgrind --callgrind-out-file="$cg" \
+      --toggle-collect='*render_world_with*' \
+      "$render" "examples/scenes/reference-$m.json" --hash --mode $mode 2>"$tmp/valgrind.log") ||
+      fail "valgrind failed on reference-$m.json: $(tail -5 "$tmp/valgrind.log")"
+    [ "$printed" = "fnv1a=${host_hash[$mode.$m]}" ] || fail "fixel-render under valgrind printed '$printed'"
+    # render_world_with must have been entered: callgrind names it once collected.
+    grep -q 'render_world_with' "$cg" || fail "callgrind saw no render_world_with (the toggle matched nothing)"
+    n=$(awk '/^totals:/ { print $2 }' "$cg")
+    [ -n "$n" ] && [ "$n" -gt 0 ] || fail "callgrind counted nothing for reference-$m.json"
+    echo "x86_64.$mode.$m $n" >>"$results"
+  done
 done
 
 # Covered pixels of the Gouraud frame: Z below the clear value in the
@@ -214,12 +225,15 @@ EOF
 [ "$covered" -gt 0 ] || fail "no covered pixels in the Gouraud frame's depth"
 
 # --- Firmware under QEMU ----------------------------------------------------
-# NAME MACHINE FRAME_FN [stack]: runs $out/NAME.elf with the phase plugin,
-# phases cut at the entry of reference::FRAME_FN and at each return from
-# it (phase 1 the flat frame, 3 Gouraud's, 5 Phong's), the hash paused;
-# writes "NAME.METHOD TOTAL", "NAME.METHOD.hash ...", ".span", ".setups".
+# NAME MACHINE MODES [stack]: runs $out/NAME.elf with the phase plugin,
+# phases cut at the entry of reference::frame_hash (full frames) or
+# ::banded_hash (bands), and of ::frame_hash_fast when MODES is "exact
+# fast", and at each return from them (phase 1 the exact flat frame, 3
+# Gouraud's, 5 Phong's; 7, 9, 11 the fast ones), the hash paused; writes
+# "NAME.MODE.METHOD TOTAL", "NAME.MODE.METHOD.hash ...", ".span", ".setups".
 measure_firmware() {
-  local name=$1 machine=$2 fn=$3 elf=$out/$1.elf
+  local name=$1 machine=$2 modes=$3 elf=$out/$1.elf fn=frame_hash
+  [ "$name" != m0_banded ] || fn=banded_hash
   local syms=$tmp/$name.syms names=$tmp/$name.names dis=$tmp/$name.dis
   # Functions: address-sorted, one per address (identical code folded by
   # the linker shares one), each ending where the next begins at the
@@ -251,6 +265,12 @@ measure_firmware() {
   local frame_at hash_at frame_ret hash_ret
   frame_at=$(addrs "fixel_cortex_m::reference::$fn\$")
   [ "$(wc -w <<<"$frame_at")" = 1 ] || fail "$name: no single reference::$fn in the ELF"
+  if [ "$modes" = "exact fast" ]; then
+    local fast_at
+    fast_at=$(addrs "fixel_cortex_m::reference::frame_hash_fast\$")
+    [ "$(wc -w <<<"$fast_at")" = 1 ] || fail "$name: no single reference::frame_hash_fast in the ELF"
+    frame_at="$frame_at $fast_at"
+  fi
   hash_at=$(addrs 'fixel_cortex_m::scene::Fnv1a>::(frame|pixels)')
   [ -n "$hash_at" ] || fail "$name: no scene::Fnv1a::frame or ::pixels in the ELF (inlined?)"
   frame_ret=$(returns "$frame_at")
@@ -276,17 +296,22 @@ measure_firmware() {
     cat "$tmp/$name.stdout" >&2
     fail "$name: the firmware exited with status $status"
   }
-  local i
-  for i in 0 1 2; do
-    local m=${methods[$i]} got
-    got=$(sed -n "s/^reference-$m=\([0-9a-f]\{8\}\)$/\1/p" "$tmp/$name.stdout")
-    [ "$got" = "${host_hash[$m]}" ] ||
-      fail "$name: reference-$m=${got:-(none)}, the host's is ${host_hash[$m]}: not the frame measured"
+  local mode m
+  for mode in $modes; do
+    local suffix=
+    [ "$mode" = exact ] || suffix=-$mode
+    for m in "${methods[@]}"; do
+      local got
+      got=$(sed -n "s/^reference-$m$suffix=\([0-9a-f]\{8\}\)$/\1/p" "$tmp/$name.stdout")
+      [ "$got" = "${host_hash[$mode.$m]}" ] ||
+        fail "$name: reference-$m$suffix=${got:-(none)}, the host's is ${host_hash[$mode.$m]}: not the frame measured"
+    done
   done
   grep -qx 'depth 0' "$tmp/$name.phases" || fail "$name: the count ended paused (a hash call not returned to)"
-  awk -v name="$name" -v names="$names" -v out="$out" '
+  awk -v name="$name" -v names="$names" -v out="$out" -v modes="$modes" '
     BEGIN { n = 0; while ((getline line < names) > 0) N[n++] = line; N[n] = "(outside any function)"
-            M[1] = "flat"; M[3] = "gouraud"; M[5] = "phong" }
+            nm = split(modes, mode, " "); split("flat gouraud phong", method, " ")
+            for (i = 0; i < nm; i++) for (j = 0; j < 3; j++) M[6 * i + 2 * j + 1] = mode[i + 1] "." method[j + 1] }
     $1 == "paused" { P[$2] += $3; next }
     $1 == "stack" { print name ".stack_lowest", $2; next }
     $1 == "depth" || $1 == "pauses" { next }
@@ -295,8 +320,8 @@ measure_firmware() {
       if (N[$2] ~ /fixel::raster::traverse::span/) S[$1] += $3
       if (N[$2] ~ /fixel::raster::Rasterizer.*>::setup::</ && N[$2] !~ /closure/) E[$1] += $4 }
     END {
-      if (maxp < 6) { print "error: only " maxp + 1 " phases"; exit }
-      for (p = 1; p <= 5; p += 2) {
+      if (maxp < 6 * nm) { print "error: only " maxp + 1 " phases"; exit }
+      for (p = 1; p < 6 * nm; p += 2) {
         print name "." M[p], T[p] + 0
         print name "." M[p] ".hash", P[p] + 0
         print name "." M[p] ".span", S[p] + 0
@@ -311,9 +336,9 @@ measure_firmware() {
     }' "$tmp/$name.phases" >>"$results"
   ! grep -q '^error' "$results" || fail "$name: $(grep '^error' "$results")"
 }
-measure_firmware m0_full mps2-an386 frame_hash
-measure_firmware m4f_full mps2-an386 frame_hash
-measure_firmware m0_banded microbit banded_hash stack
+measure_firmware m0_full mps2-an386 "exact fast"
+measure_firmware m4f_full mps2-an386 "exact fast"
+measure_firmware m0_banded microbit exact stack
 echo "covered_pixels.gouraud $covered" >>"$results"
 
 # --- Report -----------------------------------------------------------------
@@ -325,17 +350,33 @@ raw = {}
 for line in open(results):
     k, v = line.split()
     raw[k] = int(v)
-m = {}
-for method in ("flat", "gouraud", "phong"):
-    for p in ("x86_64", "m0_full", "m0_banded", "m4f_full"):
-        m[f"{p}.{method}"] = raw[f"{p}.{method}"]
-m["m0_span_gouraud_per_px"] = round(raw["m0_full.gouraud.span"] / raw["covered_pixels.gouraud"], 2)
-if raw["m0_full.gouraud.setups"] == 0:
+# Keys: PLATFORM.METHOD in the fast mode (fixel-render's default), the
+# micro:bit's in the exact mode (its flash holds one mode's code);
+# PLATFORM_exact.METHOD in the exact mode.
+platforms = ("x86_64", "m0_full", "m0_banded", "m4f_full")
+methods = ("flat", "gouraud", "phong")
+source = {}
+for p in platforms:
+    for x in methods:
+        source[f"{p}.{x}"] = f"{p}.{'exact' if p == 'm0_banded' else 'fast'}.{x}"
+        if p != "m0_banded":
+            source[f"{p}_exact.{x}"] = f"{p}.exact.{x}"
+m = {k: raw[v] for k, v in source.items()}
+covered = raw["covered_pixels.gouraud"]
+m["m0_span_gouraud_per_px"] = round(raw["m0_full.fast.gouraud.span"] / covered, 2)
+m["m0_span_exact_gouraud_per_px"] = round(raw["m0_full.exact.gouraud.span"] / covered, 2)
+if raw["m0_full.exact.gouraud.setups"] == 0:
     sys.exit("budget.sh: no triangle setups counted in the full Gouraud frame")
-m["banded_setups_per_triangle"] = round(raw["m0_banded.gouraud.setups"] / raw["m0_full.gouraud.setups"], 3)
+m["banded_setups_per_triangle"] = round(
+    raw["m0_banded.exact.gouraud.setups"] / raw["m0_full.exact.gouraud.setups"], 3)
 m["microbit_stack_bytes"] = raw["m0_banded.stack_top"] - raw["m0_banded.stack_lowest"]
-order = [f"{p}.{x}" for p in ("x86_64", "m0_full", "m0_banded", "m4f_full") for x in ("flat", "gouraud", "phong")]
-order += ["m0_span_gouraud_per_px", "banded_setups_per_triangle", "microbit_stack_bytes"]
+order = [f"{p}.{x}" for p in platforms for x in methods]
+order += [f"{p}_exact.{x}" for p in platforms if p != "m0_banded" for x in methods]
+order += ["m0_span_gouraud_per_px", "m0_span_exact_gouraud_per_px", "banded_setups_per_triangle",
+          "microbit_stack_bytes"]
+mode_of = {k: ("exact" if k.startswith("m0_banded") or "exact" in k else "fast") for k in order}
+mode_of["banded_setups_per_triangle"] = "exact"
+mode_of["microbit_stack_bytes"] = "-"
 
 budgets = json.load(open(budgets_path))
 if set_budgets:
@@ -369,15 +410,16 @@ for k in order:
     ok = m[k] <= b
     if not ok:
         over.append(k)
-    rows.append({"key": k, "measured": m[k], "budget": b, "goal": g, "ok": ok,
+    rows.append({"key": k, "mode": mode_of[k], "measured": m[k], "budget": b, "goal": g, "ok": ok,
                  "to_goal": None if g is None else round(m[k] / g, 2)})
 
 checks = []
-for p in ("x86_64", "m0_full", "m0_banded", "m4f_full"):
+frames = list(platforms) + [f"{p}_exact" for p in platforms if p != "m0_banded"]
+for p in frames:
     f, gr = m[f"{p}.flat"], m[f"{p}.gouraud"]
     checks.append({"check": f"{p}: flat no dearer than Gouraud", "ok": f <= gr,
                    "detail": f"flat {f:,}, Gouraud {gr:,}"})
-for p in ("x86_64", "m0_full", "m0_banded", "m4f_full"):
+for p in frames:
     k = f"{p}.phong"
     base = budgets[k].get("baseline")
     checks.append({"check": f"{p}: Phong no dearer than its baseline", "ok": base is None or m[k] <= base,
@@ -390,9 +432,9 @@ with open(os.path.join(out, "budget.json"), "w") as f:
     json.dump(doc, f, indent=2)
     f.write("\n")
 
-lines = ["| key | measured | budget | goal | ok |", "|---|--:|--:|--:|---|"]
+lines = ["| key | mode | measured | budget | goal | ok |", "|---|---|--:|--:|--:|---|"]
 for r in rows:
-    lines.append(f"| `{r['key']}` | {fmt(r['measured'])} | {fmt(r['budget'])} | {fmt(r['goal'])} | "
+    lines.append(f"| `{r['key']}` | {r['mode']} | {fmt(r['measured'])} | {fmt(r['budget'])} | {fmt(r['goal'])} | "
                  f"{'yes' if r['ok'] else '**over**'} |")
 lines.append("")
 lines.append("| check | ok | |")
@@ -407,10 +449,10 @@ print()
 for r in rows:
     if r["goal"] is not None:
         print(f"{r['key']}: {fmt(r['measured'])}, goal {fmt(r['goal'])}: {r['to_goal']}x the goal")
-print(f"hash (left out of the frames): m0_full Gouraud {raw['m0_full.gouraud.hash']:,}, "
-      f"m0_banded {raw['m0_banded.gouraud.hash']:,}, m4f_full {raw['m4f_full.gouraud.hash']:,}; "
-      f"covered pixels {raw['covered_pixels.gouraud']:,}; triangle setups: full "
-      f"{raw['m0_full.gouraud.setups']:,}, bands {raw['m0_banded.gouraud.setups']:,}")
+print(f"hash (left out of the frames): m0_full Gouraud {raw['m0_full.fast.gouraud.hash']:,}, "
+      f"m0_banded {raw['m0_banded.exact.gouraud.hash']:,}, m4f_full {raw['m4f_full.fast.gouraud.hash']:,}; "
+      f"covered pixels {covered:,}; triangle setups: full "
+      f"{raw['m0_full.exact.gouraud.setups']:,}, bands {raw['m0_banded.exact.gouraud.setups']:,}")
 print(f"wrote {os.path.join(out, 'budget.json')} and budget.md", file=sys.stderr)
 if over:
     for k in over:

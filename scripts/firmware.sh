@@ -18,10 +18,10 @@
 # - each `reference-*=` hash must equal `fixel-render --hash --mode exact` of the scene
 #   file of that name in examples/scenes (full frames on the host; bands on
 #   the micro:bit and the LM3S6965, a full frame on the AN386), and on the
-#   AN386 (in both builds) `reference-gouraud-fast=` (the frame it also
+#   AN386 (in both builds) each `reference-*-fast=` (the frames it also
 #   draws in the fast mode; the other boards' 256 KiB of flash do not hold
 #   the fast mode's code beside the exact one's) `fixel-render --hash
-#   --mode fast` of reference-gouraud.json;
+#   --mode fast` of the scene file;
 # - on lm3s6965evb the firmware shows examples/scenes/oled.json on the
 #   board's emulated OLED; scripts/oled-capture.sh takes QEMU's screen and
 #   `oled-check` compares it, pixel for pixel, with `fixel-render --gray4`
@@ -65,7 +65,7 @@ cargo build --release --locked -q -p fixel-examples --bin fixel-render
 render=$host_target/release/fixel-render
 # The hashes every board prints: NAME in exact mode, NAME-fast in fast mode,
 # for the scene file examples/scenes/NAME.json.
-scenes=(reference-flat reference-gouraud reference-phong reference-gouraud-fast)
+scenes=(reference-flat reference-gouraud reference-phong reference-flat-fast reference-gouraud-fast reference-phong-fast)
 declare -A host
 for name in "${scenes[@]}"; do
   file=${name%-fast} mode=exact

@@ -6,8 +6,8 @@
 //! and the small 3D sphere of [`scene3d`] in flat, Gouraud and Phong
 //! shading (hashes pinned in those files), then the 320 x 240 reference
 //! scene of [`reference`] in the three methods in exact mode and, on the
-//! AN386 (the board with the flash for it, [`FAST_ON_BOARD`]), in Gouraud
-//! shading in fast mode too (`reference-gouraud-fast=`), whose hashes
+//! AN386 (the board with the flash for it, [`FAST_ON_BOARD`]), in the three
+//! methods in fast mode too (`reference-gouraud-fast=` and so on), whose hashes
 //! `scripts/firmware.sh` compares with `fixel-render --hash --mode exact`
 //! and `--mode fast` of the same scene files on the host:
 //!
@@ -117,9 +117,13 @@ const METHODS_3D: [(&str, Method, u32, bool); 3] = [
 /// [`reference::SCENES`] needs, in their order: as [`METHODS_3D`].
 const REFERENCE: [bool; 3] = [METHODS_3D[0].3, METHODS_3D[1].3, METHODS_3D[2].3];
 
-/// The same for the scenes of [`reference::FAST_SCENES`] (Gouraud's), on
-/// the boards with the flash for them ([`FAST_ON_BOARD`]).
-const REFERENCE_FAST: [bool; 1] = [METHODS_3D[1].3 && FAST_ON_BOARD];
+/// The same for the scenes of [`reference::FAST_SCENES`], on the boards
+/// with the flash for them ([`FAST_ON_BOARD`]).
+const REFERENCE_FAST: [bool; 3] = [
+    METHODS_3D[0].3 && FAST_ON_BOARD,
+    METHODS_3D[1].3 && FAST_ON_BOARD,
+    METHODS_3D[2].3 && FAST_ON_BOARD,
+];
 
 /// Whether the board draws the reference scenes of
 /// [`reference::FAST_SCENES`]: the AN386 alone. The pipeline's code for the
@@ -135,7 +139,7 @@ const FAST_ON_BOARD: bool = cfg!(feature = "mps2-an386");
 /// drawn.
 struct ReferenceHashes {
     exact: [Option<u32>; 3],
-    fast: [Option<u32>; 1],
+    fast: [Option<u32>; 3],
 }
 
 /// Prints the drawn ones of `hashes` as `name=hash` on one line, separated
@@ -199,7 +203,7 @@ const REFERENCE_ROWS: u16 = 16;
 /// `false` on these boards, [`FAST_ON_BOARD`]).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
-fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes {
+fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::pipeline::RowSpan;
     use fixel::RgbaZ;
     let mesh = flash_mesh::mesh();
@@ -207,7 +211,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes 
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
     let mut hashes = ReferenceHashes {
         exact: [None; 3],
-        fast: [None; 1],
+        fast: [None; 3],
     };
     let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
     for ((&(name, method), on), hash) in scenes {
@@ -230,7 +234,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes 
 /// vertex cache of one slot a vertex.
 #[cfg(feature = "mps2-an386")]
 #[inline(never)]
-fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes {
+fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::pipeline::VertexSlot;
     use fixel::RgbaZ;
     const PIXELS: usize = reference::WIDTH as usize * reference::HEIGHT as usize;
@@ -245,7 +249,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 1]) -> ReferenceHashes 
     let mesh = flash_mesh::mesh();
     let mut hashes = ReferenceHashes {
         exact: [None; 3],
-        fast: [None; 1],
+        fast: [None; 3],
     };
     let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
     for ((&(name, method), on), hash) in scenes {

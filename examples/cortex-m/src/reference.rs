@@ -60,11 +60,10 @@ pub const SCENES: [(&str, Method); 3] = [
 ];
 
 /// The scenes the firmware also draws in the fast mode ([`RASTER_FAST`],
-/// as `fixel-render --mode fast`), after the exact ones, and reports as
-/// `<name>-fast=<hash>`. Gouraud's alone: each method in a second mode
-/// costs flash (the rasterizer's code for it), and Gouraud is where the
-/// modes differ most (its `span` loop steps three channels and Z).
-pub const FAST_SCENES: [(&str, Method); 1] = [("reference-gouraud", Method::Gouraud)];
+/// as `fixel-render --mode fast`, the mode fixel-render draws by default),
+/// after the exact ones, and reports as `<name>-fast=<hash>`: all three,
+/// on the boards with the flash for the second mode's code.
+pub const FAST_SCENES: [(&str, Method); 3] = SCENES;
 
 /// `I16F16` from raw bits (resolution 2^-16).
 const fn q16(bits: i32) -> I16F16 {
