@@ -147,9 +147,24 @@ impl Affine {
         self.apply(raw(v), false).map(|r| r.map(I32F32::from_bits))
     }
 
-    /// Raw form of [`Affine::point`].
-    pub(crate) fn point_raw(&self, p: [i64; 3]) -> Option<[i64; 3]> {
-        self.apply(p, true)
+    /// Raw form of [`Affine::point`] for a point given as raw `I16F16`
+    /// (`p_j 2^-16`), raw `I32F32` out: the same integers as `point` of the
+    /// point widened to `I32F32` (`p_j 2^16`), whose sum `sum_j e_j (p_j
+    /// 2^16) + t 2^32` is `2^16 (sum_j e_j p_j + t 2^16)`, formed here from
+    /// products of each entry with the 32-bit `p_j` (half the partial
+    /// products on a Cortex-M0). Each `e_j p_j` is below `2^94`, the sum and
+    /// the translation below `2^97`, times `2^16` below `2^113`: no
+    /// overflow, as `point`'s checked sums never overflow for such points.
+    pub(crate) fn point16_raw(&self, p: [i32; 3]) -> Option<[i64; 3]> {
+        let mut out = [0; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut s = i128::from(self.at(i, 3)) << 16;
+            for (j, &c) in p.iter().enumerate() {
+                s += mul_i64(self.at(i, j), c.into());
+            }
+            *o = round_raw(s << 16)?;
+        }
+        Some(out)
     }
 
     /// `after ∘ self`: first `self`, then `after`. `None` when an entry
@@ -224,6 +239,32 @@ mod tests {
         assert_eq!(t.then(&s).unwrap().point(v(1, 1, 1)), Some(v(4, 9, 16)));
         assert_eq!(Affine::IDENTITY.then(&t), Some(t));
         assert_eq!(Affine::default(), Affine::IDENTITY);
+    }
+
+    /// Mesh points through `point16_raw` are `point`'s, bit for bit,
+    /// and `None` where it is: entries of every size and sign, points of
+    /// every magnitude, results inside and outside `I32F32`.
+    #[test]
+    fn sixteen_bit_points_transform_as_wide_ones() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for _ in 0..20_000 {
+            let mut rows = [[I32F32::ZERO; 4]; 3];
+            for e in rows.iter_mut().flatten() {
+                let r = next();
+                *e = I32F32::from_bits((r as i64) >> (r >> 58));
+            }
+            let m = Affine { rows };
+            let r = next();
+            let p = [r as i32, (r >> 32) as i32, next() as i32].map(|c| c >> (r % 31));
+            let wide = p.map(|c| i64::from(c) << 16);
+            assert_eq!(m.point16_raw(p), m.apply(wide, true), "{m:?} {p:?}");
+        }
     }
 
     #[test]

@@ -51,24 +51,53 @@ pub(crate) struct Corner {
 
 /// The outcode of clip-space `c`: the bits of the planes it lies outside.
 fn outcode(c: &[i64; 4], guard: &[Plane; 4]) -> u16 {
-    let [x, y, z, w] = c.map(i128::from);
-    // Sums of two values below 2^63: exact in i128.
+    let [x, y, z, w] = *c;
     let view = [
-        x + w < 0,
-        w - x < 0,
-        y + w < 0,
-        w - y < 0,
-        z + w < 0,
-        w - z < 0,
+        sum_negative(x, w),
+        diff_negative(w, x),
+        sum_negative(y, w),
+        diff_negative(w, y),
+        sum_negative(z, w),
+        diff_negative(w, z),
     ];
     let mut out = 0;
     for (k, outside) in view.into_iter().enumerate() {
         out |= u16::from(outside) << k;
     }
+    // Inside the four side planes (|x| <= w, |y| <= w, so w >= 0), a plane
+    // `p0 x + p1 y + p3 w` with `p3 >= |p0| + |p1|` is at least
+    // `(p3 - |p0| - |p1|) w >= 0`: inside. The guard band's planes are so
+    // whenever the target lies inside the band (all but the largest
+    // targets), and their products are skipped.
+    let sides_inside = out & 0xf == 0;
+    if sides_inside
+        && guard
+            .iter()
+            .all(|p| p[2] == 0 && p[3] >= p[0].abs() + p[1].abs())
+    {
+        return out;
+    }
     for (k, p) in guard.iter().enumerate() {
         out |= u16::from(distance(p, c) < 0) << (GUARD_SHIFT + k as u32);
     }
     out
+}
+
+/// Whether `a + b < 0`, exactly: a sum that overflows has the sign of both.
+fn sum_negative(a: i64, b: i64) -> bool {
+    match a.overflowing_add(b) {
+        (s, false) => s < 0,
+        (_, true) => a < 0,
+    }
+}
+
+/// Whether `a - b < 0`, exactly: a difference that overflows has the sign
+/// of `a`.
+fn diff_negative(a: i64, b: i64) -> bool {
+    match a.overflowing_sub(b) {
+        (s, false) => s < 0,
+        (_, true) => a < 0,
+    }
 }
 
 /// The target's centre pixel corner, `(side / 2) 2^s` subpixel units (below
@@ -195,6 +224,72 @@ impl Default for VertexSlot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn signs_of_sums_and_differences_are_exact() {
+        let values = [
+            i64::MIN,
+            i64::MIN + 1,
+            -(1 << 40),
+            -1,
+            0,
+            1,
+            1 << 40,
+            i64::MAX - 1,
+            i64::MAX,
+        ];
+        for a in values {
+            for b in values {
+                let (wa, wb) = (i128::from(a), i128::from(b));
+                assert_eq!(sum_negative(a, b), wa + wb < 0, "{a} + {b}");
+                assert_eq!(diff_negative(a, b), wa - wb < 0, "{a} - {b}");
+            }
+        }
+    }
+
+    /// The guard-band planes are skipped only where they could not have set
+    /// a bit: the outcode equals the one of every plane tested, for
+    /// vertices on and around the view's side planes and the band's.
+    #[test]
+    fn skipped_guard_planes_change_no_outcode() {
+        for (w, h, s) in [
+            (320, 240, 4),
+            (2048, 2048, 4),
+            (2047, 1, 4),
+            (128, 64, 8),
+            (512, 512, 8),
+        ] {
+            let guard = super::super::clip::guard_band_planes(w, h, s);
+            let full = |c: &[i64; 4]| {
+                let mut out = outcode(c, &[[0, 0, 0, 1]; 4]) & VIEW_MASK;
+                for (k, p) in guard.iter().enumerate() {
+                    out |= u16::from(super::super::clip::distance(p, c) < 0)
+                        << (GUARD_SHIFT + k as u32);
+                }
+                out
+            };
+            let one = 1i64 << 32;
+            for wk in [1, 3, 1 << 10] {
+                let w4 = wk * one;
+                for xs in [
+                    -w4 - 1,
+                    -w4,
+                    -w4 + 1,
+                    0,
+                    w4 - 1,
+                    w4,
+                    w4 + 1,
+                    9 * w4,
+                    -9 * w4,
+                ] {
+                    for ys in [-w4 - 1, -w4, 0, w4, w4 + 1, 40 * w4] {
+                        let c = [xs, ys, 0, w4];
+                        assert_eq!(outcode(&c, &guard), full(&c), "{w}x{h} s={s} {c:?}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn a_slot_is_14_bytes() {

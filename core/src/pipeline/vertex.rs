@@ -5,7 +5,7 @@ use fixed::types::{I16F16, I2F30};
 
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::normalize_wide;
+use crate::num::{mul_i128_i32, normalize_wide};
 
 /// A vertex after the vertex stage, with everything later stages
 /// interpolate. Clipping makes new ones by interpolating every field
@@ -106,8 +106,7 @@ impl Transforms {
 
     /// Mesh position `p` to view space, as [`Transforms::project`] makes it.
     pub fn view(&self, p: [I16F16; 3]) -> Option<[i64; 3]> {
-        self.model_view
-            .point_raw(p.map(|c| i64::from(c.to_bits()) << 16))
+        self.model_view.point16_raw(p.map(I16F16::to_bits))
     }
 
     /// The view-space unit normal from mesh normal `n` (zero for none, a
@@ -117,7 +116,7 @@ impl Transforms {
         let m = self.normal.map(|row| {
             // Entries below 2^94, components at most 2^30 in magnitude:
             // each product below 2^124, the sum below 2^126.
-            (0..3).map(|k| row[k] * i128::from(n[k])).sum::<i128>()
+            (0..3).map(|k| mul_i128_i32(row[k], n[k])).sum::<i128>()
         });
         normalize_wide(m).unwrap_or([0; 3])
     }
