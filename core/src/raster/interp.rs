@@ -198,6 +198,7 @@ fn corner_max(plane: &Plane, cols: i64, rows: i64) -> i64 {
 /// multiplication rather than division (setup on a Cortex-M0 has no divider).
 ///
 /// `limit * d <= 2^30 * 2^30`; `|N| * 2^shift < 2^61` for the shifts used.
+#[inline(always)]
 fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) -> bool {
     if Q::LIMIT == i64::MAX {
         return true;
