@@ -237,12 +237,32 @@ fn flat_intensity(
         e[1][k] = p[2][k].checked_sub(p[0][k])?;
     }
     let n = normalize_wide(cross_raw(e[0], e[1])).unwrap_or([0; 3]);
-    // Three values below 2^63 sum below 2^65; the centroid lies among them.
-    let c = core::array::from_fn(|k| {
-        let s = i128::from(p[0][k]) + i128::from(p[1][k]) + i128::from(p[2][k]);
-        (2 * s + 3).div_euclid(6) as i64
-    });
+    let c = core::array::from_fn(|k| centroid([p[0][k], p[1][k], p[2][k]]));
     Some(model(n, c))
+}
+
+/// `floor((2 (a + b + c) + 3) / 6)`, the mean of three `i64` rounded to
+/// nearest (ties up), exactly, without an `i128` division (a long software
+/// division on a Cortex-M0): with `v = 6 q_v + r_v` (`r_v` in `0..6`, by
+/// one reciprocal), `2 (a + b + c) + 3 = 12 (q_a + q_b + q_c) + 2 (r_a +
+/// r_b + r_c) + 3`, so the mean is `2 (q_a + q_b + q_c) + floor((2 (r_a +
+/// r_b + r_c) + 3) / 6)`. Each `|q| <= 2^63 / 6 + 1`, their sum below
+/// `2^62 + 3`; doubled, it can pass `i64` by a few units (three values
+/// near `i64::MIN`), but the mean lies among the three, an `i64`, so the
+/// last two steps wrap: exact modulo `2^64`, they give it.
+fn centroid(v: [i64; 3]) -> i64 {
+    // 6 > 0: never `None`.
+    let Some(six) = crate::num::Divisor::new(6) else {
+        return 0;
+    };
+    let (mut q, mut r) = (0i64, 0i64);
+    for x in v {
+        let (qx, rx) = six.div_floor(x);
+        q += qx;
+        r += i64::from(rx);
+    }
+    // 2 r + 3 in 3..=33.
+    q.wrapping_mul(2).wrapping_add(six.div_floor(2 * r + 3).0)
 }
 
 /// One primitive ready for the rasterizer: a mesh triangle, or a piece of
@@ -826,4 +846,33 @@ where
         target.height(),
     )?;
     pass.for_each_cached(cache, |prim| pass.draw(raster, target, prim))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::centroid;
+
+    /// The centroid is the i128 formula's, over signs, magnitudes and the
+    /// ends of the range.
+    #[test]
+    fn centroids_are_exact() {
+        let ends = [i64::MIN, i64::MIN + 1, -7, -6, -5, -1, 0, 1, 2, 5, 6, 7, i64::MAX - 1, i64::MAX];
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut values: heapless::Vec<i64, 64> = ends.iter().copied().collect();
+        while !values.is_full() {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let _ = values.push((x as i64) >> (x % 63));
+        }
+        for &a in &values {
+            for &b in &values {
+                for &c in &values {
+                    let s = i128::from(a) + i128::from(b) + i128::from(c);
+                    let want = (2 * s + 3).div_euclid(6) as i64;
+                    assert_eq!(centroid([a, b, c]), want, "{a} {b} {c}");
+                }
+            }
+        }
+    }
 }
