@@ -9,7 +9,7 @@
 use fixed::types::I32F32;
 
 use crate::geom::{cross_raw, raw, round_raw, Affine, Vec3};
-use crate::num::{mul_i64, normalize_wide};
+use crate::num::{bit_length_i128, mul_i64, normalize_wide};
 
 /// Why a camera could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -82,11 +82,7 @@ pub fn look_at(eye: Vec3, target: Vec3, up: Vec3) -> Result<Affine, CameraError>
     // nearly parallel to the view direction, f x up is small and would
     // magnify f's rounding. d is brought to 62 bits first (a relative
     // change below 2^-61) so the cross product's terms stay below 2^125.
-    let bits = d
-        .iter()
-        .map(|c| 128 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
+    let bits = bit_length_i128(&d);
     let d62 = d.map(|c| (c >> bits.saturating_sub(62)) as i64);
     let s = normalize_wide(cross_raw(d62, raw(up))).ok_or(CameraError::UpParallel)?;
     let u = normalize_wide(cross_raw(unit_to_raw(s), f_raw)).ok_or(CameraError::UpParallel)?;

@@ -15,7 +15,7 @@
 
 use fixed::types::I32F32;
 
-use crate::num::mul_i64;
+use crate::num::{bit_length_i128, mul_i64};
 
 /// A point or vector: `[x, y, z]`.
 pub type Vec3 = [I32F32; 3];
@@ -206,14 +206,7 @@ impl Affine {
         // below 2^124 and the sum below 2^126; the relative error, 2^-61,
         // only matters for a linear part singular to that precision, which
         // gets the positive sign.
-        let width = |x: &[i128]| {
-            let bits = x
-                .iter()
-                .map(|v| 128 - v.unsigned_abs().leading_zeros())
-                .max()
-                .unwrap_or(0);
-            bits.saturating_sub(62)
-        };
+        let width = |x: &[i128]| bit_length_i128(x).saturating_sub(62);
         let row0 = [a(0, 0), a(0, 1), a(0, 2)];
         let (sa, sc) = (width(&row0), width(&c[0]));
         let det: i128 = (0..3).map(|j| (row0[j] >> sa) * (c[0][j] >> sc)).sum();

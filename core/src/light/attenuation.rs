@@ -84,7 +84,7 @@ pub(super) fn f_att(den: u128) -> u32 {
         return ATT_ONE;
     }
     // den > 2^32: 33 to 128 significant bits; sh in [0, 64].
-    let sh = (128 - den.leading_zeros()).saturating_sub(64);
+    let sh = (128 - crate::num::lz128(den)).saturating_sub(64);
     let w = (den >> sh) as u64;
     let Some(r) = recip_u64(w) else {
         // w >= 2^32 is not zero; kept for totality.

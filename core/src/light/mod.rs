@@ -184,11 +184,7 @@ const ONE30: i32 = 1 << 30;
 /// one (which has at least 31 bits when `k > 0`).
 #[cfg(feature = "lighting")]
 fn fit_i32(v: [i128; 3]) -> ([i32; 3], u32) {
-    let bits = v
-        .iter()
-        .map(|c| 128 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
+    let bits = crate::num::bit_length_i128(&v);
     let k = bits.saturating_sub(31);
     // After the shift every component lies in [-2^31, 2^31): fits an i32.
     (v.map(|c| (c >> k) as i32), k)

@@ -20,6 +20,7 @@
 //! the step here is a simpler one with its own bound (two corrections),
 //! proved at [`Divisor::div21`].
 
+use super::bits::lz32;
 use super::recip::recip_mantissa;
 use super::wide::mul_u32;
 
@@ -54,7 +55,7 @@ impl Divisor {
             return None;
         }
         // 0 <= shift <= 31 and norm in [2^31, 2^32).
-        let shift = d.leading_zeros();
+        let shift = lz32(d);
         let norm = d << shift;
         // m = round(2^62 / norm), in [2^30, 2^31], within 1/2 of it (the
         // mantissa is correctly rounded), so 4 m is within 2 of 2^64 / norm:

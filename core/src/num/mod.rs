@@ -31,6 +31,7 @@
 //! has no 64-bit multiply). None panics: out-of-range inputs are clipped by
 //! the rule each function states or give `None`.
 
+mod bits;
 mod divisor;
 mod pow;
 mod recip;
@@ -38,6 +39,7 @@ mod rsqrt;
 mod trig;
 mod wide;
 
+pub(crate) use bits::{bit_length_i128, lz128};
 pub(crate) use divisor::Divisor;
 pub use pow::{powi_unit, PowTable};
 pub use recip::{recip, recip_u64, Recip};

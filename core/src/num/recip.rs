@@ -2,6 +2,7 @@
 
 use fixed::types::{I16F16, U1F31};
 
+use super::bits::{lz32, lz64};
 use super::wide::mul_u32;
 
 /// `1 / w` as a mantissa and a power of two: `mantissa * 2^exp`.
@@ -104,7 +105,7 @@ pub fn recip(w: I16F16) -> Option<Recip> {
     }
     // 0 < raw < 2^31, so 1 <= lz <= 31 and d lies in [2^31, 2^32): d is the
     // U1F31 value D in [1, 2) with w = D 2^(15 - lz), so 1/w = (1/D) 2^(lz - 15).
-    let lz = raw.leading_zeros();
+    let lz = lz32(raw as u32);
     let d = (raw as u32) << lz;
     Some(Recip {
         mantissa: U1F31::from_bits(recip_mantissa(d)),
@@ -126,7 +127,7 @@ pub fn recip_u64(w: u64) -> Option<Recip> {
     }
     // 0 <= lz <= 63: d in [2^31, 2^32) is the U1F31 value D in [1, 2) with
     // w = D 2^(63 - lz) (up to the truncated bits), so 1/w = (1/D) 2^(lz - 63).
-    let lz = w.leading_zeros();
+    let lz = lz64(w);
     let d = ((w << lz) >> 32) as u32;
     Some(Recip {
         mantissa: U1F31::from_bits(recip_mantissa(d)),

@@ -3,6 +3,7 @@
 
 use fixed::types::{I16F16, I2F30, U1F31};
 
+use super::bits::{bit_length_i128, bit_length_i64, lz64};
 use super::wide::mul_u32;
 
 /// `1 / sqrt(s)` as a mantissa and a power of two: `mantissa * 2^exp`.
@@ -66,7 +67,7 @@ pub fn rsqrt_steps<const STEPS: u32>(s: u64) -> Option<Rsqrt> {
     // The even shift 2k puts the leading one at bit 62 or 63: m = s 2^(2k)
     // in [2^62, 2^64), M = m 2^-62 in [1, 4), k in [0, 31]. Then
     // 1/sqrt(s) = 2^k / (sqrt(M) 2^31) = (1/sqrt(M)) 2^(k - 31).
-    let k = s.leading_zeros() / 2;
+    let k = lz64(s) / 2;
     let m = s << (2 * k);
     Some(Rsqrt {
         mantissa: U1F31::from_bits(rsqrt_mantissa_steps::<STEPS>(m)),
@@ -124,7 +125,7 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     if s == 0 {
         return None;
     }
-    let k = s.leading_zeros() / 2;
+    let k = lz64(s) / 2;
     let r = rsqrt_mantissa_steps::<STEPS>(s << (2 * k));
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
@@ -151,11 +152,7 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
 /// accepted.
 pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
     // The magnitude's bit length; |c| < 2^31 for every c after the shift.
-    let bits = v
-        .iter()
-        .map(|c| 128 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
+    let bits = bit_length_i128(&v);
     let k = bits.saturating_sub(31);
     // After the shift every component lies in [-2^31, 2^31): fits an i32.
     normalize_raw(v.map(|c| (c >> k) as i32))
@@ -171,11 +168,7 @@ pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
 /// [`normalize_raw_steps`]; 1 LSB more than its bound).
 pub fn normalize_i64_steps<const STEPS: u32>(v: [i64; 3]) -> Option<[i32; 3]> {
     // The magnitude's bit length; |c| < 2^31 for every c after the shift.
-    let bits = v
-        .iter()
-        .map(|c| 64 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
+    let bits = bit_length_i64(&v);
     let k = bits.saturating_sub(31);
     // After the shift every component lies in [-2^31, 2^31): fits an i32.
     normalize_raw_steps::<STEPS>(v.map(|c| (c >> k) as i32))

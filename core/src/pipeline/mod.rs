@@ -856,7 +856,22 @@ mod tests {
     /// ends of the range.
     #[test]
     fn centroids_are_exact() {
-        let ends = [i64::MIN, i64::MIN + 1, -7, -6, -5, -1, 0, 1, 2, 5, 6, 7, i64::MAX - 1, i64::MAX];
+        let ends = [
+            i64::MIN,
+            i64::MIN + 1,
+            -7,
+            -6,
+            -5,
+            -1,
+            0,
+            1,
+            2,
+            5,
+            6,
+            7,
+            i64::MAX - 1,
+            i64::MAX,
+        ];
         let mut x = 0x2545_f491_4f6c_dd1du64;
         let mut values: heapless::Vec<i64, 64> = ends.iter().copied().collect();
         while !values.is_full() {

@@ -5,7 +5,7 @@
 use super::shade::color;
 use super::vertex::PhongVertex;
 use crate::light::Shader;
-use crate::num::{normalize_i64_steps, recip_u64};
+use crate::num::{bit_length_i128, mul_i64, normalize_i64_steps, recip_u64};
 use crate::raster::{Cull, Interpolation, PixelOps, Position, RasterError, Rasterizer, LINEAR_MAX};
 use crate::target::band::RowWindow;
 
@@ -100,14 +100,15 @@ where
 /// 31)` from [`recip_u64`]: the multiplier and the shift are fixed per
 /// primitive, so a sample costs three products and shifts.
 struct PositionMap {
-    m: i128,
+    /// The reciprocal's mantissa, below `2^32`.
+    m: i64,
     right: i32,
 }
 
 impl PositionMap {
     fn new(r: crate::num::Recip, shift: u32) -> Self {
         Self {
-            m: i128::from(r.mantissa().to_bits()),
+            m: i64::from(r.mantissa().to_bits()),
             right: 31 - r.exp() - shift as i32,
         }
     }
@@ -118,7 +119,7 @@ impl PositionMap {
         let right = self.right;
         core::array::from_fn(|k| {
             // |L| < 2^63 and m < 2^32: the product is below 2^95.
-            let q = i128::from(l[k]) * self.m;
+            let q = mul_i64(l[k], self.m);
             let q = if right > 0 {
                 (q + (1 << (right - 1))) >> right
             } else {
@@ -139,12 +140,7 @@ fn phong_values(piece: &[PhongVertex; 3]) -> ([[i32; 6]; 3], [i64; 3], u32) {
     let off = piece.map(|v| {
         core::array::from_fn::<i128, 3, _>(|k| i128::from(v.view[k]) - i128::from(origin[k]))
     });
-    let bits = off
-        .iter()
-        .flatten()
-        .map(|c| 128 - c.unsigned_abs().leading_zeros())
-        .max()
-        .unwrap_or(0);
+    let bits = bit_length_i128(off.as_flattened());
     let shift = bits.saturating_sub(29);
     let values = core::array::from_fn(|j| {
         let n = piece[j].normal.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX));

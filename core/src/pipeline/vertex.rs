@@ -5,7 +5,7 @@ use fixed::types::{I16F16, I2F30};
 
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::{mul_i128_i32, normalize_wide};
+use crate::num::{bit_length_i128, mul_i128_i32, normalize_wide};
 
 /// A vertex after the vertex stage, with everything later stages
 /// interpolate. Clipping makes new ones by interpolating every field
@@ -77,12 +77,7 @@ pub(crate) struct Transforms {
 impl Transforms {
     pub fn new(model_view: Affine, clip: ClipMap) -> Self {
         let c = model_view.normal_matrix();
-        let bits = c
-            .iter()
-            .flatten()
-            .map(|e| 128 - e.unsigned_abs().leading_zeros())
-            .max()
-            .unwrap_or(0);
+        let bits = bit_length_i128(c.as_flattened());
         let k = bits.saturating_sub(94);
         Self {
             model_view,

@@ -1,0 +1,138 @@
+//! Leading zeros and bit lengths.
+//!
+//! ARMv6-M has no `CLZ`: `leading_zeros` is a call of `__clzsi2` (about 33
+//! instructions) for each 32-bit word, and a Phong pixel needed some two
+//! dozen of them. Here, on a Cortex-M0, a binary search of five tests
+//! inline ([`lz32_split`]); elsewhere the native instruction. The bit
+//! length of the largest of several magnitudes is that of their bitwise or,
+//! one count instead of one each.
+
+#![cfg_attr(
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+    allow(dead_code)
+)]
+
+/// `x.leading_zeros()`.
+#[inline(always)]
+pub(crate) fn lz32(x: u32) -> u32 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        lz32_split(x)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        x.leading_zeros()
+    }
+}
+
+/// `x.leading_zeros()`.
+#[inline(always)]
+pub(crate) fn lz64(x: u64) -> u32 {
+    let hi = (x >> 32) as u32;
+    if hi != 0 {
+        lz32(hi)
+    } else {
+        32 + lz32(x as u32)
+    }
+}
+
+/// `x.leading_zeros()`.
+#[inline(always)]
+pub(crate) fn lz128(x: u128) -> u32 {
+    let hi = (x >> 64) as u64;
+    if hi != 0 {
+        lz64(hi)
+    } else {
+        64 + lz64(x as u64)
+    }
+}
+
+/// The bit length of the largest magnitude in `v` (0 when all are zero):
+/// `128 - leading_zeros(max |v_k|)`, taken as that of the bitwise or of the
+/// magnitudes, which has the same leading one.
+#[inline(always)]
+pub(crate) fn bit_length_i128(v: &[i128]) -> u32 {
+    128 - lz128(v.iter().fold(0, |m, c| m | c.unsigned_abs()))
+}
+
+/// [`bit_length_i128`] for `i64` values.
+#[inline(always)]
+pub(crate) fn bit_length_i64(v: &[i64]) -> u32 {
+    64 - lz64(v.iter().fold(0, |m, c| m | c.unsigned_abs()))
+}
+
+/// `x.leading_zeros()` by halving the window: five tests and shifts.
+#[inline(always)]
+fn lz32_split(x: u32) -> u32 {
+    if x == 0 {
+        return 32;
+    }
+    let (mut x, mut n) = (x, 0);
+    if x >> 16 == 0 {
+        n += 16;
+        x <<= 16;
+    }
+    if x >> 24 == 0 {
+        n += 8;
+        x <<= 8;
+    }
+    if x >> 28 == 0 {
+        n += 4;
+        x <<= 4;
+    }
+    if x >> 30 == 0 {
+        n += 2;
+        x <<= 2;
+    }
+    // The leading one is now bit 31 or 30.
+    n + (1 - (x >> 31))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn leading_zeros_are_the_native_ones() {
+        for k in 0..32 {
+            for x in [
+                1u32 << k,
+                (1u32 << k) | 1,
+                u32::MAX >> (31 - k),
+                (1u32 << k).wrapping_sub(1),
+            ] {
+                assert_eq!(lz32_split(x), x.leading_zeros(), "{x:#x}");
+                assert_eq!(lz32(x), x.leading_zeros());
+            }
+        }
+        assert_eq!(lz32_split(0), 32);
+        let mut r = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..100_000 {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            let s = (r % 128) as u32;
+            let x = u128::from(r) << 64 | u128::from(r.rotate_left(17));
+            let x = x >> s;
+            assert_eq!(lz32_split(x as u32), (x as u32).leading_zeros());
+            assert_eq!(lz64(x as u64), (x as u64).leading_zeros());
+            assert_eq!(lz128(x), x.leading_zeros());
+            let v = [x as i128, -((x >> 3) as i128), (x >> 70) as i128];
+            let want = v
+                .iter()
+                .map(|c| 128 - c.unsigned_abs().leading_zeros())
+                .max();
+            assert_eq!(Some(bit_length_i128(&v)), want);
+            let w = v.map(|c| c as i64);
+            let want = w
+                .iter()
+                .map(|c| 64 - c.unsigned_abs().leading_zeros())
+                .max();
+            assert_eq!(Some(bit_length_i64(&w)), want);
+        }
+        assert_eq!(bit_length_i128(&[i128::MIN, 0]), 128);
+        assert_eq!(bit_length_i64(&[0, 0, 0]), 0);
+        assert_eq!(lz64(0), 64);
+        assert_eq!(lz128(0), 128);
+    }
+}
