@@ -65,6 +65,8 @@ mod strip;
 mod swap;
 mod vertex;
 
+use fixed::types::I16F16;
+
 use crate::camera::{CameraError, Projection};
 use crate::geom::{cross_raw, Affine};
 use crate::light::{LightError, Lights, Material, Shader};
@@ -672,9 +674,12 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
     }
 }
 
-/// Every triangle's vertices computed afresh (no storage): the projected
-/// vertices of the last triangle.
-struct Uncached(Option<[ClipVertex; 3]>);
+/// Every triangle's vertices computed afresh (no storage): the view-space
+/// positions of the last triangle's vertices, which Gouraud lighting, flat
+/// faces and Phong read. A triangle to clip projects its vertices again
+/// (the same functions, so the same bits): clipping is rare, and a triangle
+/// of three whole clip-space vertices is 240 bytes to copy.
+struct Uncached(Option<[[i64; 3]; 3]>);
 
 impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TABLE> for Uncached {
     fn screen(
@@ -683,12 +688,17 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
         self.0 = None;
-        let v = all3(idx.map(|i| pass.project(i)))?;
-        let c = v.each_ref().map(|v| pass.corner(v));
         let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
-        let screen = (c.map(|c| c.out()), c.map(|c| c.position(w, h, s)));
-        self.0 = Some(v);
-        Some(screen)
+        let mut views = [[0; 3]; 3];
+        let mut out = [0; 3];
+        let mut pos = [Position::new(I16F16::ZERO, I16F16::ZERO, 0); 3];
+        for k in 0..3 {
+            let v = pass.project(idx[k])?;
+            let c = pass.corner(&v);
+            (views[k], out[k], pos[k]) = (v.view, c.out(), c.position(w, h, s));
+        }
+        self.0 = Some(views);
+        Some((out, pos))
     }
 
     fn intensities(
@@ -697,15 +707,23 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         idx: [usize; 3],
     ) -> Option<[[u16; 3]; 3]> {
         let v = self.0.as_ref()?;
-        Some(core::array::from_fn(|k| pass.intensity(idx[k], v[k].view)))
+        Some(core::array::from_fn(|k| pass.intensity(idx[k], v[k])))
     }
 
     fn vertices(
         &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[ClipVertex; 3]> {
+        all3(idx.map(|i| pass.project(i)))
+    }
+
+    fn unclipped(
+        &mut self,
         _pass: &MeshPass<'_, L, STEPS, TABLE>,
         _idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
-        self.0
+        Some(self.0?.map(ClipVertex::at_view))
     }
 }
 
@@ -765,12 +783,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         // The view-space positions alone, by the projection's transform.
         all3(idx.map(|i| {
             let view = pass.tf.view(*pass.draw.mesh.positions().get(i)?)?;
-            Some(ClipVertex {
-                clip: [0; 4],
-                view,
-                normal: [0; 3],
-                intensity: [0; 3],
-            })
+            Some(ClipVertex::at_view(view))
         }))
     }
 }
