@@ -655,13 +655,16 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[[u16; 3]; 3]>;
-    /// The same vertices projected, unlit (for clipping, flat faces and
-    /// Phong); called after [`Corners::screen`] with the same `idx`.
+    /// The same vertices projected, unlit (for clipping); called after
+    /// [`Corners::screen`] with the same `idx`. Projected again from the
+    /// mesh (the same functions as the first time, so the same bits).
     fn vertices(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]>;
+    ) -> Option<[ClipVertex; 3]> {
+        all3(idx.map(|i| pass.project(i)))
+    }
     /// [`Corners::vertices`] for a triangle that needs no clipping: only
     /// the view-space positions are meaningful (flat faces and Phong read
     /// nothing else), the clip-space ones may be left zero.
@@ -708,14 +711,6 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
     ) -> Option<[[u16; 3]; 3]> {
         let v = self.0.as_ref()?;
         Some(core::array::from_fn(|k| pass.intensity(idx[k], v[k])))
-    }
-
-    fn vertices(
-        &mut self,
-        pass: &MeshPass<'_, L, STEPS, TABLE>,
-        idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]> {
-        all3(idx.map(|i| pass.project(i)))
     }
 
     fn unclipped(
@@ -765,14 +760,6 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
             c.set_rgb(rgb);
             Some(rgb)
         }))
-    }
-
-    fn vertices(
-        &mut self,
-        pass: &MeshPass<'_, L, STEPS, TABLE>,
-        idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]> {
-        all3(idx.map(|i| pass.project(i)))
     }
 
     fn unclipped(
