@@ -210,11 +210,18 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
             let ca = ca.min(i64::from(ONE30)) as u32;
             // D, S < 2^32 and ca, pow <= 2^30: each product below 2^62, the
             // sum below 2^63 (54 fraction bits); t below 2^33 (U9F24).
+            // Written out per channel: an array's `map` is an out-of-line
+            // call per channel on a Cortex-M0.
+            let [d, s] = [pr.diffuse, pr.specular];
             let t: [u64; 3] = if SPEC && pr.has_specular {
                 let pow = self.power(ca, ne, v_l, v_e, local);
-                [0, 1, 2].map(|c| mul_u32(pr.diffuse[c], ca) + mul_u32(pr.specular[c], pow))
+                [
+                    mul_u32(d[0], ca) + mul_u32(s[0], pow),
+                    mul_u32(d[1], ca) + mul_u32(s[1], pow),
+                    mul_u32(d[2], ca) + mul_u32(s[2], pow),
+                ]
             } else {
-                pr.diffuse.map(|d| mul_u32(d, ca))
+                [mul_u32(d[0], ca), mul_u32(d[1], ca), mul_u32(d[2], ca)]
             };
             for (a, t) in acc.iter_mut().zip(t) {
                 let mut t = (t + (1 << 29)) >> 30;

@@ -120,11 +120,14 @@ impl Transforms {
     /// zero normal or a singular transform: lit by the ambient term only).
     pub fn unit_normal(&self, n: Option<[I2F30; 3]>) -> [i32; 3] {
         let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
-        let m = self.normal.map(|row| {
-            // Entries below 2^94, components at most 2^30 in magnitude:
-            // each product below 2^124, the sum below 2^126.
-            (0..3).map(|k| mul_i128_i32(row[k], n[k])).sum::<i128>()
-        });
+        // Entries below 2^94, components at most 2^30 in magnitude: each
+        // product below 2^124, the sum below 2^126. Written out: an
+        // iterator's sum is an out-of-line call per row on a Cortex-M0.
+        let row = |r: &[i128; 3]| {
+            mul_i128_i32(r[0], n[0]) + mul_i128_i32(r[1], n[1]) + mul_i128_i32(r[2], n[2])
+        };
+        let [r0, r1, r2] = &self.normal;
+        let m = [row(r0), row(r1), row(r2)];
         normalize_wide(m).unwrap_or([0; 3])
     }
 
