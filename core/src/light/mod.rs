@@ -221,66 +221,9 @@ fn round30(x: i64) -> i64 {
     (x + (1 << 29)) >> 30
 }
 
-/// Whether the target is ARMv6-M (a Cortex-M0), which has no
-/// `32 x 32 -> 64`-bit multiply: a `u64` product there is a call of the
-/// full `64 x 64`-bit `__aeabi_lmul`. ARMv6-M is told apart by
-/// `target_has_atomic = "32"`, which it lacks (as in `crate::num`).
+/// The products, from `crate::num` (16-bit halves on a Cortex-M0).
 #[cfg(feature = "lighting")]
-const SPLIT_MUL: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
-
-/// `a b` exactly, as a `u64` (at most `(2^32 - 1)^2 < 2^64`): on ARMv6-M
-/// from four `16 x 16 -> 32`-bit products, elsewhere the native widening
-/// multiply.
-#[cfg(feature = "lighting")]
-#[inline(always)]
-fn mul_u32(a: u32, b: u32) -> u64 {
-    mul_u32_with(SPLIT_MUL, a, b)
-}
-
-/// `a b` exactly, as an `i64` (`|a b| <= 2^62` for `i32` factors), the
-/// way [`mul_u32`] multiplies.
-#[cfg(feature = "lighting")]
-#[inline(always)]
-fn mul_i32(a: i32, b: i32) -> i64 {
-    mul_i32_with(SPLIT_MUL, a, b)
-}
-
-/// [`mul_u32`], split into 16-bit halves when `split` (a constant where
-/// inlined; both ways are tested on the host).
-#[cfg(feature = "lighting")]
-#[inline(always)]
-fn mul_u32_with(split: bool, a: u32, b: u32) -> u64 {
-    if split {
-        let (al, ah) = (a & 0xffff, a >> 16);
-        let (bl, bh) = (b & 0xffff, b >> 16);
-        // Each product of two 16-bit halves is below 2^32.
-        let (mid, mid_carry) = (al * bh).overflowing_add(ah * bl);
-        let (lo, lo_carry) = (al * bl).overflowing_add(mid << 16);
-        // The high word is floor(a b / 2^32) < 2^32: these adds cannot
-        // overflow.
-        let hi = ah * bh + (mid >> 16) + (u32::from(mid_carry) << 16) + u32::from(lo_carry);
-        (u64::from(hi) << 32) | u64::from(lo)
-    } else {
-        u64::from(a) * u64::from(b)
-    }
-}
-
-/// [`mul_i32`], by [`mul_u32_with`] on the magnitudes when `split`.
-#[cfg(feature = "lighting")]
-#[inline(always)]
-fn mul_i32_with(split: bool, a: i32, b: i32) -> i64 {
-    if split {
-        // |a|, |b| <= 2^31: the magnitude is at most 2^62, fits an i64.
-        let m = mul_u32_with(true, a.unsigned_abs(), b.unsigned_abs()) as i64;
-        if (a ^ b) < 0 {
-            -m
-        } else {
-            m
-        }
-    } else {
-        i64::from(a) * i64::from(b)
-    }
-}
+use crate::num::{mul_i32, mul_u32};
 
 #[cfg(test)]
 mod tests;

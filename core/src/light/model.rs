@@ -10,9 +10,9 @@ use super::attenuation::{Attenuation, ATT_ONE};
 use super::lights::ViewLight;
 use super::Shader;
 #[cfg(feature = "lighting")]
-use super::{dot60, fit_i32, mul_u32, norm2, round30, Viewer, ONE30};
+use super::{dot60, fit_i32, norm2, round30, Viewer, ONE30};
 #[cfg(feature = "lighting")]
-use crate::num::{normalize_raw_steps, powi_unit, rsqrt_steps};
+use crate::num::{mul_u32, normalize_raw_steps, powi_unit, rsqrt_steps};
 
 /// `1.0` of the `U9F24` sums.
 const SUM_ONE: u64 = 1 << 24;

@@ -504,26 +504,4 @@ mod specialized {
             assert_eq!(super::super::bound::isqrt(x), x.isqrt(), "{x}");
         }
     }
-
-    #[test]
-    fn split_products_are_exact() {
-        let mut rng = Rng(17);
-        let edges = [0, 1, 0xffff, 0x1_0000, 0x8000_0000, u32::MAX];
-        for i in 0..4000 {
-            let (a, b) = if i < 36 {
-                (edges[i % 6], edges[i / 6])
-            } else {
-                (rng.next(), rng.next() >> (i % 32))
-            };
-            assert_eq!(mul_u32_with(true, a, b), u64::from(a) * u64::from(b));
-            assert_eq!(mul_u32_with(false, a, b), u64::from(a) * u64::from(b));
-            let (x, y) = (a as i32, b as i32);
-            assert_eq!(mul_i32_with(true, x, y), i64::from(x) * i64::from(y));
-        }
-        assert_eq!(
-            mul_i32_with(true, i32::MIN, i32::MIN),
-            1 << 62,
-            "the largest magnitude"
-        );
-    }
 }
