@@ -7,7 +7,7 @@
 
 use fixel::fixed::types::I16F16;
 use fixel::pipeline::{draw_band, draw_mesh, sample_rows, DrawStats, MeshPass, Primitive};
-use fixel::pipeline::{RowSpan, VertexSlot};
+use fixel::pipeline::{ActiveList, Method, RowSpan, VertexSlot};
 use fixel::target::band::{Band, BandError};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
 use fixel_host_tests::oracle3d::Shading as Method3d;
@@ -213,15 +213,28 @@ enum Vertices {
     /// No cache; the triangles binned by rows once a frame
     /// ([`MeshPass::bin`]), each band visiting only its own.
     Binned,
+    /// Binned, each primitive set up once a frame and paused in a list
+    /// large enough for every scene here ([`MeshPass::draw_band_active`]),
+    /// no cache.
+    Active,
+    /// [`Vertices::Active`] with a list of two entries, so that most
+    /// primitives find it full and are taken up again band after band, and
+    /// a cache kept between the bands.
+    ActiveTight,
 }
 
 /// Every way of drawing a band, for the tests that cycle through them.
-const ALL_VERTICES: [Vertices; 4] = [
+const ALL_VERTICES: [Vertices; 6] = [
     Vertices::Uncached,
     Vertices::Kept,
     Vertices::PerBand,
     Vertices::Binned,
+    Vertices::Active,
+    Vertices::ActiveTight,
 ];
+
+/// The active list of [`Vertices::Active`].
+const ACTIVE: usize = 256;
 
 /// The core's full-frame render of `s`, and each mesh's statistics.
 fn full_frame<M: Interpolation, const S: u32>(s: &Scene3d) -> (Vec<RgbaZ>, Vec<DrawStats>) {
@@ -329,6 +342,13 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
         for (pass, cache) in passes.iter().zip(&mut caches) {
             pass.clear_cache(cache).unwrap();
         }
+        // The active path moves the triangles it takes up again in its
+        // copy of the bins.
+        let mut active_bins = bins.clone();
+        let mut lists: Vec<ActiveList<M, ACTIVE>> =
+            passes.iter().map(|_| ActiveList::new()).collect();
+        let mut tight: Vec<ActiveList<M, 2>> = passes.iter().map(|_| ActiveList::new()).collect();
+        let mut active_set_up = vec![0; passes.len()];
         let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
         for y0 in band_starts(h, bh) {
             let mut band = Band::new(&mut storage, w, h, y0, bh).unwrap();
@@ -347,8 +367,27 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         Some(&mut caches[k]),
                     ),
                     Vertices::Binned => pass.draw_band_binned(&raster, &mut band, &bins[k], None),
+                    Vertices::Active => pass.draw_band_active(
+                        &raster,
+                        &mut band,
+                        &mut active_bins[k],
+                        &mut lists[k],
+                        None,
+                    ),
+                    Vertices::ActiveTight => pass.draw_band_active(
+                        &raster,
+                        &mut band,
+                        &mut active_bins[k],
+                        &mut tight[k],
+                        Some(&mut caches[k]),
+                    ),
                 }
                 .unwrap();
+                if matches!(vertices, Vertices::Active | Vertices::ActiveTight) {
+                    active_set_up[k] += stats.set_up;
+                    set_up_total += stats.set_up;
+                    continue;
+                }
                 if vertices != Vertices::Binned {
                     assert_eq!(
                         stats.frame, full_stats[k],
@@ -379,6 +418,33 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
             let what = format!("{vertices:?}, band height {bh}");
             assert_rows_equal(&band, &full, w, &what);
             bands += 1;
+        }
+        if matches!(vertices, Vertices::Active | Vertices::ActiveTight) {
+            for (k, (list, tight)) in lists.iter().zip(&tight).enumerate() {
+                assert!(
+                    list.is_empty() && tight.is_empty(),
+                    "mesh {k}: lists empty after the frame"
+                );
+            }
+            // Each primitive of a binned triangle is set up at least once,
+            // and exactly once when the list never filled and every
+            // primitive could be paused (the flat and Gouraud primitives of
+            // the tests' scenes fit 32-bit steppers).
+            for (k, pass) in passes.iter().enumerate() {
+                let once = prims[k]
+                    .iter()
+                    .filter(|&&(t, _)| !bins[k][t].is_empty())
+                    .count();
+                assert!(active_set_up[k] >= once, "mesh {k}: every primitive set up");
+                let paused =
+                    draws[k].method != Method::Phong && !pass.options().skips.phong_to_gouraud;
+                if vertices == Vertices::Active && lists[k].peak() < ACTIVE && paused {
+                    assert_eq!(
+                        active_set_up[k], once,
+                        "mesh {k}, band height {bh}: set up once"
+                    );
+                }
+            }
         }
     }
     (bands, set_up_total)
@@ -436,7 +502,7 @@ fn random_scenes_bands_equal_the_frame() {
     for i in 0..51 {
         let s = random_scene(&mut rng, methods[i % 3]);
         let heights = band_heights(s.scene.height);
-        let vertices = ALL_VERTICES[(i / 3) % 4];
+        let vertices = ALL_VERTICES[(i / 3) % ALL_VERTICES.len()];
         bands_equal_frame_any::<Exact>(&s, vertices, &heights);
         bands_equal_frame_any::<Fast>(&s, vertices, &heights);
     }

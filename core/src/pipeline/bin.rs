@@ -127,6 +127,24 @@ impl RowSpan {
         }
     }
 
+    /// Whether the first row lies in the window `(first, end)` (`end`
+    /// excluded).
+    pub const fn starts_in(self, window: (u16, u16)) -> bool {
+        !self.is_empty() && self.first >= window.0 && self.first < window.1
+    }
+
+    /// The rows from `row` on (`row` and those below it).
+    pub(crate) fn below(self, row: u16) -> Self {
+        if self.is_empty() || row > self.last {
+            Self::EMPTY
+        } else {
+            Self {
+                first: self.first.max(row),
+                last: self.last,
+            }
+        }
+    }
+
     /// Whether any of the rows lies in the window `(first, end)` (`end`
     /// excluded).
     pub const fn meets(self, window: (u16, u16)) -> bool {

@@ -52,6 +52,7 @@
 //! assert!((229..=230).contains(&centre.color.r) && centre.color.g == 0);
 //! ```
 
+mod active;
 mod bin;
 mod clip;
 mod corner;
@@ -76,6 +77,7 @@ use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
+pub use active::ActiveList;
 pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
@@ -522,13 +524,31 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         corners: &mut impl Corners<L, STEPS, TABLE>,
         skip: impl Fn(usize) -> bool,
         wanted: impl Fn(usize, &[Position; 3]) -> bool,
+        visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
+    ) -> Result<DrawStats, DrawError> {
+        let all = 0..self.draw.mesh.indices().len();
+        self.run_range(corners, all, skip, wanted, visit)
+    }
+
+    /// [`MeshPass::run`] over the triangles `tris` of the mesh (those past
+    /// its end left out).
+    fn run_range(
+        &self,
+        corners: &mut impl Corners<L, STEPS, TABLE>,
+        tris: core::ops::Range<usize>,
+        skip: impl Fn(usize) -> bool,
+        wanted: impl Fn(usize, &[Position; 3]) -> bool,
         mut visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
         let mut stats = DrawStats::default();
         if self.width == 0 || self.height == 0 {
             return Ok(stats);
         }
-        for (k, idx) in self.draw.mesh.indices().iter().enumerate() {
+        let indices = self.draw.mesh.indices();
+        let tris = tris.start.min(indices.len())..tris.end.min(indices.len());
+        let first = tris.start;
+        for (j, idx) in indices.get(tris).unwrap_or(&[]).iter().enumerate() {
+            let k = first + j;
             if skip(k) {
                 continue;
             }

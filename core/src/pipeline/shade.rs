@@ -10,7 +10,7 @@ use super::{DrawOptions, MeshDraw, Primitive};
 #[cfg(any(feature = "flat", feature = "phong"))]
 use crate::color::Rgba;
 use crate::light::Shader;
-use crate::raster::{Interpolation, RasterError, Rasterizer};
+use crate::raster::{Cull, Interpolation, PixelOps, Position, RasterError, Rasterizer, Started};
 use crate::target::band::RowWindow;
 
 #[cfg(any(feature = "flat", feature = "phong"))]
@@ -62,6 +62,23 @@ pub(super) fn intensity<const L: usize, const STEPS: u32, const TABLE: usize>(
     shader.intensity(n, p)
 }
 
+/// What the rasterizer takes for `prim` beside its shading: its positions,
+/// the cull rule, the material's alpha and the pixel operations.
+fn pixel_state<'p, const L: usize, const STEPS: u32, const TABLE: usize>(
+    prim: &'p Primitive,
+    draw: &MeshDraw<'_>,
+    shader: &Shader<'_, L, STEPS, TABLE>,
+    options: &DrawOptions,
+) -> (&'p [Position; 3], Cull, u8, PixelOps) {
+    let pos = &prim.positions;
+    (
+        pos,
+        draw.cull,
+        shader.alpha(),
+        options.pixel_ops(pos.map(|p| p.z)),
+    )
+}
+
 /// Rasterizes one primitive with the mesh's method, the lighting kernel
 /// `k` (from [`kernel`]); `Ok(false)` when culled.
 pub(super) fn shade_primitive<
@@ -84,10 +101,7 @@ where
     T: RowWindow + ?Sized,
     M: Interpolation,
 {
-    let alpha = shader.alpha();
-    let cull = draw.cull;
-    let pos = &prim.positions;
-    let ops = options.pixel_ops(pos.map(|p| p.z));
+    let (pos, cull, alpha, ops) = pixel_state(prim, draw, shader, options);
     // A build without some methods leaves some of these unread.
     let _ = (&raster, &target, cull, ops, alpha, shader, k);
     match &prim.shading {
@@ -108,6 +122,42 @@ where
         // MeshPass::new refuses a method this build does not carry.
         #[allow(unreachable_patterns)]
         _ => Ok(false),
+    }
+}
+
+/// [`shade_primitive`] started for the rows of `band` and those below it,
+/// to be resumed band after band ([`crate::raster::Paused`]): flat and
+/// Gouraud primitives; [`Started::Wide`] (nothing drawn) for Phong's, which
+/// are drawn band by band.
+pub(super) fn start_primitive<
+    T,
+    M,
+    const S: u32,
+    const L: usize,
+    const STEPS: u32,
+    const TABLE: usize,
+>(
+    raster: &Rasterizer<M, S>,
+    band: &mut T,
+    prim: &Primitive,
+    draw: &MeshDraw<'_>,
+    shader: &Shader<'_, L, STEPS, TABLE>,
+    options: &DrawOptions,
+) -> Result<Started<M>, RasterError>
+where
+    T: RowWindow + ?Sized,
+    M: Interpolation,
+{
+    let (pos, cull, alpha, ops) = pixel_state(prim, draw, shader, options);
+    // A build without some methods leaves some of these unread.
+    let _ = (&raster, &band, cull, ops, alpha);
+    match &prim.shading {
+        #[cfg(feature = "flat")]
+        Shading::Flat(i) => raster.start_flat(band, pos, cull, color(*i, alpha), ops),
+        #[cfg(feature = "gouraud")]
+        Shading::Gouraud(i) => raster.start_intensity(band, pos, cull, *i, alpha, ops),
+        #[allow(unreachable_patterns)]
+        _ => Ok(Started::Wide),
     }
 }
 

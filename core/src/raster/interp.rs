@@ -113,7 +113,7 @@ impl Word for i64 {
 }
 
 /// One attribute being stepped across the traversal rectangle.
-pub trait Stepper: Copy {
+pub trait Stepper: Copy + core::fmt::Debug {
     /// The attribute at the current sample, meaningful at covered samples
     /// (where it lies between the vertex values).
     fn value(&self) -> i32;

@@ -91,11 +91,13 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         pos: &[Position; 3],
         cull: Cull,
     ) -> Result<Result<Setup, bool>, RasterError> {
-        Ok(match Self::setup(target, pos.map(|p| (p.x, p.y)), cull)? {
-            Prepared::Culled => Err(false),
-            Prepared::Empty => Err(true),
-            Prepared::Ready(setup) => Ok(setup),
-        })
+        Ok(
+            match Self::setup_for(target, pos.map(|p| (p.x, p.y)), cull)? {
+                Prepared::Culled => Err(false),
+                Prepared::Empty => Err(true),
+                Prepared::Ready(setup) => Ok(setup),
+            },
+        )
     }
 
     /// Draws one triangle in one color, depth interpolated, unless `cull`
@@ -423,7 +425,7 @@ where
 
 /// Gouraud shading of 8.8 intensities: depth and R, G, B interpolated,
 /// alpha constant.
-struct IntensityShader(u8);
+pub(super) struct IntensityShader(pub(super) u8);
 
 impl PixelShader<3> for IntensityShader {
     #[inline(always)]

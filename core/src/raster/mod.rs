@@ -69,6 +69,7 @@ mod interp;
 mod linear;
 mod lit;
 mod ops;
+mod resume;
 mod snap;
 #[cfg(test)]
 mod tests;
@@ -81,6 +82,7 @@ use fixed::types::I16F16;
 pub use interp::{Exact, Fast, Interpolation};
 pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 pub use ops::{DepthMode, PixelOps};
+pub use resume::{Paused, Started};
 
 use crate::color::Rgba;
 use crate::num::{mul_i32, Divisor};
@@ -342,7 +344,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             return Err(RasterError::ShadingDisabled);
         }
         let xy = vertices.map(|v| (v.x, v.y));
-        let Prepared::Ready(setup) = Self::setup(target, xy, Cull::None)? else {
+        let Prepared::Ready(setup) = Self::setup_for(target, xy, Cull::None)? else {
             return Ok(None);
         };
         let [a0, a1, a2] = vertices.map(|v| v.color.a);
@@ -358,18 +360,29 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     }
 
     /// Snaps the vertices, applies the cull rule to the snapped triangle,
-    /// orders it clockwise and finds the samples to visit.
-    ///
-    /// Never inlined: `scripts/budget.sh` counts the triangle setups of a
-    /// frame as the entries of this function.
-    #[inline(never)]
-    fn setup<T: RowWindow + ?Sized>(
+    /// orders it clockwise and finds the samples of `target` to visit.
+    #[inline(always)]
+    fn setup_for<T: RowWindow + ?Sized>(
         target: &T,
         xy: [(I16F16, I16F16); 3],
         cull: Cull,
     ) -> Result<Prepared, RasterError> {
-        let (w, h) = target.frame_size();
-        let (w, h) = (i32::from(w), i32::from(h));
+        Self::setup(target.frame_size(), target.row_range(), xy, cull)
+    }
+
+    /// [`Rasterizer::setup_for`] for a `frame` of width and height whose rows
+    /// `rows` (`first .. end`) are to be visited.
+    ///
+    /// Never inlined: `scripts/budget.sh` counts the triangle setups of a
+    /// frame as the entries of this function.
+    #[inline(never)]
+    fn setup(
+        frame: (u16, u16),
+        rows: (u16, u16),
+        xy: [(I16F16, I16F16); 3],
+        cull: Cull,
+    ) -> Result<Prepared, RasterError> {
+        let (w, h) = (i32::from(frame.0), i32::from(frame.1));
         // Every sample center must lie in the guard band around the center.
         if (w + 1) / 2 > Self::GUARD_BAND || (h + 1) / 2 > Self::GUARD_BAND {
             return Err(RasterError::TargetTooLarge);
@@ -421,7 +434,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         }
         // The target's rows clip the rows once per triangle; a triangle
         // outside them costs no traversal.
-        let (r0, r1) = target.row_range();
+        let (r0, r1) = rows;
         let (ry0, ry1) = (y0.max(i32::from(r0)), y1.min(i32::from(r1) - 1));
         if ry0 > ry1 {
             return Ok(Prepared::Empty);

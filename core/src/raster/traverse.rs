@@ -139,82 +139,164 @@ impl Walker {
 }
 
 /// Calls `shade` on every sample of `rect` inside all three edges, with the
-/// attribute steppers positioned there.
-///
-/// The steppers travel with a cursor: down one row, then along the row to
-/// the span's first sample (by the left boundary's slope), then across the
-/// span. Only samples in the rectangle, and the one step past a span's end,
-/// are ever visited, which is what the steppers' range checks cover.
+/// attribute steppers positioned there: [`Traversal`] over all its rows.
 #[inline(always)]
 pub(crate) fn traverse<T, A>(
     target: &mut T,
     rect: Rect,
     edges: [Edge; 3],
     mut cursor: A,
-    mut shade: impl FnMut(&mut RgbaZ, &A),
+    shade: impl FnMut(&mut RgbaZ, &A),
 ) where
     T: RowWindow + ?Sized,
     A: Attributes,
 {
-    // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
-    // closes whole rows, by the sign of its function, and gets a walker that
-    // never moves nor bounds the span (column x0 on the left, v = 0), so the
-    // row loop always handles three. A triangle of positive area has at most
-    // one horizontal edge.
-    let idle = Walker {
-        col: i32::from(rect.x0),
-        v: 0,
-        vx: 0,
-        vy: 0,
-        dir: 1,
-        limit: 0,
-        left: true,
-    };
-    let mut flat = (0, 0, false);
-    let mut walker = |e: Edge| {
-        if e.step_x == 0 {
-            flat = (e.value, e.step_y, true);
-            idle
-        } else {
-            Walker::new(&e, &rect)
-        }
-    };
-    let [ea, eb, ec] = edges;
-    let mut walkers = [walker(ea), walker(eb), walker(ec)];
-    let (mut flat_e, flat_dy, has_flat) = flat;
-    let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
-    let (mut cursor_x, mut cursor_y) = (x0, rect.y0);
-    let mut y = rect.y0;
-    loop {
-        let (mut first, mut last) = (x0, x1);
-        for w in &walkers {
-            if w.left {
-                first = first.max(w.col);
+    Traversal::new(rect, edges).rows(target, &mut cursor, rect.y1, shade);
+}
+
+/// A triangle's walk down the rows of its rectangle, which can stop after
+/// any row and go on later: strip rendering draws each band's rows of a
+/// triangle set up once a frame ([`super::resume`]).
+///
+/// The steppers travel with a cursor: down one row, then along the row to
+/// the span's first sample (by the left boundary's slope), then across the
+/// span. Only samples in the rectangle, and the one step past a span's end,
+/// are ever visited, which is what the steppers' range checks cover. The
+/// cursor is the caller's, so that it can keep it apart between calls.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Traversal {
+    walkers: [Walker; 3],
+    /// The horizontal edge's function on the current row, if any.
+    flat_e: i32,
+    /// Its change per row.
+    flat_dy: i32,
+    has_flat: bool,
+    x0: i32,
+    x1: i32,
+    /// The cursor's sample.
+    cursor_x: i32,
+    cursor_y: u16,
+    /// The next row to draw.
+    y: u16,
+    /// The rectangle's last row.
+    y1: u16,
+}
+
+impl Traversal {
+    /// The walk of `rect` (the rows to visit, the columns every row may
+    /// use) bounded by `edges`, set up on the rectangle's first row, where
+    /// the cursor starts too.
+    #[inline(always)]
+    pub(crate) fn new(rect: Rect, edges: [Edge; 3]) -> Self {
+        // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
+        // closes whole rows, by the sign of its function, and gets a walker
+        // that never moves nor bounds the span (column x0 on the left,
+        // v = 0), so the row loop always handles three. A triangle of
+        // positive area has at most one horizontal edge.
+        let idle = Walker {
+            col: i32::from(rect.x0),
+            v: 0,
+            vx: 0,
+            vy: 0,
+            dir: 1,
+            limit: 0,
+            left: true,
+        };
+        let mut flat = (0, 0, false);
+        let mut walker = |e: Edge| {
+            if e.step_x == 0 {
+                flat = (e.value, e.step_y, true);
+                idle
             } else {
-                last = last.min(w.col);
+                Walker::new(&e, &rect)
+            }
+        };
+        let [ea, eb, ec] = edges;
+        let walkers = [walker(ea), walker(eb), walker(ec)];
+        let (flat_e, flat_dy, has_flat) = flat;
+        let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
+        Self {
+            walkers,
+            flat_e,
+            flat_dy,
+            has_flat,
+            x0,
+            x1,
+            cursor_x: x0,
+            cursor_y: rect.y0,
+            y: rect.y0,
+            y1: rect.y1,
+        }
+    }
+
+    /// Whether every row has been drawn.
+    #[inline(always)]
+    pub(crate) fn is_done(&self) -> bool {
+        self.y > self.y1
+    }
+
+    /// Calls `shade` on the covered samples of the rows from the next one
+    /// to `until` (or the rectangle's last, if sooner), with `cursor` (the
+    /// attributes at the cursor's sample, moved with it), and moves on to
+    /// the row after them. Every row drawn must lie in the target's rows.
+    #[inline(always)]
+    pub(crate) fn rows<T, A>(
+        &mut self,
+        target: &mut T,
+        cursor: &mut A,
+        until: u16,
+        mut shade: impl FnMut(&mut RgbaZ, &A),
+    ) where
+        T: RowWindow + ?Sized,
+        A: Attributes,
+    {
+        let stop = until.min(self.y1);
+        if self.y > stop {
+            return;
+        }
+        let (x0, x1) = (self.x0, self.x1);
+        let mut y = self.y;
+        loop {
+            let (mut first, mut last) = (x0, x1);
+            for w in &self.walkers {
+                if w.left {
+                    first = first.max(w.col);
+                } else {
+                    last = last.min(w.col);
+                }
+            }
+            if (!self.has_flat || self.flat_e >= 0) && first <= last {
+                while self.cursor_y < y {
+                    cursor.step_y();
+                    self.cursor_y += 1;
+                }
+                cursor.advance(first - self.cursor_x);
+                self.cursor_x = first;
+                // first..=last lies in x0..=x1, inside the row.
+                span(
+                    &mut target.frame_row_mut(y)[first as usize..=last as usize],
+                    cursor,
+                    &mut shade,
+                );
+            }
+            if y >= stop {
+                break;
+            }
+            y += 1;
+            self.flat_e += self.flat_dy;
+            for w in &mut self.walkers {
+                w.next_row();
             }
         }
-        if (!has_flat || flat_e >= 0) && first <= last {
-            while cursor_y < y {
-                cursor.step_y();
-                cursor_y += 1;
+        // The row after the last one drawn (y <= y1 < 65535, a frame row);
+        // past the rectangle's last row the walkers stay where they are
+        // (they would leave the range their bounds cover).
+        self.y = y + 1;
+        if y < self.y1 {
+            self.flat_e += self.flat_dy;
+            for w in &mut self.walkers {
+                w.next_row();
             }
-            cursor.advance(first - cursor_x);
-            cursor_x = first;
-            // first..=last lies in x0..=x1, inside the row.
-            span(
-                &mut target.frame_row_mut(y)[first as usize..=last as usize],
-                &cursor,
-                &mut shade,
-            );
-        }
-        if y >= rect.y1 {
-            break;
-        }
-        y += 1;
-        flat_e += flat_dy;
-        for w in &mut walkers {
-            w.next_row();
         }
     }
 }

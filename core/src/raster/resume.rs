@@ -1,0 +1,213 @@
+//! Triangles set up once and drawn band after band.
+//!
+//! Strip rendering draws a frame one band of rows at a time. A triangle
+//! that spans several bands would be set up again in each (snapped,
+//! its planes divided, its edge walkers settled) if it were drawn with the
+//! 3D entry points of [`super::lit`]. [`Rasterizer::start_flat`] and
+//! [`Rasterizer::start_intensity`] set it up once, for the rows of the
+//! band and all the rows below it, draw the band's rows and return the
+//! walk paused at the next row ([`Paused`]); [`Paused::resume`] draws the
+//! next band's rows from there.
+//!
+//! The samples and their values are those of the one-shot draw, bit for
+//! bit: the setup is the one-shot setup's over more rows (the steppers'
+//! word and origin come from the full frame's rectangle either way), and a
+//! paused walk holds exactly the state the one-shot walk has between two
+//! rows. Only steppers in 32-bit words are paused (a [`Paused`] is then
+//! 140 to 220 bytes); a triangle whose planes need 64-bit words gets
+//! [`Started::Wide`] and is drawn band by band as before.
+
+use super::interp::Interpolation;
+use super::lit::{Cull, IntensityShader, Position, INTENSITY_MAX};
+use super::ops::{dispatch, Pass, PixelOps, Writer};
+use super::traverse::Traversal;
+use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
+use crate::color::Rgba;
+use crate::target::band::RowWindow;
+
+/// The stepper of every paused plane: a 16-bit value in a 32-bit word.
+type Step<M> = <M as Interpolation>::Step<i32, 16>;
+
+/// What a paused triangle's samples are shaded with.
+#[derive(Clone, Copy, Debug)]
+enum Paint {
+    /// One color ([`Rasterizer::draw_flat`]).
+    Flat(Rgba),
+    /// R, G, B intensities in 8.8, one alpha
+    /// ([`Rasterizer::draw_intensity`]).
+    Intensity(u8),
+}
+
+/// A triangle set up once, drawn down to some row of its frame, waiting to
+/// draw the rows below in the next band.
+#[derive(Clone, Copy, Debug)]
+pub struct Paused<M: Interpolation> {
+    walk: Traversal,
+    z: Step<M>,
+    /// The intensity planes (unused by a flat triangle).
+    colors: [Step<M>; 3],
+    paint: Paint,
+    ops: PixelOps,
+}
+
+/// What starting a triangle did.
+#[derive(Clone, Copy, Debug)]
+pub enum Started<M: Interpolation> {
+    /// Culled, or of zero area after snapping: nothing drawn
+    /// (`Ok(false)` of the one-shot draw).
+    Culled,
+    /// Kept, and every row of it is drawn (or it has none in the frame).
+    Done,
+    /// Kept, the band's rows drawn, rows below it left.
+    Paused(Paused<M>),
+    /// Kept, but its planes need 64-bit steppers, which are not paused:
+    /// nothing drawn; draw it with the one-shot entry point in each band.
+    Wide,
+}
+
+impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
+    /// [`Rasterizer::draw_flat_ops`] set up for the rows of `band` and every
+    /// row of its frame below them, drawn in `band`'s rows.
+    ///
+    /// # Errors
+    ///
+    /// As [`Rasterizer::draw_flat`].
+    pub fn start_flat<T: RowWindow + ?Sized>(
+        &self,
+        band: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        color: Rgba,
+        ops: PixelOps,
+    ) -> Result<Started<M>, RasterError> {
+        Self::start_with(band, pos, cull, Paint::Flat(color), ops, |setup| {
+            let z = setup.plane(pos.map(|p| p.z));
+            let (cols, rows) = setup.cols_rows();
+            M::fits::<i32, 16>(&z, cols, rows).then(|| {
+                let z = M::stepper_down::<i32, 16>(&z, setup.skip);
+                (z, [z; 3])
+            })
+        })
+    }
+
+    /// [`Rasterizer::draw_intensity_ops`] set up for the rows of `band` and
+    /// every row of its frame below them, drawn in `band`'s rows.
+    ///
+    /// # Errors
+    ///
+    /// As [`Rasterizer::draw_intensity`].
+    pub fn start_intensity<T: RowWindow + ?Sized>(
+        &self,
+        band: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        intensity: [[u16; 3]; 3],
+        alpha: u8,
+        ops: PixelOps,
+    ) -> Result<Started<M>, RasterError> {
+        Self::start_with(band, pos, cull, Paint::Intensity(alpha), ops, |setup| {
+            let z = setup.plane(pos.map(|p| p.z));
+            let channel = |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX)));
+            let planes = [channel(0), channel(1), channel(2)];
+            let (cols, rows) = setup.cols_rows();
+            let narrow = M::fits::<i32, 16>(&z, cols, rows)
+                && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
+            narrow.then(|| {
+                let z = M::stepper_down::<i32, 16>(&z, setup.skip);
+                (
+                    z,
+                    planes.map(|c| M::stepper_down::<i32, 16>(&c, setup.skip)),
+                )
+            })
+        })
+    }
+
+    /// Sets the triangle `pos` up for `band`'s rows and those below, its
+    /// steppers from `steppers` (`None` when they need 64-bit words), and
+    /// draws it in `band`'s rows.
+    fn start_with<T: RowWindow + ?Sized>(
+        band: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        paint: Paint,
+        ops: PixelOps,
+        steppers: impl FnOnce(&Setup) -> Option<(Step<M>, [Step<M>; 3])>,
+    ) -> Result<Started<M>, RasterError> {
+        let frame = band.frame_size();
+        let rows = (band.row_range().0, frame.1);
+        let setup = match Self::setup(frame, rows, pos.map(|p| (p.x, p.y)), cull)? {
+            Prepared::Culled => return Ok(Started::Culled),
+            Prepared::Empty => return Ok(Started::Done),
+            Prepared::Ready(setup) => setup,
+        };
+        let Some((z, colors)) = steppers(&setup) else {
+            return Ok(Started::Wide);
+        };
+        let mut paused = Paused {
+            walk: Traversal::new(setup.rect, setup.edges),
+            z,
+            colors,
+            paint,
+            ops,
+        };
+        Ok(if paused.resume(band) {
+            Started::Done
+        } else {
+            Started::Paused(paused)
+        })
+    }
+}
+
+impl<M: Interpolation> Paused<M> {
+    /// Draws the triangle's rows in `band`'s rows, from the next row it has
+    /// not drawn (which must lie in `band` or below it: bands are drawn
+    /// top to bottom); returns whether every row of it is drawn.
+    pub fn resume<T: RowWindow + ?Sized>(&mut self, band: &mut T) -> bool {
+        let (first, end) = band.row_range();
+        if first < end {
+            dispatch(
+                self.ops,
+                Rows {
+                    paused: self,
+                    band,
+                    last: end - 1,
+                },
+            );
+        }
+        self.walk.is_done()
+    }
+}
+
+/// A paused triangle's rows down to `last`, waiting for its writer.
+struct Rows<'a, M: Interpolation, T: ?Sized> {
+    paused: &'a mut Paused<M>,
+    band: &'a mut T,
+    last: u16,
+}
+
+impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<W: Writer>(self, w: W) {
+        let Self { paused, band, last } = self;
+        match paused.paint {
+            Paint::Flat(color) => {
+                let shader = FlatShader(color);
+                let mut cursor: (Step<M>, [Step<M>; 0]) = (paused.z, []);
+                paused
+                    .walk
+                    .rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
+                paused.z = cursor.0;
+            }
+            Paint::Intensity(alpha) => {
+                let shader = IntensityShader(alpha);
+                let mut cursor = (paused.z, paused.colors);
+                paused
+                    .walk
+                    .rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
+                (paused.z, paused.colors) = cursor;
+            }
+        }
+    }
+}
