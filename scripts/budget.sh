@@ -314,11 +314,12 @@ measure_firmware() {
             for (i = 0; i < nm; i++) for (j = 0; j < 3; j++) M[6 * i + 2 * j + 1] = mode[i + 1] "." method[j + 1] }
     $1 == "paused" { P[$2] += $3; next }
     $1 == "stack" { print name ".stack_lowest", $2; next }
+    $1 == "stackphase" { SP[$2] = $3; next }
     $1 == "depth" || $1 == "pauses" { next }
     { T[$1] += $3; if ($1 > maxp) maxp = $1
       if ($1 % 2 == 1) { F[$1, $2] += $3; C[$1, $2] += $4; fns[$2] = 1 }
       if (N[$2] ~ /fixel::raster::traverse::span/) S[$1] += $3
-      if (N[$2] ~ /fixel::raster::Rasterizer.*>::setup::</ && N[$2] !~ /closure/) E[$1] += $4 }
+      if (N[$2] ~ /fixel::raster::Rasterizer.*>::setup(::<|$)/ && N[$2] !~ /closure/) E[$1] += $4 }
     END {
       if (maxp < 6 * nm) { print "error: only " maxp + 1 " phases"; exit }
       for (p = 1; p < 6 * nm; p += 2) {
@@ -326,6 +327,7 @@ measure_firmware() {
         print name "." M[p] ".hash", P[p] + 0
         print name "." M[p] ".span", S[p] + 0
         print name "." M[p] ".setups", E[p] + 0
+        if (p in SP) print name "." M[p] ".stack_lowest", SP[p]
         # Every function of the frame, costliest first: the profile beside
         # the budget (target/budget/NAME.METHOD.functions).
         file = out "/" name "." M[p] ".functions"
@@ -453,6 +455,11 @@ print(f"hash (left out of the frames): m0_full Gouraud {raw['m0_full.fast.gourau
       f"m0_banded {raw['m0_banded.exact.gouraud.hash']:,}, m4f_full {raw['m4f_full.fast.gouraud.hash']:,}; "
       f"covered pixels {covered:,}; triangle setups: full "
       f"{raw['m0_full.exact.gouraud.setups']:,}, bands {raw['m0_banded.exact.gouraud.setups']:,}")
+top = raw["m0_banded.stack_top"]
+print("micro:bit stack a frame (the most below the top of RAM while it is drawn): " + ", ".join(
+    f"{meth} {top - raw[f'm0_banded.exact.{meth}.stack_lowest']:,}"
+    for meth in ("flat", "gouraud", "phong") if f"m0_banded.exact.{meth}.stack_lowest" in raw)
+    + f"; the whole run {m['microbit_stack_bytes']:,}")
 print(f"wrote {os.path.join(out, 'budget.json')} and budget.md", file=sys.stderr)
 if over:
     for k in over:

@@ -21,12 +21,13 @@ use std::path::Path;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{Method, RowSpan, VertexSlot};
+use fixel::pipeline::{ActiveSlot, Method, RowSpan, VertexSlot};
 use fixel::surface::{uv_sphere, uv_sphere_counts, MeshBuf};
-use fixel::{Cull, RgbaZ, Target};
+use fixel::{Cull, Exact, Fast, RgbaZ, Target};
 use fixel_examples::hash::Fnv1a;
 use fixel_examples::render::{render_world, Mode};
 use fixel_examples::scene::World;
+use scene3d::Binning;
 
 /// The core's reference sphere, as `build.rs` links it into the firmware.
 struct Sphere {
@@ -112,13 +113,19 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         assert_eq!(whole, host, "{name}: full frame");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
         let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        let mut active = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         for rows in [1, 2, 7, 16, 240] {
             let mesh = sphere.mesh();
-            let banded = reference::banded_hash(mesh, method, rows, &mut storage, None).unwrap();
-            assert_eq!(banded, host, "{name}: bands of {rows} rows");
-            let bins = Some(&mut bins[..]);
-            let binned = reference::banded_hash(mesh, method, rows, &mut storage, bins).unwrap();
-            assert_eq!(binned, host, "{name}: bands of {rows} rows, binned");
+            let binning = Binning {
+                bins: &mut bins,
+                slots: &mut active,
+            };
+            let once = reference::banded_hash(mesh, method, rows, &mut storage, binning);
+            assert_eq!(
+                once.unwrap(),
+                host,
+                "{name}: bands of {rows} rows, set up once"
+            );
         }
     }
 }
@@ -140,14 +147,18 @@ fn fast_bands_and_full_frames_hash_as_fixel_render_fast() {
         assert_eq!(whole, host, "{name}: full frame, fast");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
         let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        let mut active = vec![ActiveSlot::<Fast>::EMPTY; scene3d::ACTIVE_SLOTS];
         for rows in [1, 7, 16, 240] {
-            let banded =
-                reference::banded_hash_fast(mesh, method, rows, &mut storage, None).unwrap();
-            assert_eq!(banded, host, "{name}: bands of {rows} rows, fast");
-            let bins = Some(&mut bins[..]);
-            let binned =
-                reference::banded_hash_fast(mesh, method, rows, &mut storage, bins).unwrap();
-            assert_eq!(binned, host, "{name}: bands of {rows} rows, binned, fast");
+            let binning = Binning {
+                bins: &mut bins,
+                slots: &mut active,
+            };
+            let once = reference::banded_hash_fast(mesh, method, rows, &mut storage, binning);
+            assert_eq!(
+                once.unwrap(),
+                host,
+                "{name}: bands of {rows} rows, set up once, fast"
+            );
         }
     }
 }
@@ -174,4 +185,50 @@ fn the_reference_frame_shows_a_lit_sphere() {
     let (c, d) = (160, 40);
     let (lit, dark) = (green(c + d, 120 - d), green(c - d, 120 + d));
     assert!(lit > dark + 50, "upper right {lit}, lower left {dark}");
+}
+
+/// The firmware's active lists hold every primitive a row of the reference
+/// frame crosses: in 1-row bands none fills, and each primitive the full
+/// frame draws is set up once, those it culls never.
+#[test]
+fn the_active_list_never_fills() {
+    use fixel::pipeline::{draw_mesh, ActiveList, MeshPass};
+    use fixel::target::band::Band;
+    use fixel::FrameBuf;
+    let sphere = Sphere::new();
+    for (name, method) in reference::SCENES {
+        if method == Method::Phong {
+            continue; // Phong's walks are not paused.
+        }
+        let scene = reference::banded_scene(sphere.mesh(), method, (320, 240)).unwrap();
+        let (lights, camera, draw) = (&scene.lights, &scene.camera, &scene.draw);
+        let pass = MeshPass::new(&scene3d::RASTER, camera, lights, draw, 320, 240).unwrap();
+        let mut full = vec![RgbaZ::default(); 320 * 240];
+        let mut frame = FrameBuf::new(&mut full, 320, 240).unwrap();
+        let drawn = draw_mesh(&scene3d::RASTER, &mut frame, camera, lights, draw).unwrap();
+        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        pass.bin(&mut bins).unwrap();
+        let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
+        let mut active = ActiveList::new(&mut slots);
+        let mut storage = vec![RgbaZ::default(); 320];
+        let mut set_up = 0;
+        for y0 in 0..240 {
+            let mut band = Band::new(&mut storage, 320, 240, y0, 1).unwrap();
+            let stats =
+                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut bins, &mut active, None);
+            set_up += stats.unwrap().set_up;
+        }
+        println!(
+            "{name}: at most {} primitives held, {set_up} set up",
+            active.peak()
+        );
+        assert!(
+            active.peak() < scene3d::ACTIVE_SLOTS,
+            "{name}: the list filled"
+        );
+        // Every drawn primitive once; the culled ones have empty bins and
+        // are never set up (no triangle of the scene is clipped).
+        assert_eq!(drawn.clipped, 0, "{name}");
+        assert_eq!(set_up, drawn.drawn, "{name}: each primitive set up once");
+    }
 }

@@ -163,3 +163,44 @@ fn scene_3d_draws_what_it_describes() {
     );
     assert!(phong >= 128, "{phong}");
 }
+
+/// The 3D scene's active lists hold every primitive an 8-row band crosses:
+/// a list of `SPHERE_ACTIVE_SLOTS` never fills, and each primitive the full
+/// frame draws is set up once.
+#[test]
+fn the_3d_scenes_active_list_never_fills() {
+    use fixel::pipeline::{ActiveList, ActiveSlot, MeshPass, RowSpan};
+    use fixel::target::band::Band;
+    let sphere = Sphere::new().unwrap();
+    for method in [Method::Flat, Method::Gouraud] {
+        let camera = scene3d::camera().unwrap();
+        let lights = scene3d::lights(&camera).unwrap();
+        let draw = scene3d::mesh_draw(sphere.mesh().unwrap(), method);
+        let (w, h) = (scene3d::WIDTH, scene3d::HEIGHT);
+        let mut frame = Box::new(Frame::<64, 48>::new(scene3d::BACKGROUND));
+        let drawn = draw_mesh(&scene3d::RASTER, &mut *frame, &camera, &lights, &draw).unwrap();
+        let pass = MeshPass::new(&scene3d::RASTER, &camera, &lights, &draw, w, h).unwrap();
+        let mut bins = vec![RowSpan::EMPTY; scene3d::COUNTS.triangles];
+        pass.bin(&mut bins).unwrap();
+        let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
+        let mut active = ActiveList::new(&mut slots);
+        let mut storage = vec![fixel::RgbaZ::default(); scene3d::BAND_PIXELS];
+        let mut set_up = 0;
+        for y0 in (0..h).step_by(usize::from(scene3d::BAND_ROWS)) {
+            let mut band = Band::new(&mut storage, w, h, y0, scene3d::BAND_ROWS).unwrap();
+            let stats =
+                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut bins, &mut active, None);
+            set_up += stats.unwrap().set_up;
+        }
+        println!("{method:?}: at most {} primitives held", active.peak());
+        assert!(
+            active.peak() < scene3d::SPHERE_ACTIVE_SLOTS,
+            "{method:?}: the list filled"
+        );
+        assert_eq!(drawn.clipped, 0, "{method:?}");
+        assert_eq!(
+            set_up, drawn.drawn,
+            "{method:?}: each primitive set up once"
+        );
+    }
+}

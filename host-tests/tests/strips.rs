@@ -7,7 +7,7 @@
 
 use fixel::fixed::types::I16F16;
 use fixel::pipeline::{draw_band, draw_mesh, sample_rows, DrawStats, MeshPass, Primitive};
-use fixel::pipeline::{ActiveList, Method, RowSpan, VertexSlot};
+use fixel::pipeline::{ActiveList, ActiveSlot, Method, RowSpan, VertexSlot};
 use fixel::target::band::{Band, BandError};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
 use fixel_host_tests::oracle3d::Shading as Method3d;
@@ -345,9 +345,11 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
         // The active path moves the triangles it takes up again in its
         // copy of the bins.
         let mut active_bins = bins.clone();
-        let mut lists: Vec<ActiveList<M, ACTIVE>> =
-            passes.iter().map(|_| ActiveList::new()).collect();
-        let mut tight: Vec<ActiveList<M, 2>> = passes.iter().map(|_| ActiveList::new()).collect();
+        let mut slots = vec![vec![ActiveSlot::<M>::EMPTY; ACTIVE]; passes.len()];
+        let mut tight_slots = vec![[ActiveSlot::<M>::EMPTY; 2]; passes.len()];
+        let mut lists: Vec<ActiveList<M>> = slots.iter_mut().map(|s| ActiveList::new(s)).collect();
+        let mut tight: Vec<ActiveList<M>> =
+            tight_slots.iter_mut().map(|s| ActiveList::new(s)).collect();
         let mut active_set_up = vec![0; passes.len()];
         let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
         for y0 in band_starts(h, bh) {

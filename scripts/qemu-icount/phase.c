@@ -22,7 +22,8 @@
    - stlo=ADDR,sthi=ADDR: the lowest address in [stlo, sthi) that any
      store instruction wrote, as "stack LOWEST" (sthi when none did): the
      stack's high-water mark is sthi - LOWEST. Stores by the core itself
-     (exception entry stacking) are not instructions and are not seen.
+     (exception entry stacking) are not instructions and are not seen;
+     and "stackphase PHASE LOWEST" for each phase that stored there.
 
    Build: gcc -O2 -shared -fPIC -fvisibility=hidden -o phase.so phase.c
    The declarations of QEMU's plugin API are written out below, as QEMU 7.2
@@ -62,7 +63,7 @@ static uint64_t slo[MAXS], shi[MAXS]; static int ns;
 static uint64_t marks[MAXM]; static int nm;
 static uint64_t pauses[MAXM], resumes[MAXM]; static int npause, nresume;
 static uint64_t paused[MAXP], pauses_begun; static long depth;
-static uint64_t stlo = 1, sthi = 0, stmin = UINT64_MAX;
+static uint64_t stlo = 1, sthi = 0, stmin = UINT64_MAX, stph[MAXP];
 static uint64_t counts[MAXP][MAXS + 1], calls[MAXP][MAXS + 1];
 static int phase;
 static uint64_t plo = 1, phi = 0; static uint64_t *pcc;  /* per-halfword counts in [plo, phi) per phase */
@@ -88,7 +89,10 @@ static void exec(unsigned int vcpu, void *p) {
     }
 }
 static void store(unsigned int vcpu, qemu_plugin_meminfo_t info, uint64_t vaddr, void *p) {
-    if (vaddr >= stlo && vaddr < sthi && vaddr < stmin) stmin = vaddr;
+    if (vaddr >= stlo && vaddr < sthi) {
+        if (vaddr < stmin) stmin = vaddr;
+        if (!stph[phase] || vaddr < stph[phase]) stph[phase] = vaddr;
+    }
 }
 static void trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb) {
     size_t n = qemu_plugin_tb_n_insns(tb);
@@ -125,6 +129,8 @@ static void at_exit(qemu_plugin_id_t id, void *p) {
         if (paused[ph]) fprintf(out_file, "paused %d %llu\n", ph, (unsigned long long)paused[ph]);
     if (npause || nresume) fprintf(out_file, "depth %ld\npauses %llu\n", depth, (unsigned long long)pauses_begun);
     if (sthi > stlo) fprintf(out_file, "stack %llu\n", (unsigned long long)(stmin < sthi ? stmin : sthi));
+    for (int ph = 0; sthi > stlo && ph <= phase; ph++)
+        if (stph[ph]) fprintf(out_file, "stackphase %d %llu\n", ph, (unsigned long long)stph[ph]);
     fclose(out_file);
 }
 __attribute__((visibility("default")))

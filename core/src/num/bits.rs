@@ -14,7 +14,7 @@
 
 /// `x.leading_zeros()`.
 #[inline(always)]
-pub(crate) fn lz32(x: u32) -> u32 {
+pub(crate) const fn lz32(x: u32) -> u32 {
     #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
     {
         lz32_split(x)
@@ -63,7 +63,7 @@ pub(crate) fn bit_length_i64(v: &[i64]) -> u32 {
 
 /// `x.leading_zeros()` by halving the window: five tests and shifts.
 #[inline(always)]
-fn lz32_split(x: u32) -> u32 {
+const fn lz32_split(x: u32) -> u32 {
     if x == 0 {
         return 32;
     }

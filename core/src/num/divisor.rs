@@ -49,8 +49,9 @@ impl Divisor {
     ///
     /// Once per triangle: a `leading_zeros` (a software routine on ARMv6-M,
     /// about 20 instructions), [`recip_mantissa`] (seven products) and at
-    /// most three corrections.
-    pub fn new(d: u32) -> Option<Self> {
+    /// most three corrections. A `const fn`, so that a constant divisor's
+    /// reciprocal is taken at compile time.
+    pub const fn new(d: u32) -> Option<Self> {
         if d == 0 {
             return None;
         }
@@ -66,8 +67,9 @@ impl Divisor {
         // difference modulo 2^64, and |e| < 2^34 < 2^63 read as an i64.
         let mut e = u64::MAX.wrapping_sub(mul_u32(m, norm) << 2) as i64;
         // 4 m in [2^32, 2^33]; V in (2^32, 2^33) below.
-        let mut big = 4 * u64::from(m);
-        let n = i64::from(norm);
+        // Lossless widenings (`From` is not callable in a `const fn`).
+        let mut big = 4 * m as u64;
+        let n = norm as i64;
         // Corrections to 0 <= e < norm, where big = V: from e >= -2 norm - 1
         // at most three additions of norm (two without a tie, which the
         // mantissa excludes), from e < 2 norm at most one subtraction.
@@ -141,6 +143,7 @@ impl Divisor {
     /// `floor(n / d + 1/2)`: the quotient rounded to nearest, ties towards
     /// positive infinity; `n + d / 2` must be an `i64` (the setup's
     /// numerators are below `2^62` in magnitude).
+    #[inline]
     pub fn div_round(self, n: i64) -> i64 {
         self.div_floor(n + i64::from(self.get() >> 1)).0
     }

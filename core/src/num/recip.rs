@@ -150,7 +150,7 @@ const GUESS: [u32; 32] = {
 
 /// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
 /// `U1F31` value `d`, in (2^30, 2^31].
-pub(super) fn recip_mantissa(d: u32) -> u32 {
+pub(super) const fn recip_mantissa(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
     let mut r = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so
@@ -161,7 +161,7 @@ pub(super) fn recip_mantissa(d: u32) -> u32 {
     let mut k = 0;
     while k < 3 {
         let dr = (mul_u32(d, r) >> 31) as u32; // D r in U1F31 (about 2^31)
-        let t = (1u64 << 32) - u64::from(dr); // 2 - D r in U1F31, positive
+        let t = (1u64 << 32) - dr as u64; // 2 - D r in U1F31, positive
         r = (mul_u32(r, t as u32) >> 31) as u32;
         k += 1;
     }
@@ -170,8 +170,9 @@ pub(super) fn recip_mantissa(d: u32) -> u32 {
     // 8 steps are a hard cap (the host tests show 1 suffices). No ties:
     // 2^63 = d (2 r + 1) has no solution for d >= 2^31.
     // d r < 2^63 fits an i64, and |e| < 2^40 here, so 2 e fits too.
-    let di = i64::from(d);
-    let mut r = i64::from(r);
+    // Lossless widenings (`From` is not callable in a `const fn`).
+    let di = d as i64;
+    let mut r = r as i64;
     let mut e = (1i64 << 62) - mul_u32(d, r as u32) as i64;
     let mut k = 0;
     while k < 8 {

@@ -25,14 +25,15 @@
 /// lacks (no compare-and-swap) and ARMv7-M has: ARM's target features, such
 /// as `thumb2`, are not visible to `cfg` on a stable compiler.
 #[inline(always)]
-pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
     #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
     {
         mul_u32_split(a, b)
     }
     #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
     {
-        u64::from(a) * u64::from(b)
+        // Lossless widenings (`From` is not callable in a `const fn`).
+        (a as u64) * (b as u64)
     }
 }
 
@@ -145,15 +146,16 @@ fn mul_u64(a: u64, b: u64) -> u128 {
 
 /// `a b` from four 16 x 16 -> 32-bit products (`MULS`) and two carries.
 #[inline(always)]
-fn mul_u32_split(a: u32, b: u32) -> u64 {
+const fn mul_u32_split(a: u32, b: u32) -> u64 {
     let (al, ah) = (a & 0xffff, a >> 16);
     let (bl, bh) = (b & 0xffff, b >> 16);
     // Each product of two 16-bit halves is below 2^32.
     let (mid, mid_carry) = (al * bh).overflowing_add(ah * bl);
     let (lo, lo_carry) = (al * bl).overflowing_add(mid << 16);
     // The high word is floor(a b / 2^32) < 2^32: these adds cannot overflow.
-    let hi = ah * bh + (mid >> 16) + (u32::from(mid_carry) << 16) + u32::from(lo_carry);
-    (u64::from(hi) << 32) | u64::from(lo)
+    // Lossless conversions (`From` is not callable in a `const fn`).
+    let hi = ah * bh + (mid >> 16) + ((mid_carry as u32) << 16) + lo_carry as u32;
+    ((hi as u64) << 32) | lo as u64
 }
 
 #[cfg(test)]

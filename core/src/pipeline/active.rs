@@ -28,7 +28,7 @@
 //! use fixel::fixed::types::{I16F16, I2F30, I32F32};
 //! use fixel::light::{Light, Lights, Material, Viewer};
 //! use fixel::mesh::Mesh;
-//! use fixel::pipeline::{draw_mesh, ActiveList, Camera, MeshDraw, MeshPass, Method, RowSpan};
+//! use fixel::pipeline::{draw_mesh, ActiveList, ActiveSlot, Camera, MeshDraw, MeshPass, Method, RowSpan};
 //! use fixel::target::band::Band;
 //! use fixel::{geom::Affine, Cull, Fast, Frame, Rasterizer, Rgba, RgbaZ, Target};
 //!
@@ -57,12 +57,13 @@
 //! let mut frame = Frame::<32, 24>::new(Rgba::BLACK);
 //! draw_mesh(&raster, &mut frame, &camera, &lights, &draw).unwrap();
 //!
-//! // Once a frame: bin the triangles, empty the list; then the bands, top
-//! // to bottom.
+//! // Once a frame: bin the triangles, empty the list (new lists are
+//! // empty); then the bands, top to bottom.
 //! let pass = MeshPass::new(&raster, &camera, &lights, &draw, 32, 24).unwrap();
 //! let mut bins = [RowSpan::EMPTY; 2];
 //! pass.bin(&mut bins).unwrap();
-//! let mut active = ActiveList::<Fast, 4>::new();
+//! let mut slots = [ActiveSlot::<Fast>::EMPTY; 4];
+//! let mut active = ActiveList::new(&mut slots);
 //! let mut storage = [RgbaZ::default(); 32 * 2];
 //! let mut set_up = 0;
 //! for y0 in (0..24).step_by(2) {
@@ -84,6 +85,9 @@ use super::{Cached, Corners, DrawError, DrawStats, MeshPass, Primitive, RowSpan,
 use crate::raster::{Interpolation, Paused, Rasterizer, Started};
 use crate::target::band::{Band, RowWindow};
 
+/// No slot: the end of a chain.
+const NIL: u16 = u16::MAX;
+
 /// A paused primitive and the mesh triangle it belongs to.
 #[derive(Clone, Copy, Debug)]
 struct Entry<M: Interpolation> {
@@ -91,51 +95,70 @@ struct Entry<M: Interpolation> {
     paused: Paused<M>,
 }
 
+/// One entry of an [`ActiveList`]'s storage: a paused primitive or none,
+/// and the next slot of its chain (the held entries in mesh order, or the
+/// free slots).
+#[derive(Clone, Copy, Debug)]
+pub struct ActiveSlot<M: Interpolation> {
+    entry: Option<Entry<M>>,
+    next: u16,
+}
+
+impl<M: Interpolation> ActiveSlot<M> {
+    /// A slot holding nothing, to fill the storage with.
+    pub const EMPTY: Self = Self {
+        entry: None,
+        next: NIL,
+    };
+}
+
 /// The primitives of a frame drawn in bands whose rows go on below the band
-/// drawn last, set up once and paused ([`MeshPass::draw_band_active`]): at
-/// most `N`, in `1..=256`.
+/// drawn last, set up once and paused ([`MeshPass::draw_band_active`]), in
+/// caller storage: one [`ActiveSlot`] a primitive held at once (at most
+/// 65,535 are used).
 ///
-/// Each entry takes 150 to 240 bytes (the exact mode's steppers are the
-/// larger); `core::mem::size_of` gives the list's size for a mode and `N`.
-/// One list serves one mesh pass at a time: empty it with
-/// [`ActiveList::clear`] before the first band of each frame.
-#[derive(Clone, Debug)]
-pub struct ActiveList<M: Interpolation, const N: usize> {
-    slots: [Option<Entry<M>>; N],
-    /// The held slots in mesh order: `len` slot numbers from `ring[head]`,
-    /// wrapping around.
-    ring: [u8; N],
-    head: usize,
+/// A slot takes 150 to 240 bytes (the exact mode's steppers are the larger;
+/// `core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
+/// mesh pass at a time: empty it with [`ActiveList::clear`] before the first
+/// band of each frame.
+#[derive(Debug)]
+pub struct ActiveList<'s, M: Interpolation> {
+    slots: &'s mut [ActiveSlot<M>],
+    /// The first held slot; the chain through `next` holds them in mesh
+    /// order.
+    head: u16,
+    /// The first free slot, the others chained after it.
+    free: u16,
     len: usize,
     /// The most entries held at once since the last clear.
     peak: usize,
 }
 
-impl<M: Interpolation, const N: usize> ActiveList<M, N> {
-    const VALID: () = assert!(N >= 1 && N <= 256, "an active list holds 1..=256 entries");
-
-    /// An empty list.
-    ///
-    /// `N` outside `1..=256` does not compile:
-    ///
-    /// ```compile_fail,E0080
-    /// let _ = fixel::pipeline::ActiveList::<fixel::Exact, 0>::new();
-    /// ```
-    pub const fn new() -> Self {
-        let () = Self::VALID;
-        Self {
-            slots: [const { None }; N],
-            ring: [0; N],
-            head: 0,
+impl<'s, M: Interpolation> ActiveList<'s, M> {
+    /// An empty list in `slots` (their contents do not matter).
+    pub fn new(slots: &'s mut [ActiveSlot<M>]) -> Self {
+        let mut list = Self {
+            slots,
+            head: NIL,
+            free: NIL,
             len: 0,
             peak: 0,
-        }
+        };
+        list.clear();
+        list
     }
 
     /// Empties the list, for the first band of a frame.
     pub fn clear(&mut self) {
-        self.slots.fill(None);
-        self.head = 0;
+        // Slots past u16::MAX - 1 are left out of the free chain.
+        let n = self.slots.len().min(usize::from(NIL));
+        for (i, slot) in self.slots.iter_mut().enumerate().take(n) {
+            slot.entry = None;
+            // i + 1 <= n <= NIL: the last one ends the chain.
+            slot.next = if i + 1 < n { (i + 1) as u16 } else { NIL };
+        }
+        self.head = NIL;
+        self.free = if n > 0 { 0 } else { NIL };
         self.len = 0;
         self.peak = 0;
     }
@@ -150,86 +173,101 @@ impl<M: Interpolation, const N: usize> ActiveList<M, N> {
         self.len == 0
     }
 
-    /// The most primitives held at once since the last [`ActiveList::clear`]:
-    /// `N` when the list was full at some band (some primitives were then set
-    /// up again in later bands).
+    /// The most primitives held at once since the last
+    /// [`ActiveList::clear`]: the number of slots when the list was full at
+    /// some band (some primitives were then set up again in later bands).
     pub const fn peak(&self) -> usize {
         self.peak
     }
 
-    /// Ring position `i` from the head, wrapped.
-    fn at(&self, i: usize) -> usize {
-        let p = self.head + i;
-        if p >= N {
-            p - N
+    /// The slot after `at` in its chain (`NIL` for none), or the head for
+    /// `at == NIL`.
+    fn next_of(&self, at: u16) -> u16 {
+        if at == NIL {
+            self.head
         } else {
-            p
+            self.slots.get(usize::from(at)).map_or(NIL, |s| s.next)
         }
     }
 
-    /// Appends `paused` of `triangle` at the end; `false` (and nothing
-    /// kept) when the list is full.
-    fn push(&mut self, triangle: usize, paused: Paused<M>) -> bool {
-        if self.len >= N {
-            return false;
+    /// Makes `to` the slot after `at` (the head for `at == NIL`).
+    fn link(&mut self, at: u16, to: u16) {
+        if at == NIL {
+            self.head = to;
+        } else if let Some(s) = self.slots.get_mut(usize::from(at)) {
+            s.next = to;
         }
-        // Fewer than N held: a slot is free.
-        let Some(free) = self.slots.iter().position(Option::is_none) else {
-            return false;
-        };
-        self.slots[free] = Some(Entry { triangle, paused });
-        let end = self.at(self.len);
-        // free < N <= 256.
-        self.ring[end] = free as u8;
+    }
+
+    /// Holds `paused` of `triangle` after the slot `at` (first for `NIL`);
+    /// returns its slot, `None` (nothing kept) when every slot is taken.
+    fn insert_after(&mut self, at: u16, triangle: usize, paused: Paused<M>) -> Option<u16> {
+        let free = self.free;
+        let slot = self.slots.get_mut(usize::from(free))?;
+        self.free = slot.next;
+        slot.entry = Some(Entry { triangle, paused });
+        let next = self.next_of(at);
+        if let Some(slot) = self.slots.get_mut(usize::from(free)) {
+            slot.next = next;
+        }
+        self.link(at, free);
         self.len += 1;
         self.peak = self.peak.max(self.len);
-        true
+        Some(free)
     }
 
-    /// Drops the entries of `triangle` at the end of the list.
-    fn drop_last_of(&mut self, triangle: usize) {
-        while self.len > 0 {
-            let last = usize::from(self.ring[self.at(self.len - 1)]);
-            match self.slots.get(last) {
-                Some(Some(e)) if e.triangle == triangle => {
-                    self.slots[last] = None;
-                    self.len -= 1;
-                }
-                _ => break,
-            }
+    /// Frees the slot after `at` (the head for `NIL`), which must be held.
+    fn remove_after(&mut self, at: u16) {
+        let gone = self.next_of(at);
+        let Some(slot) = self.slots.get_mut(usize::from(gone)) else {
+            return;
+        };
+        let next = slot.next;
+        slot.entry = None;
+        slot.next = self.free;
+        self.free = gone;
+        self.link(at, next);
+        self.len -= 1;
+    }
+}
+
+/// Where a band is in an [`ActiveList`]: the entries before `cur` have been
+/// resumed (the last of them, or the last inserted, is `prev`), those from
+/// `cur` on were held before the band and wait.
+#[derive(Clone, Copy, Debug)]
+struct Cursor {
+    prev: u16,
+    cur: u16,
+}
+
+impl<M: Interpolation> ActiveList<'_, M> {
+    /// The triangle of the entry in slot `at`, `usize::MAX` for none.
+    fn triangle_at(&self, at: u16) -> usize {
+        match self.slots.get(usize::from(at)) {
+            Some(ActiveSlot { entry: Some(e), .. }) => e.triangle,
+            _ => usize::MAX,
         }
     }
 
-    /// Resumes into `band`, in order, the first of the `old` entries (those
-    /// held before this band, at the head) whose triangles come before
-    /// `triangle` in the mesh; those with rows left go to the end.
-    fn resume_before(&mut self, triangle: usize, band: &mut Band<'_>, old: &mut usize) {
-        while *old > 0 {
-            let slot = usize::from(self.ring[self.head]);
-            let Some(Some(entry)) = self.slots.get_mut(slot) else {
+    /// Resumes into `band`, in order, the waiting entries whose triangles
+    /// come before `triangle` in the mesh; those done are freed.
+    fn resume_before(&mut self, triangle: usize, band: &mut Band<'_>, at: &mut Cursor) {
+        while let Some(slot) = self.slots.get_mut(usize::from(at.cur)) {
+            let Some(entry) = slot.entry.as_mut() else {
                 return;
             };
             if entry.triangle >= triangle {
                 return;
             }
             let done = entry.paused.resume(band);
-            *old -= 1;
-            self.head = self.at(1);
-            self.len -= 1;
+            let next = slot.next;
             if done {
-                self.slots[slot] = None;
+                self.remove_after(at.prev);
             } else {
-                let end = self.at(self.len);
-                self.ring[end] = slot as u8;
-                self.len += 1;
+                at.prev = at.cur;
             }
+            at.cur = next;
         }
-    }
-}
-
-impl<M: Interpolation, const N: usize> Default for ActiveList<M, N> {
-    fn default() -> Self {
-        Self::new()
     }
 }
 
@@ -258,12 +296,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ///
     /// [`DrawError::BinsTooSmall`], [`DrawError::CacheTooSmall`]; else as
     /// [`MeshPass::draw_band`].
-    pub fn draw_band_active<M, const S: u32, const N: usize>(
+    pub fn draw_band_active<M, const S: u32>(
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
         bins: &mut [RowSpan],
-        active: &mut ActiveList<M, N>,
+        active: &mut ActiveList<'_, M>,
         cache: Option<&mut [VertexSlot]>,
     ) -> Result<BandStats, DrawError>
     where
@@ -283,12 +321,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     }
 
     /// [`MeshPass::draw_band_active`] with the vertices from `corners`.
-    fn band_active<M, const S: u32, const N: usize>(
+    fn band_active<M, const S: u32>(
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
         bins: &mut [RowSpan],
-        active: &mut ActiveList<M, N>,
+        active: &mut ActiveList<'_, M>,
         corners: &mut impl Corners<L, STEPS, TABLE>,
     ) -> Result<BandStats, DrawError>
     where
@@ -296,9 +334,18 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     {
         let window = band.row_range();
         let mut stats = BandStats::default();
-        let mut old = active.len();
+        let mut at = Cursor {
+            prev: NIL,
+            cur: active.head,
+        };
+        // The triangle of the first waiting entry: most triangles of a band
+        // have none before them, and are passed over with two comparisons.
+        let mut waiting = active.triangle_at(at.cur);
         for (k, bin) in bins.iter_mut().enumerate() {
-            active.resume_before(k, band, &mut old);
+            if waiting < k {
+                active.resume_before(k, band, &mut at);
+                waiting = active.triangle_at(at.cur);
+            }
             if !bin.starts_in(window) {
                 continue;
             }
@@ -307,6 +354,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             // taken up again in the next.
             let mut again = false;
             let mut set_up = 0;
+            // The entry before the triangle's first piece.
+            let before = at.prev;
             let visit = |prim: &Primitive| {
                 set_up += 1;
                 if again {
@@ -324,15 +373,14 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     Started::Culled => false,
                     Started::Done => true,
                     Started::Paused(paused) => {
-                        if !active.push(k, paused) {
-                            again = true;
-                            active.drop_last_of(k);
+                        match active.insert_after(at.prev, k, paused) {
+                            Some(slot) => at.prev = slot,
+                            None => again = true,
                         }
                         true
                     }
                     Started::Wide => {
                         again = true;
-                        active.drop_last_of(k);
                         self.draw(raster, &mut *band, prim)?
                     }
                 })
@@ -341,10 +389,16 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             add(&mut stats.frame, &frame);
             stats.set_up += set_up;
             if again {
+                // Its pieces held so far go too: the next band takes the
+                // whole triangle up again.
+                while active.next_of(before) != at.cur {
+                    active.remove_after(before);
+                }
+                at.prev = before;
                 *bin = bin.below(window.1);
             }
         }
-        active.resume_before(usize::MAX, band, &mut old);
+        active.resume_before(usize::MAX, band, &mut at);
         Ok(stats)
     }
 }

@@ -77,7 +77,7 @@ use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
-pub use active::ActiveList;
+pub use active::{ActiveList, ActiveSlot};
 pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
@@ -255,10 +255,12 @@ fn flat_intensity(
 /// near `i64::MIN`), but the mean lies among the three, an `i64`, so the
 /// last two steps wrap: exact modulo `2^64`, they give it.
 fn centroid(v: [i64; 3]) -> i64 {
-    // 6 > 0: never `None`.
-    let Some(six) = crate::num::Divisor::new(6) else {
-        return 0;
+    // The reciprocal of 6, taken at compile time (6 > 0: never `None`).
+    const SIX: crate::num::Divisor = match crate::num::Divisor::new(6) {
+        Some(six) => six,
+        None => panic!("6 is not zero"),
     };
+    let six = SIX;
     let (mut q, mut r) = (0i64, 0i64);
     for x in v {
         let (qx, rx) = six.div_floor(x);

@@ -103,7 +103,7 @@ where
 {
     let (pos, cull, alpha, ops) = pixel_state(prim, draw, shader, options);
     // A build without some methods leaves some of these unread.
-    let _ = (&raster, &target, cull, ops, alpha, shader, k);
+    let _ = (&raster, &target, pos, cull, ops, alpha, shader, k);
     match &prim.shading {
         #[cfg(feature = "flat")]
         Shading::Flat(i) => raster.draw_flat_ops(target, pos, cull, color(*i, alpha), ops),
@@ -150,7 +150,7 @@ where
 {
     let (pos, cull, alpha, ops) = pixel_state(prim, draw, shader, options);
     // A build without some methods leaves some of these unread.
-    let _ = (&raster, &band, cull, ops, alpha);
+    let _ = (&raster, &band, pos, cull, ops, alpha);
     match &prim.shading {
         #[cfg(feature = "flat")]
         Shading::Flat(i) => raster.start_flat(band, pos, cull, color(*i, alpha), ops),

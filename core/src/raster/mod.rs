@@ -445,11 +445,14 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         };
         // Edge k runs between the two vertices other than k, opposite it.
         let [a, b, c] = v;
-        let edge_values = |p: SubPoint| [eval(b, c, p), eval(c, a, p), eval(a, b, p)];
-        let e0 = edge_values(at(y0));
+        let e0 = edge_values(v, at(y0));
         // Edge functions are exact integers: set up at the first visited
         // row, the walkers settle exactly where the full frame's walk gets.
-        let e = if ry0 == y0 { e0 } else { edge_values(at(ry0)) };
+        let e = if ry0 == y0 {
+            e0
+        } else {
+            edge_values(v, at(ry0))
+        };
         let edges = [
             Edge::new(b, c, e[0], S),
             Edge::new(c, a, e[1], S),
@@ -483,6 +486,16 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             div,
         }))
     }
+}
+
+/// The three edge functions of the triangle `v` at `p`, edge `k` running
+/// between the two vertices other than `k`, opposite it. Inlined: it is the
+/// one piece of setup every triangle runs twice in a band (at the frame's
+/// rectangle and at the band's first row), cheaper in place than called.
+#[inline(always)]
+fn edge_values(v: [SubPoint; 3], p: SubPoint) -> [i32; 3] {
+    let [a, b, c] = v;
+    [eval(b, c, p), eval(c, a, p), eval(a, b, p)]
 }
 
 /// The screen-space draw of one triangle, set up, waiting for its writer.

@@ -293,6 +293,19 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
     pass.run(General::new(ops))
 }
 
+/// Runs `pass` with the specialized writer of the contract's operations
+/// ([`PixelOps::DEFAULT`]) when `ops` are those, the general one otherwise:
+/// two copies of a loop instead of [`dispatch`]'s five, for the paths where
+/// flash counts more than the other settings' speed.
+#[inline(always)]
+pub(crate) fn dispatch_lean<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
+    if ops == PixelOps::DEFAULT {
+        pass.run(DEFAULT_WRITER)
+    } else {
+        pass.run(General::new(ops))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

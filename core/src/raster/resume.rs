@@ -13,13 +13,14 @@
 //! bit: the setup is the one-shot setup's over more rows (the steppers'
 //! word and origin come from the full frame's rectangle either way), and a
 //! paused walk holds exactly the state the one-shot walk has between two
-//! rows. Only steppers in 32-bit words are paused (a [`Paused`] is then
+//! rows. The contract's pixel operations get their specialized loop, the
+//! others share the general one. Only steppers in 32-bit words are paused (a [`Paused`] is then
 //! 140 to 220 bytes); a triangle whose planes need 64-bit words gets
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
 use super::lit::{Cull, IntensityShader, Position, INTENSITY_MAX};
-use super::ops::{dispatch, Pass, PixelOps, Writer};
+use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
 use super::traverse::Traversal;
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
@@ -162,10 +163,14 @@ impl<M: Interpolation> Paused<M> {
     /// Draws the triangle's rows in `band`'s rows, from the next row it has
     /// not drawn (which must lie in `band` or below it: bands are drawn
     /// top to bottom); returns whether every row of it is drawn.
+    ///
+    /// Never inlined: the row loops' state stays in this call's stack frame,
+    /// off the setup's (the micro:bit's stack holds one at a time).
+    #[inline(never)]
     pub fn resume<T: RowWindow + ?Sized>(&mut self, band: &mut T) -> bool {
         let (first, end) = band.row_range();
         if first < end {
-            dispatch(
+            dispatch_lean(
                 self.ops,
                 Rows {
                     paused: self,

@@ -198,14 +198,26 @@ const REFERENCE_ROWS: u16 = 1;
 #[cfg(feature = "lm3s6965evb")]
 const REFERENCE_ROWS: u16 = 16;
 
+/// Slots of the reference scene's active list on the micro:bit: what its
+/// RAM holds beside the band, the bins and the pipeline's stack (30 would
+/// hold every primitive a row crosses; one the list has no room for is set
+/// up again band after band).
+#[cfg(feature = "microbit")]
+const REFERENCE_SLOTS: usize = 12;
+/// Slots of the reference scene's active list on the LM3S6965: every
+/// primitive a row crosses ([`scene3d::ACTIVE_SLOTS`]).
+#[cfg(feature = "lm3s6965evb")]
+const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
+
 /// The reference scene's hashes, each `drawn` or not, drawn in bands in a
 /// stack frame of their own: the exact scenes alone (`drawn_fast` is all
 /// `false` on these boards, [`FAST_ON_BOARD`]).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
-    use fixel::pipeline::RowSpan;
+    use fixel::pipeline::{Method, RowSpan};
     use fixel::RgbaZ;
+    use scene3d::Binning;
     let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
@@ -218,8 +230,18 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         if !on {
             continue;
         }
-        let bins = Some(&mut bins[..]);
-        *hash = match reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, bins) {
+        let drawn = if method == Method::Phong {
+            // Phong's walks are not paused: no list, and the deepest
+            // calls (Phong's) get its RAM.
+            let binning = Binning {
+                bins: &mut bins,
+                slots: &mut [],
+            };
+            reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, binning)
+        } else {
+            listed_hash(method, &mut storage, &mut bins)
+        };
+        *hash = match drawn {
             Ok(h) => Some(h),
             Err(e) => panic!("{}: {}", name, e),
         };
@@ -227,6 +249,23 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
     // No fast frames on these boards: see FAST_ON_BOARD.
     let _ = drawn_fast;
     hashes
+}
+
+/// The reference scene's hash drawn with `method` in bands, with an active
+/// list of [`REFERENCE_SLOTS`] in a stack frame of its own.
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[inline(never)]
+fn listed_hash(
+    method: fixel::pipeline::Method,
+    storage: &mut [fixel::RgbaZ],
+    bins: &mut [fixel::pipeline::RowSpan],
+) -> Result<u32, scene3d::SceneError> {
+    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; REFERENCE_SLOTS];
+    let binning = scene3d::Binning {
+        bins,
+        slots: &mut slots,
+    };
+    reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
 }
 
 /// The reference scene's hashes, each `drawn` or not (the exact scenes,
@@ -369,9 +408,14 @@ fn show_oled() -> ! {
     let mut display = oled::Oled::new();
     let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
     let mut bins = [fixel::pipeline::RowSpan::EMPTY; reference::TRIANGLES];
+    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
     let size = (OLED_WIDTH, OLED_HEIGHT);
     let drawn = reference::banded_scene(flash_mesh::mesh(), Method::Gouraud, size).and_then(|s| {
-        s.draw_bands(OLED_ROWS, &mut storage, Some(&mut bins), |band| {
+        let binning = scene3d::Binning {
+            bins: &mut bins,
+            slots: &mut active,
+        };
+        s.draw_bands(OLED_ROWS, &mut storage, binning, |band| {
             let y0 = band.rows().start;
             // The display's error type is `Infallible`.
             let Ok(()) = flush_at(&band.local(), &mut display, (0, y0), Conversion::Ordered);

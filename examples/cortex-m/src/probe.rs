@@ -34,7 +34,7 @@ use fixel::{Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, S
 use cortex_m_semihosting::hprintln;
 
 use crate::scene::{Fnv1a, SceneFrame};
-use crate::scene3d::{BandedScene, SceneError};
+use crate::scene3d::{BandedScene, Binning, SceneError};
 use crate::{flash_mesh, has, reference, scene, scene3d};
 
 /// The methods with their names and whether the build has each.
@@ -208,8 +208,14 @@ fn sphere(method: Method, lit: bool) -> Result<u32, SceneError> {
         size: (scene3d::WIDTH, scene3d::HEIGHT),
     };
     let mut storage = [RgbaZ::default(); scene3d::BAND_PIXELS];
+    let mut bins = [fixel::pipeline::RowSpan::EMPTY; scene3d::COUNTS.triangles];
+    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
+    let binning = Binning {
+        bins: &mut bins,
+        slots: &mut slots,
+    };
     let mut hash = Fnv1a::new();
-    scene.draw_bands(scene3d::BAND_ROWS, &mut storage, None, |band| {
+    scene.draw_bands(scene3d::BAND_ROWS, &mut storage, binning, |band| {
         for y in band.rows() {
             colors(&mut hash, band.row(y).unwrap_or(&[]));
         }
@@ -240,8 +246,13 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     let rows = crate::REFERENCE_ROWS;
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
     let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
+    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
     let mut hash = Fnv1a::new();
-    scene.draw_bands(rows, &mut storage, Some(&mut bins), |band| {
+    let binning = Binning {
+        bins: &mut bins,
+        slots: &mut active,
+    };
+    scene.draw_bands(rows, &mut storage, binning, |band| {
         for y in band.rows() {
             colors(&mut hash, band.row(y).unwrap_or(&[]));
         }

@@ -26,11 +26,11 @@ use fixel::camera::{look_at, Projection};
 use fixel::fixed::types::{I16F16, I32F32};
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, RowSpan, VertexSlot};
-use fixel::{FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
+use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, VertexSlot};
+use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
 
 use crate::scene::Fnv1a;
-use crate::scene3d::{sphere_draw, BandedScene, SceneError, RASTER, RASTER_FAST};
+use crate::scene3d::{sphere_draw, BandedScene, Binning, SceneError, RASTER, RASTER_FAST};
 
 /// Width of the reference frame in pixels.
 pub const WIDTH: u16 = 320;
@@ -146,6 +146,10 @@ pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
 /// # Errors
 ///
 /// Any error of the camera or lights (none for this scene).
+// Never inlined: its camera and lights are built in the caller's scene
+// directly, not in temporaries of the caller's stack frame that stay there
+// while the frame is drawn.
+#[inline(never)]
 pub fn banded_scene(
     mesh: Mesh<'_>,
     method: Method,
@@ -163,8 +167,8 @@ pub fn banded_scene(
 
 /// The FNV-1a of the [`WIDTH`] x [`HEIGHT`] frame drawn with `method` in
 /// bands of `rows` rows, R, G, B, A, Z in raster order: what `fixel-render
-/// --hash` prints for the scene file. With `Some(bins)` (one a triangle)
-/// the triangles are binned by rows first.
+/// --hash` prints for the scene file, each band finding its triangles as
+/// `binning` says.
 ///
 /// # Errors
 ///
@@ -176,9 +180,9 @@ pub fn banded_hash(
     method: Method,
     rows: u16,
     storage: &mut [RgbaZ],
-    bins: Option<&mut [RowSpan]>,
+    binning: Binning<'_, Exact>,
 ) -> Result<u32, SceneError> {
-    banded_hash_with(&RASTER, mesh, method, rows, storage, bins)
+    banded_hash_with(&RASTER, mesh, method, rows, storage, binning)
 }
 
 /// [`banded_hash`] in the fast mode: what `fixel-render --hash --mode
@@ -193,9 +197,9 @@ pub fn banded_hash_fast(
     method: Method,
     rows: u16,
     storage: &mut [RgbaZ],
-    bins: Option<&mut [RowSpan]>,
+    binning: Binning<'_, Fast>,
 ) -> Result<u32, SceneError> {
-    banded_hash_with(&RASTER_FAST, mesh, method, rows, storage, bins)
+    banded_hash_with(&RASTER_FAST, mesh, method, rows, storage, binning)
 }
 
 /// [`banded_hash`] with the rasterizer `raster`.
@@ -205,9 +209,14 @@ fn banded_hash_with<M: Interpolation>(
     method: Method,
     rows: u16,
     storage: &mut [RgbaZ],
-    bins: Option<&mut [RowSpan]>,
+    binning: Binning<'_, M>,
 ) -> Result<u32, SceneError> {
-    banded_scene(mesh, method, (WIDTH, HEIGHT))?.hash_bands_with(raster, rows, storage, bins)
+    // Borrowed where it was made, not moved out of the `Result` (a second
+    // copy on the stack while the frame is drawn).
+    match &banded_scene(mesh, method, (WIDTH, HEIGHT)) {
+        Ok(scene) => scene.hash_bands_with(raster, rows, storage, binning),
+        Err(e) => Err(*e),
+    }
 }
 
 /// The FNV-1a of the [`WIDTH`] x [`HEIGHT`] frame drawn with `method` in

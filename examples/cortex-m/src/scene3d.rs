@@ -13,7 +13,8 @@
 //! [`Method::Flat`], [`Method::Gouraud`] and [`Method::Phong`] into a
 //! [`WIDTH`] x [`HEIGHT`] frame, one [`Band`] of [`BAND_ROWS`] rows at a time
 //! (64 x 8 x 6 = 3,072 bytes instead of the full frame's 18,432, which a
-//! micro:bit's 16 KiB of RAM cannot hold), with `fixel::pipeline::draw_band`.
+//! micro:bit's 16 KiB of RAM cannot hold), its triangles binned by rows and
+//! each primitive set up once a frame ([`Binning`]).
 //! Each band is hashed in raster order as it is finished, so the hash of a
 //! method is the FNV-1a of the full frame (R, G, B, A, Z little-endian per
 //! pixel, row after row), which the host test checks against a full-frame
@@ -21,10 +22,10 @@
 //!
 //! RAM: the mesh is 86 x 12 (positions) + 86 x 12 (normals) + 168 x 6
 //! (indices) = 3,072 bytes, the band 3,072 bytes, both on the stack of
-//! [`Hashes3d::compute`]; no vertex cache (86 slots of about 100 bytes would
-//! not fit), so each band redoes the vertex stage. The whole firmware's
-//! stack peaks between 12 and 13 KiB on the Cortex-M0 (it runs with the RAM
-//! cut to 13 KiB in `memory.x`, and overflows at 12 KiB).
+//! [`Hashes3d::compute`], and [`banded_hash`]'s row bins (672 bytes) and
+//! active list ([`SPHERE_ACTIVE_SLOTS`] slots of about 240 bytes); no vertex
+//! cache, so each triangle's vertices are projected and lit when it is set
+//! up, once a frame.
 //!
 //! Every constant is written as raw fixed-point bits: no floating point, in
 //! the firmware or at compile time.
@@ -34,7 +35,9 @@ use fixel::fixed::types::{I16F16, I2F30, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{Camera, DrawError, MeshDraw, MeshPass, Method, RowSpan};
+use fixel::pipeline::{
+    ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method, RowSpan,
+};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
 use fixel::{Cull, Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ};
@@ -230,6 +233,38 @@ pub const RASTER: Rasterizer<Exact, 4> = Rasterizer::<Exact, 4>::new();
 /// --mode fast` (its default) draws with.
 pub const RASTER_FAST: Rasterizer<Fast, 4> = Rasterizer::<Fast, 4>::new();
 
+/// Slots of the active lists of the reference scene ([`Binning`]): the
+/// most primitives of it any row crosses at 320 x 240 is 30
+/// (`examples/tests/firmware_reference.rs` checks that a list of this size
+/// never fills), so every one is set up once a frame.
+pub const ACTIVE_SLOTS: usize = 32;
+
+/// Slots of this scene's active lists: the most primitives held at once in
+/// its 8-row bands is 9 (`host-tests/tests/firmware_checksum.rs` checks that
+/// a list of this size never fills).
+pub const SPHERE_ACTIVE_SLOTS: usize = 10;
+
+/// How a frame drawn in bands finds each band's triangles: the mesh binned
+/// by rows first (one [`RowSpan`] a triangle, 4 bytes), each primitive set
+/// up once a frame, in the band where its triangle's first row lies, and
+/// resumed in the bands below from an active list in `slots`
+/// (`MeshPass::draw_band_active`; a primitive the list has no room for is
+/// set up again in the next band, so any number of slots draws the same
+/// frame).
+///
+/// The core's other banded paths (`MeshPass::draw_band`, which projects the
+/// whole mesh for every band, and `MeshPass::draw_band_binned`, which sets a
+/// triangle up again in every band it crosses) are left out of the
+/// firmware: the micro:bit's 256 KiB of flash do not hold them beside this
+/// one. The host tests draw every path.
+#[derive(Debug)]
+pub struct Binning<'b, M: Interpolation> {
+    /// One a triangle of the mesh.
+    pub bins: &'b mut [RowSpan],
+    /// The active list's storage.
+    pub slots: &'b mut [ActiveSlot<M>],
+}
+
 /// What a frame drawn in bands shows: one mesh draw seen by a camera under
 /// lights, on a background, and the frame's size.
 #[derive(Debug)]
@@ -251,10 +286,8 @@ impl<const L: usize> BandedScene<'_, L> {
     /// least `width x rows` pixels), calling `each` with every band once it
     /// is drawn, top to bottom. One pass for all bands and no vertex cache.
     ///
-    /// With `Some(bins)` (one [`RowSpan`] a triangle, 4 bytes) the mesh is
-    /// binned by rows first and each band projects only the triangles that
-    /// meet it; with `None` each band projects the whole mesh again. Either
-    /// way a band lights only its own triangles, and the frame is the same.
+    /// `binning` says how each band finds its triangles; either way a band
+    /// lights only its own triangles, and the frame is the same.
     ///
     /// # Errors
     ///
@@ -263,10 +296,10 @@ impl<const L: usize> BandedScene<'_, L> {
         &self,
         rows: u16,
         storage: &mut [RgbaZ],
-        bins: Option<&mut [RowSpan]>,
+        binning: Binning<'_, Exact>,
         each: impl FnMut(&mut Band<'_>),
     ) -> Result<(), SceneError> {
-        self.draw_bands_with(&RASTER, rows, storage, bins, each)
+        self.draw_bands_with(&RASTER, rows, storage, binning, each)
     }
 
     /// [`BandedScene::draw_bands`] with the rasterizer `raster` ([`RASTER`]
@@ -280,30 +313,32 @@ impl<const L: usize> BandedScene<'_, L> {
         raster: &Rasterizer<M, 4>,
         rows: u16,
         storage: &mut [RgbaZ],
-        mut bins: Option<&mut [RowSpan]>,
+        binning: Binning<'_, M>,
         mut each: impl FnMut(&mut Band<'_>),
     ) -> Result<(), SceneError> {
         let (width, height) = self.size;
-        let pass = MeshPass::new(
+        let made = MeshPass::new(
             raster,
             &self.camera,
             &self.lights,
             &self.draw,
             width,
             height,
-        )
-        .map_err(SceneError::Draw)?;
-        if let Some(bins) = bins.as_deref_mut() {
-            pass.bin(bins).map_err(SceneError::Draw)?;
-        }
+        );
+        // Borrowed where it was made: moving it out of the `Result` would
+        // put a second copy of its 600-odd bytes on the stack.
+        let pass = match &made {
+            Ok(pass) => pass,
+            Err(e) => return Err(SceneError::Draw(*e)),
+        };
+        let Binning { bins, slots } = binning;
+        pass.bin(bins).map_err(SceneError::Draw)?;
+        let mut active = ActiveList::new(slots);
         for y0 in (0..height).step_by(usize::from(rows.max(1))) {
             let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
             band.clear(self.background);
-            match bins.as_deref() {
-                Some(bins) => pass.draw_band_binned(raster, &mut band, bins, None),
-                None => pass.draw_band(raster, &mut band, None),
-            }
-            .map_err(SceneError::Draw)?;
+            pass.draw_band_active(raster, &mut band, bins, &mut active, None)
+                .map_err(SceneError::Draw)?;
             each(&mut band);
         }
         Ok(())
@@ -320,9 +355,9 @@ impl<const L: usize> BandedScene<'_, L> {
         &self,
         rows: u16,
         storage: &mut [RgbaZ],
-        bins: Option<&mut [RowSpan]>,
+        binning: Binning<'_, Exact>,
     ) -> Result<u32, SceneError> {
-        self.hash_bands_with(&RASTER, rows, storage, bins)
+        self.hash_bands_with(&RASTER, rows, storage, binning)
     }
 
     /// [`BandedScene::hash_bands`] with the rasterizer `raster`.
@@ -335,10 +370,10 @@ impl<const L: usize> BandedScene<'_, L> {
         raster: &Rasterizer<M, 4>,
         rows: u16,
         storage: &mut [RgbaZ],
-        bins: Option<&mut [RowSpan]>,
+        binning: Binning<'_, M>,
     ) -> Result<u32, SceneError> {
         let mut hash = Fnv1a::new();
-        self.draw_bands_with(raster, rows, storage, bins, |band| {
+        self.draw_bands_with(raster, rows, storage, binning, |band| {
             for y in band.rows() {
                 hash.pixels(band.row(y).unwrap_or(&[]));
             }
@@ -352,6 +387,10 @@ impl<const L: usize> BandedScene<'_, L> {
 /// # Errors
 ///
 /// Any error of the camera or lights (none for this scene).
+// Never inlined: its camera and lights are built in the caller's scene
+// directly, not in temporaries of the caller's stack frame that stay there
+// while the frame is drawn.
+#[inline(never)]
 pub fn banded_scene(mesh: Mesh<'_>, method: Method) -> Result<BandedScene<'_, 1>, SceneError> {
     let camera = camera()?;
     Ok(BandedScene {
@@ -364,7 +403,7 @@ pub fn banded_scene(mesh: Mesh<'_>, method: Method) -> Result<BandedScene<'_, 1>
 }
 
 /// The hash of the frame drawn with `method` in bands of [`BAND_ROWS`] in
-/// `storage`, without row bins.
+/// `storage`, binned, with an active list of [`SPHERE_ACTIVE_SLOTS`].
 ///
 /// # Errors
 ///
@@ -374,7 +413,18 @@ pub fn banded_hash(
     method: Method,
     storage: &mut [RgbaZ],
 ) -> Result<u32, SceneError> {
-    banded_scene(mesh, method)?.hash_bands(BAND_ROWS, storage, None)
+    let mut bins = [RowSpan::EMPTY; COUNTS.triangles];
+    let mut slots = [ActiveSlot::EMPTY; SPHERE_ACTIVE_SLOTS];
+    let binning = Binning {
+        bins: &mut bins,
+        slots: &mut slots,
+    };
+    // Borrowed where it was made, not moved out of the `Result` (a second
+    // copy on the stack while the frame is drawn).
+    match &banded_scene(mesh, method) {
+        Ok(scene) => scene.hash_bands(BAND_ROWS, storage, binning),
+        Err(e) => Err(*e),
+    }
 }
 
 /// The 3D scene's hashes, one per method.
