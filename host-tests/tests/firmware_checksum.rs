@@ -164,11 +164,12 @@ fn scene_3d_draws_what_it_describes() {
     assert!(phong >= 128, "{phong}");
 }
 
-/// The 3D scene's active lists hold every primitive an 8-row band crosses:
-/// a list of `SPHERE_ACTIVE_SLOTS` never fills, and each primitive the full
-/// frame draws is set up once.
+/// The 3D scene's primitives in its 8-row bands: at most 9 are held at once,
+/// so a list of 9 slots sets each one the full frame draws up once; the
+/// firmware's smaller list (`SPHERE_ACTIVE_SLOTS`) fills, and sets some up
+/// again, for the same frame (`host_draws_the_pinned_3d_frames_in_bands`).
 #[test]
-fn the_3d_scenes_active_list_never_fills() {
+fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
     use fixel::pipeline::{ActiveList, ActiveSlot, MeshPass, RowSpan};
     use fixel::target::band::Band;
     let sphere = Sphere::new().unwrap();
@@ -182,7 +183,7 @@ fn the_3d_scenes_active_list_never_fills() {
         let pass = MeshPass::new(&scene3d::RASTER, &camera, &lights, &draw, w, h).unwrap();
         let mut bins = vec![RowSpan::EMPTY; scene3d::COUNTS.triangles];
         pass.bin(&mut bins).unwrap();
-        let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
+        let mut slots = vec![ActiveSlot::<Exact>::EMPTY; 9];
         let mut active = ActiveList::new(&mut slots);
         let mut storage = vec![fixel::RgbaZ::default(); scene3d::BAND_PIXELS];
         let mut set_up = 0;
@@ -192,11 +193,7 @@ fn the_3d_scenes_active_list_never_fills() {
                 pass.draw_band_active(&scene3d::RASTER, &mut band, &mut bins, &mut active, None);
             set_up += stats.unwrap().set_up;
         }
-        println!("{method:?}: at most {} primitives held", active.peak());
-        assert!(
-            active.peak() < scene3d::SPHERE_ACTIVE_SLOTS,
-            "{method:?}: the list filled"
-        );
+        assert_eq!(active.peak(), 9, "{method:?}: the most held at once");
         assert_eq!(drawn.clipped, 0, "{method:?}");
         assert_eq!(
             set_up, drawn.drawn,

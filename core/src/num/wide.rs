@@ -51,6 +51,63 @@ pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
     }
 }
 
+/// `a b` exactly for a 16-bit `b`: `|a b| < 2^47`. On a Cortex-M0 two
+/// 32-bit products: with `a = h 2^16 + l` (`h = a >> 16` signed, `l` the low
+/// half, unsigned), `h b` lies within `2^31` and `l b` below `2^32`, so
+/// `a b = (h b) 2^16 + l b` takes one shift and one 64-bit addition, no sign
+/// handling (the setup's planes: edge values times vertex attributes).
+#[inline(always)]
+pub(crate) fn mul_i32_u16(a: i32, b: u16) -> i64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i32_u16_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        i64::from(a) * i64::from(b)
+    }
+}
+
+/// [`mul_i32_u16`] by two 32-bit products.
+#[inline(always)]
+fn mul_i32_u16_split(a: i32, b: u16) -> i64 {
+    // |h| <= 2^15 and b < 2^16: |h b| < 2^31.
+    let high = (a >> 16) * i32::from(b);
+    // l < 2^16 and b < 2^16: l b < 2^32.
+    let low = ((a & 0xffff) as u32) * u32::from(b);
+    (i64::from(high) << 16) + i64::from(low)
+}
+
+/// `a b` exactly, for `|a b| < 2^63` with `b` a 32-bit factor: on a
+/// Cortex-M0 two `u32 x u32 -> u64` products of `|a|`'s words (the high one
+/// below `2^31`, since `|a| b < 2^63`), elsewhere natively.
+#[inline(always)]
+pub(crate) fn mul_i64_u32(a: i64, b: u32) -> i64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i64_u32_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        a * i64::from(b)
+    }
+}
+
+/// [`mul_i64_u32`] by two `u32 x u32 -> u64` products.
+#[inline(always)]
+fn mul_i64_u32_split(a: i64, b: u32) -> i64 {
+    let m = a.unsigned_abs();
+    let (hi, lo) = ((m >> 32) as u32, m as u32);
+    // |a| b = hi b 2^32 + lo b < 2^63: hi b < 2^31, and the sum of the two
+    // shifted products does not carry past bit 62.
+    let p = (mul_u32(hi, b) << 32).wrapping_add(mul_u32(lo, b)) as i64;
+    if a < 0 {
+        -p
+    } else {
+        p
+    }
+}
+
 /// `a b` exactly, as an `i128` (`|a b| <= 2^126`): on a Cortex-M0 by
 /// [`mul_i64_split`], elsewhere natively.
 #[inline(always)]
@@ -161,6 +218,73 @@ const fn mul_u32_split(a: u32, b: u32) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The 16-bit products are the wide ones, over the ends of both ranges.
+    #[test]
+    fn sixteen_bit_products_are_exact() {
+        let a_ends = [
+            i32::MIN,
+            i32::MIN + 1,
+            -65537,
+            -65536,
+            -65535,
+            -1,
+            0,
+            1,
+            65535,
+            65536,
+            i32::MAX,
+        ];
+        let b_ends = [0u16, 1, 2, 255, 256, 0x7fff, 0x8000, u16::MAX];
+        let mut x = 0x9e37_79b9u32;
+        for k in 0..4096 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let a = if k < a_ends.len() {
+                a_ends[k]
+            } else {
+                x as i32 >> (k % 31)
+            };
+            for &b in &b_ends {
+                let want = i64::from(a) * i64::from(b);
+                assert_eq!(mul_i32_u16_split(a, b), want, "{a} {b}");
+                assert_eq!(mul_i32_u16(a, b), want, "{a} {b}");
+                let c = x as u16;
+                assert_eq!(mul_i32_u16_split(a, c), i64::from(a) * i64::from(c));
+            }
+        }
+    }
+
+    /// The small products are the wide ones, over signs and the ends of
+    /// the range the callers use (`|a b| < 2^63`).
+    #[test]
+    fn small_products_are_exact() {
+        let bs = [
+            0u32,
+            1,
+            2,
+            3,
+            0xffff,
+            0x1_0000,
+            0x1_0001,
+            0x7fff_ffff,
+            u32::MAX,
+        ];
+        for b in bs {
+            let max = i64::MAX / i64::from(b.max(1));
+            let mut a = 0x1234_5678_9abc_def1u64;
+            for k in 0..64 {
+                a = a.rotate_left(7) ^ (a >> 3);
+                let x = ((a as i64) % max.max(1)) >> (k % 60);
+                for v in [x, -x, max, -max, 0, 1, -1] {
+                    let want = i128::from(v) * i128::from(b);
+                    assert_eq!(i128::from(mul_i64_u32_split(v, b)), want, "{v} {b}");
+                    assert_eq!(i128::from(mul_i64_u32(v, b)), want, "{v} {b}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn products_are_exact() {

@@ -16,7 +16,7 @@
 //! of `div_euclid` and `rem_euclid`, for any `i64`) from at most four
 //! `u32 x u32 -> u64` products, two when the quotient is below `2^32`.
 
-use crate::num::{mul_i64, Divisor};
+use crate::num::{mul_i64, mul_i64_u32, mul_u32, Divisor};
 
 mod private {
     pub trait Sealed {}
@@ -178,13 +178,11 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
 /// by the one step taken past a span's last sample. An affine function takes
 /// its extremes over a rectangle at the corners.
 #[inline(always)]
-fn corner_max(plane: &Plane, cols: i64, rows: i64) -> i64 {
+fn corner_max(plane: &Plane, cols: u32, rows: u32) -> i64 {
     // The corners are n0, n0 + a, n0 + b and n0 + a + b: two products.
-    // Each below 2^52 (`Plane::at`), the sums below 2^53.
-    let (a, b) = (
-        mul_i64(cols, plane.nx) as i64,
-        mul_i64(rows, plane.ny) as i64,
-    );
+    // Each below 2^52 (`Plane::at`: steps below 2^41, at most 2^11 columns
+    // or rows in the guard band), the sums below 2^53.
+    let (a, b) = (mul_i64_u32(plane.nx, cols), mul_i64_u32(plane.ny, rows));
     let n0 = plane.n0;
     [n0, n0 + a, n0 + b, n0 + a + b]
         .iter()
@@ -204,9 +202,21 @@ fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) 
         return true;
     }
     let steps = plane.nx.abs().max(plane.ny.abs());
-    let d = plane.d();
-    // Both products below 2^60: exact in an i64.
-    let (steps_limit, limit) = (mul_i64(Q::LIMIT - 1, d) as i64, mul_i64(limit, d) as i64);
+    // d in 1..=2^30, both limits in 0..2^30 (Q is i32 here), the rectangle's
+    // sides at most 2^16: every conversion is exact. (A value out of range
+    // would answer "not within", the 64-bit word, which holds everything.)
+    let d = plane.div.get();
+    let convert = (
+        u32::try_from(Q::LIMIT - 1),
+        u32::try_from(limit),
+        u32::try_from(cols),
+        u32::try_from(rows),
+    );
+    let (Ok(step_limit), Ok(limit), Ok(cols), Ok(rows)) = convert else {
+        return false;
+    };
+    // Both products below 2^60: u32 x u32, exact in an i64.
+    let (steps_limit, limit) = (mul_u32(step_limit, d) as i64, mul_u32(limit, d) as i64);
     (steps << shift) <= steps_limit && (corner_max(plane, cols, rows) << shift) <= limit
 }
 

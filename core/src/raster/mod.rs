@@ -85,7 +85,7 @@ pub use ops::{DepthMode, PixelOps};
 pub use resume::{Paused, Started};
 
 use crate::color::Rgba;
-use crate::num::{mul_i32, Divisor};
+use crate::num::{mul_i32_u16, Divisor};
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
 use edge::{eval, Edge};
@@ -226,13 +226,14 @@ impl Setup {
     fn plane(&self, a: [u16; 3]) -> Plane {
         // Winding position k holds the caller's vertex order[k]; the order
         // is [0, 1, 2] or [0, 2, 1].
-        let [a0, mut a1, mut a2] = a.map(i32::from);
+        let [a0, mut a1, mut a2] = a;
         if self.order[1] == 2 {
             core::mem::swap(&mut a1, &mut a2);
         }
         // |E| < 2^31 and steps below 2^24, times values below 2^16: each
         // product below 2^47, sums below 2^49 (module bounds of interp).
-        let dot = |e: [i32; 3]| mul_i32(e[0], a0) + mul_i32(e[1], a1) + mul_i32(e[2], a2);
+        let dot =
+            |e: [i32; 3]| mul_i32_u16(e[0], a0) + mul_i32_u16(e[1], a1) + mul_i32_u16(e[2], a2);
         Plane {
             n0: dot(self.e0),
             nx: dot(self.edges.map(|f| f.step_x)),

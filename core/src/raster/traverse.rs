@@ -165,7 +165,11 @@ pub(crate) fn traverse<T, A>(
 /// cursor is the caller's, so that it can keep it apart between calls.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Traversal {
+    /// A left boundary first, a right one last, and between them the third
+    /// edge, on the side `mid_left` says: a triangle has one or two edges on
+    /// each side (the horizontal edge's idle walker counts as a left one).
     walkers: [Walker; 3],
+    mid_left: bool,
     /// The horizontal edge's function on the current row, if any.
     flat_e: i32,
     /// Its change per row.
@@ -212,11 +216,30 @@ impl Traversal {
             }
         };
         let [ea, eb, ec] = edges;
-        let walkers = [walker(ea), walker(eb), walker(ec)];
+        let [a, b, c] = [walker(ea), walker(eb), walker(ec)];
+        // Two on one side and one on the other: the edges' vertical extents
+        // sum to zero around the triangle, so three sloped edges are never
+        // on one side, and with a horizontal edge (its idle walker a left
+        // one) the two sloped ones are on opposite sides. The pair keeps
+        // the first (left) or last (right) place and the middle one.
+        let (walkers, mid_left) = match (a.left, b.left, c.left) {
+            (true, true, false) => ([a, b, c], true),
+            (true, false, true) => ([a, c, b], true),
+            (false, true, true) => ([b, c, a], true),
+            (true, false, false) => ([a, b, c], false),
+            (false, true, false) => ([b, a, c], false),
+            (false, false, true) => ([c, a, b], false),
+            // Three on one side only for a zero area (two horizontal edges,
+            // or steps that do not sum to zero), which setup drops before
+            // any walk.
+            (true, true, true) => ([a, b, c], true),
+            (false, false, false) => ([a, b, c], false),
+        };
         let (flat_e, flat_dy, has_flat) = flat;
         let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
         Self {
             walkers,
+            mid_left,
             flat_e,
             flat_dy,
             has_flat,
@@ -257,13 +280,12 @@ impl Traversal {
         let (x0, x1) = (self.x0, self.x1);
         let mut y = self.y;
         loop {
-            let (mut first, mut last) = (x0, x1);
-            for w in &self.walkers {
-                if w.left {
-                    first = first.max(w.col);
-                } else {
-                    last = last.min(w.col);
-                }
+            let [l, m, r] = &self.walkers;
+            let (mut first, mut last) = (x0.max(l.col), x1.min(r.col));
+            if self.mid_left {
+                first = first.max(m.col);
+            } else {
+                last = last.min(m.col);
             }
             if (!self.has_flat || self.flat_e >= 0) && first <= last {
                 while self.cursor_y < y {

@@ -239,10 +239,11 @@ pub const RASTER_FAST: Rasterizer<Fast, 4> = Rasterizer::<Fast, 4>::new();
 /// never fills), so every one is set up once a frame.
 pub const ACTIVE_SLOTS: usize = 32;
 
-/// Slots of this scene's active lists: the most primitives held at once in
-/// its 8-row bands is 9 (`host-tests/tests/firmware_checksum.rs` checks that
-/// a list of this size never fills).
-pub const SPHERE_ACTIVE_SLOTS: usize = 10;
+/// Slots of this scene's active lists: 4, what the micro:bit's stack holds
+/// beside the mesh and the band. The most primitives held at once in its
+/// 8-row bands is 9 (`host-tests/tests/firmware_checksum.rs` measures it);
+/// the others are set up again in each band they cross.
+pub const SPHERE_ACTIVE_SLOTS: usize = 4;
 
 /// How a frame drawn in bands finds each band's triangles: the mesh binned
 /// by rows first (one [`RowSpan`] a triangle, 4 bytes), each primitive set
