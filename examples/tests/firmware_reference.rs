@@ -21,7 +21,7 @@ use std::path::Path;
 
 use fixel::fixed::types::{I16F16, I2F30};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{ActiveSlot, Method, RowSpan, VertexSlot};
+use fixel::pipeline::{ActiveSlot, Method, VertexSlot};
 use fixel::surface::{uv_sphere, uv_sphere_counts, MeshBuf};
 use fixel::{Cull, Exact, Fast, RgbaZ, Target};
 use fixel_examples::hash::Fnv1a;
@@ -112,12 +112,12 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         let whole = reference::frame_hash(sphere.mesh(), method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
-        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        let mut firsts = vec![0; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         for rows in [1, 2, 7, 16, 240] {
             let mesh = sphere.mesh();
             let binning = Binning {
-                bins: &mut bins,
+                firsts: &mut firsts,
                 slots: &mut active,
             };
             let once = reference::banded_hash(mesh, method, rows, &mut storage, binning);
@@ -146,11 +146,11 @@ fn fast_bands_and_full_frames_hash_as_fixel_render_fast() {
         let whole = reference::frame_hash_fast(mesh, method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame, fast");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
-        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
+        let mut firsts = vec![0; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Fast>::EMPTY; scene3d::ACTIVE_SLOTS];
         for rows in [1, 7, 16, 240] {
             let binning = Binning {
-                bins: &mut bins,
+                firsts: &mut firsts,
                 slots: &mut active,
             };
             let once = reference::banded_hash_fast(mesh, method, rows, &mut storage, binning);
@@ -206,8 +206,8 @@ fn the_active_list_never_fills() {
         let mut full = vec![RgbaZ::default(); 320 * 240];
         let mut frame = FrameBuf::new(&mut full, 320, 240).unwrap();
         let drawn = draw_mesh(&scene3d::RASTER, &mut frame, camera, lights, draw).unwrap();
-        let mut bins = vec![RowSpan::EMPTY; reference::TRIANGLES];
-        pass.bin(&mut bins).unwrap();
+        let mut firsts = vec![0; reference::TRIANGLES];
+        pass.first_rows(&mut firsts).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         let mut active = ActiveList::new(&mut slots);
         let mut storage = vec![RgbaZ::default(); 320];
@@ -215,7 +215,7 @@ fn the_active_list_never_fills() {
         for y0 in 0..240 {
             let mut band = Band::new(&mut storage, 320, 240, y0, 1).unwrap();
             let stats =
-                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut bins, &mut active, None);
+                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut firsts, &mut active, None);
             set_up += stats.unwrap().set_up;
         }
         println!(

@@ -170,7 +170,7 @@ fn scene_3d_draws_what_it_describes() {
 /// again, for the same frame (`host_draws_the_pinned_3d_frames_in_bands`).
 #[test]
 fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
-    use fixel::pipeline::{ActiveList, ActiveSlot, MeshPass, RowSpan};
+    use fixel::pipeline::{ActiveList, ActiveSlot, MeshPass};
     use fixel::target::band::Band;
     let sphere = Sphere::new().unwrap();
     for method in [Method::Flat, Method::Gouraud] {
@@ -181,8 +181,8 @@ fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
         let mut frame = Box::new(Frame::<64, 48>::new(scene3d::BACKGROUND));
         let drawn = draw_mesh(&scene3d::RASTER, &mut *frame, &camera, &lights, &draw).unwrap();
         let pass = MeshPass::new(&scene3d::RASTER, &camera, &lights, &draw, w, h).unwrap();
-        let mut bins = vec![RowSpan::EMPTY; scene3d::COUNTS.triangles];
-        pass.bin(&mut bins).unwrap();
+        let mut firsts = vec![0; scene3d::COUNTS.triangles];
+        pass.first_rows(&mut firsts).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; 9];
         let mut active = ActiveList::new(&mut slots);
         let mut storage = vec![fixel::RgbaZ::default(); scene3d::BAND_PIXELS];
@@ -190,7 +190,7 @@ fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
         for y0 in (0..h).step_by(usize::from(scene3d::BAND_ROWS)) {
             let mut band = Band::new(&mut storage, w, h, y0, scene3d::BAND_ROWS).unwrap();
             let stats =
-                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut bins, &mut active, None);
+                pass.draw_band_active(&scene3d::RASTER, &mut band, &mut firsts, &mut active, None);
             set_up += stats.unwrap().set_up;
         }
         assert_eq!(active.peak(), 9, "{method:?}: the most held at once");

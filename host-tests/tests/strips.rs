@@ -7,7 +7,7 @@
 
 use fixel::fixed::types::I16F16;
 use fixel::pipeline::{draw_band, draw_mesh, sample_rows, DrawStats, MeshPass, Primitive};
-use fixel::pipeline::{ActiveList, ActiveSlot, Method, RowSpan, VertexSlot};
+use fixel::pipeline::{ActiveList, ActiveSlot, RowSpan, VertexSlot};
 use fixel::target::band::{Band, BandError};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, ScreenVertex, Shading};
 use fixel_host_tests::oracle3d::Shading as Method3d;
@@ -342,15 +342,29 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
         for (pass, cache) in passes.iter().zip(&mut caches) {
             pass.clear_cache(cache).unwrap();
         }
-        // The active path moves the triangles it takes up again in its
-        // copy of the bins.
-        let mut active_bins = bins.clone();
+        // The first rows of the active path, the bins' first rows (it moves
+        // the triangles it takes up again).
+        let mut active_bins: Vec<Vec<u16>> = passes
+            .iter()
+            .zip(&bins)
+            .map(|(p, b)| {
+                let mut firsts = vec![0; b.len()];
+                p.first_rows(&mut firsts).unwrap();
+                let from_bins: Vec<u16> = b
+                    .iter()
+                    .map(|r| r.rows().map_or(u16::MAX, |r| r.0))
+                    .collect();
+                assert_eq!(firsts, from_bins, "first rows are the bins' first rows");
+                firsts
+            })
+            .collect();
         let mut slots = vec![vec![ActiveSlot::<M>::EMPTY; ACTIVE]; passes.len()];
         let mut tight_slots = vec![[ActiveSlot::<M>::EMPTY; 2]; passes.len()];
         let mut lists: Vec<ActiveList<M>> = slots.iter_mut().map(|s| ActiveList::new(s)).collect();
         let mut tight: Vec<ActiveList<M>> =
             tight_slots.iter_mut().map(|s| ActiveList::new(s)).collect();
         let mut active_set_up = vec![0; passes.len()];
+        let mut active_again = vec![0; passes.len()];
         let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(bh)];
         for y0 in band_starts(h, bh) {
             let mut band = Band::new(&mut storage, w, h, y0, bh).unwrap();
@@ -387,6 +401,7 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                 .unwrap();
                 if matches!(vertices, Vertices::Active | Vertices::ActiveTight) {
                     active_set_up[k] += stats.set_up;
+                    active_again[k] += stats.again;
                     set_up_total += stats.set_up;
                     continue;
                 }
@@ -429,18 +444,17 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                 );
             }
             // Each primitive of a binned triangle is set up at least once,
-            // and exactly once when the list never filled and every
-            // primitive could be paused (the flat and Gouraud primitives of
-            // the tests' scenes fit 32-bit steppers).
-            for (k, pass) in passes.iter().enumerate() {
+            // and exactly once when no triangle was taken up again (the
+            // list never filled, every primitive fit 32-bit steppers), which
+            // a big enough list ensures for flat and Gouraud meshes whose
+            // planes fit.
+            for k in 0..passes.len() {
                 let once = prims[k]
                     .iter()
                     .filter(|&&(t, _)| !bins[k][t].is_empty())
                     .count();
                 assert!(active_set_up[k] >= once, "mesh {k}: every primitive set up");
-                let paused =
-                    draws[k].method != Method::Phong && !pass.options().skips.phong_to_gouraud;
-                if vertices == Vertices::Active && lists[k].peak() < ACTIVE && paused {
+                if active_again[k] == 0 {
                     assert_eq!(
                         active_set_up[k], once,
                         "mesh {k}, band height {bh}: set up once"

@@ -3,8 +3,8 @@
 //! [`MeshPass::draw_band_binned`] sets a triangle up again in every band
 //! it crosses: in 1-row bands, as many times as it has rows.
 //! [`MeshPass::draw_band_active`] sets each primitive up once, in the band
-//! where its triangle's first row lies (from the [`RowSpan`]s of
-//! [`MeshPass::bin`]), for that band's rows and every row below, draws the
+//! where its triangle's first row lies (from [`MeshPass::first_rows`], 2
+//! bytes a triangle), for that band's rows and every row below, draws the
 //! band's rows, and keeps the walk paused in an [`ActiveList`]; each later
 //! band resumes the walks it holds. Vertices are projected and lit once a
 //! frame too, when their triangle arrives.
@@ -28,7 +28,7 @@
 //! use fixel::fixed::types::{I16F16, I2F30, I32F32};
 //! use fixel::light::{Light, Lights, Material, Viewer};
 //! use fixel::mesh::Mesh;
-//! use fixel::pipeline::{draw_mesh, ActiveList, ActiveSlot, Camera, MeshDraw, MeshPass, Method, RowSpan};
+//! use fixel::pipeline::{draw_mesh, ActiveList, ActiveSlot, Camera, MeshDraw, MeshPass, Method};
 //! use fixel::target::band::Band;
 //! use fixel::{geom::Affine, Cull, Fast, Frame, Rasterizer, Rgba, RgbaZ, Target};
 //!
@@ -57,11 +57,11 @@
 //! let mut frame = Frame::<32, 24>::new(Rgba::BLACK);
 //! draw_mesh(&raster, &mut frame, &camera, &lights, &draw).unwrap();
 //!
-//! // Once a frame: bin the triangles, empty the list (new lists are
-//! // empty); then the bands, top to bottom.
+//! // Once a frame: the triangles' first rows, the list emptied (a new list
+//! // is empty); then the bands, top to bottom.
 //! let pass = MeshPass::new(&raster, &camera, &lights, &draw, 32, 24).unwrap();
-//! let mut bins = [RowSpan::EMPTY; 2];
-//! pass.bin(&mut bins).unwrap();
+//! let mut firsts = [0; 2];
+//! pass.first_rows(&mut firsts).unwrap();
 //! let mut slots = [ActiveSlot::<Fast>::EMPTY; 4];
 //! let mut active = ActiveList::new(&mut slots);
 //! let mut storage = [RgbaZ::default(); 32 * 2];
@@ -69,7 +69,7 @@
 //! for y0 in (0..24).step_by(2) {
 //!     let mut band = Band::new(&mut storage, 32, 24, y0, 2).unwrap();
 //!     band.clear(Rgba::BLACK);
-//!     set_up += pass.draw_band_active(&raster, &mut band, &mut bins, &mut active, None).unwrap().set_up;
+//!     set_up += pass.draw_band_active(&raster, &mut band, &mut firsts, &mut active, None).unwrap().set_up;
 //!     for y in band.rows() {
 //!         assert_eq!(band.row(y), Some(frame.row(y)));
 //!     }
@@ -79,9 +79,9 @@
 //! ```
 
 use super::shade::start_primitive;
-use super::strip::BandStats;
+use super::strip::{sample_rows, BandStats};
 use super::VertexSlot;
-use super::{Cached, Corners, DrawError, DrawStats, MeshPass, Primitive, RowSpan, Uncached};
+use super::{Cached, Corners, DrawError, DrawStats, MeshPass, Primitive, Uncached};
 use crate::raster::{Interpolation, Paused, Rasterizer, Started};
 use crate::target::band::{Band, RowWindow};
 
@@ -273,34 +273,35 @@ impl<M: Interpolation> ActiveList<'_, M> {
 
 impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS, TABLE> {
     /// Draws the pass's primitives into `band`, setting each up once a
-    /// frame: the triangles whose first row (in `bins`, from
-    /// [`MeshPass::bin`] of this pass) lies in the band are projected, lit
-    /// and set up for the band's rows and those below, and paused in
-    /// `active`; the primitives `active` holds from earlier bands go on
-    /// where they stopped.
+    /// frame: the triangles whose first row (in `firsts`, from
+    /// [`MeshPass::first_rows`] of this pass) lies in the band are
+    /// projected, lit and set up for the band's rows and those below, and
+    /// paused in `active`; the primitives `active` holds from earlier bands
+    /// go on where they stopped.
     ///
-    /// Once a frame, before its first band: [`MeshPass::bin`] into `bins`
-    /// and [`ActiveList::clear`]. Then every band of the frame, top to
-    /// bottom, each starting at the row after the last one's, with the same
-    /// `bins` and `active` (both change: a triangle that could not be
-    /// paused is moved to the next band in `bins`). With `Some(cache)`
+    /// Once a frame, before its first band: [`MeshPass::first_rows`] into
+    /// `firsts` and [`ActiveList::clear`]. Then every band of the frame, top
+    /// to bottom, each starting at the row after the last one's, with the
+    /// same `firsts` and `active` (both change: a triangle that could not be
+    /// paused is moved to the next band in `firsts`). With `Some(cache)`
     /// ([`MeshPass::clear_cache`] once a frame too) a vertex shared by
     /// triangles arriving in different bands is projected and lit once.
     ///
     /// Returns the statistics of the triangles taken up in this band
     /// ([`BandStats::frame`]) and the primitives set up
     /// ([`BandStats::set_up`]); the frame's statistics are those of
-    /// [`MeshPass::bin`].
+    /// [`MeshPass::first_rows`].
     ///
     /// # Errors
     ///
-    /// [`DrawError::BinsTooSmall`], [`DrawError::CacheTooSmall`]; else as
+    /// [`DrawError::BinsTooSmall`] when `firsts` has fewer entries than the
+    /// mesh has triangles, [`DrawError::CacheTooSmall`]; else as
     /// [`MeshPass::draw_band`].
     pub fn draw_band_active<M, const S: u32>(
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
-        bins: &mut [RowSpan],
+        firsts: &mut [u16],
         active: &mut ActiveList<'_, M>,
         cache: Option<&mut [VertexSlot]>,
     ) -> Result<BandStats, DrawError>
@@ -308,15 +309,15 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         M: Interpolation,
     {
         let n = self.draw.mesh.indices().len();
-        let bins = bins
+        let firsts = firsts
             .get_mut(..n)
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
         match cache {
             Some(cache) => {
                 let slots = self.slots(cache)?;
-                self.band_active(raster, band, bins, active, &mut Cached(slots))
+                self.band_active(raster, band, firsts, active, &mut Cached(slots))
             }
-            None => self.band_active(raster, band, bins, active, &mut Uncached(None)),
+            None => self.band_active(raster, band, firsts, active, &mut Uncached(None)),
         }
     }
 
@@ -325,7 +326,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
-        bins: &mut [RowSpan],
+        firsts: &mut [u16],
         active: &mut ActiveList<'_, M>,
         corners: &mut impl Corners<L, STEPS, TABLE>,
     ) -> Result<BandStats, DrawError>
@@ -341,12 +342,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         // The triangle of the first waiting entry: most triangles of a band
         // have none before them, and are passed over with two comparisons.
         let mut waiting = active.triangle_at(at.cur);
-        for (k, bin) in bins.iter_mut().enumerate() {
+        for (k, first) in firsts.iter_mut().enumerate() {
             if waiting < k {
                 active.resume_before(k, band, &mut at);
                 waiting = active.triangle_at(at.cur);
             }
-            if !bin.starts_in(window) {
+            if *first < window.0 || *first >= window.1 {
                 continue;
             }
             // Whether a primitive of the triangle could not be paused: its
@@ -354,10 +355,13 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             // taken up again in the next.
             let mut again = false;
             let mut set_up = 0;
+            // The last row any of its primitives can cover.
+            let mut last = i32::MIN;
             // The entry before the triangle's first piece.
             let before = at.prev;
             let visit = |prim: &Primitive| {
                 set_up += 1;
+                last = last.max(sample_rows(&prim.positions, S).1);
                 if again {
                     return self.draw(raster, &mut *band, prim);
                 }
@@ -395,7 +399,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     active.remove_after(before);
                 }
                 at.prev = before;
-                *bin = bin.below(window.1);
+                // The next band's first row, if the triangle has rows there
+                // (the frame's height after the last band: never again).
+                if last >= i32::from(window.1) {
+                    stats.again += 1;
+                    *first = window.1;
+                }
             }
         }
         active.resume_before(usize::MAX, band, &mut at);

@@ -127,24 +127,6 @@ impl RowSpan {
         }
     }
 
-    /// Whether the first row lies in the window `(first, end)` (`end`
-    /// excluded).
-    pub const fn starts_in(self, window: (u16, u16)) -> bool {
-        !self.is_empty() && self.first >= window.0 && self.first < window.1
-    }
-
-    /// The rows from `row` on (`row` and those below it).
-    pub(crate) fn below(self, row: u16) -> Self {
-        if self.is_empty() || row > self.last {
-            Self::EMPTY
-        } else {
-            Self {
-                first: self.first.max(row),
-                last: self.last,
-            }
-        }
-    }
-
     /// Whether any of the rows lies in the window `(first, end)` (`end`
     /// excluded).
     pub const fn meets(self, window: (u16, u16)) -> bool {
@@ -176,10 +158,36 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             .get_mut(..n)
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
         bins.fill(RowSpan::EMPTY);
-        let bins = Cell::from_mut(bins).as_slice_of_cells();
+        self.bin_into(Cell::from_mut(bins).as_slice_of_cells(), RowSpan::union)
+    }
+
+    /// [`MeshPass::bin`] keeping each triangle's first row alone (2 bytes a
+    /// triangle, `u16::MAX` for none), what [`MeshPass::draw_band_active`]
+    /// reads: 1,920 bytes for the 960 triangles of the reference sphere.
+    ///
+    /// # Errors
+    ///
+    /// As [`MeshPass::bin`].
+    pub fn first_rows(&self, firsts: &mut [u16]) -> Result<DrawStats, DrawError> {
+        let n = self.draw.mesh.indices().len();
+        let firsts = firsts
+            .get_mut(..n)
+            .ok_or(DrawError::BinsTooSmall { needed: n })?;
+        firsts.fill(u16::MAX);
+        let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
+        self.bin_into(Cell::from_mut(firsts).as_slice_of_cells(), first)
+    }
+
+    /// The bin pass: `out[k]` becomes `merge(out[k], rows)` for the rows of
+    /// each primitive of triangle `k` the rasterizer would keep.
+    fn bin_into<T: Copy>(
+        &self,
+        out: &[Cell<T>],
+        merge: impl Fn(T, RowSpan) -> T,
+    ) -> Result<DrawStats, DrawError> {
         let set = |k: usize, span: RowSpan| {
-            if let Some(bin) = bins.get(k) {
-                bin.set(bin.get().union(span));
+            if let Some(bin) = out.get(k) {
+                bin.set(merge(bin.get(), span));
             }
         };
         let s = self.subpixel_bits;

@@ -101,6 +101,10 @@ pub struct BandStats {
     pub frame: DrawStats,
     /// Primitives whose rows meet the band's, handed to triangle setup.
     pub set_up: usize,
+    /// Triangles taken up again in the next band because a primitive of
+    /// theirs could not be paused ([`MeshPass::draw_band_active`]; zero
+    /// for the other banded draws).
+    pub again: usize,
 }
 
 /// The rows of samples the snapped triangle `positions` (on the grid of
@@ -228,7 +232,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             Some(cache) => self.run(&mut Cached(self.slots(cache)?), skip, wanted, visit)?,
             None => self.run(&mut Uncached(None), skip, wanted, visit)?,
         };
-        Ok(BandStats { frame, set_up })
+        Ok(BandStats {
+            frame,
+            set_up,
+            again: 0,
+        })
     }
 }
 

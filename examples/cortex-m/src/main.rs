@@ -203,7 +203,7 @@ const REFERENCE_ROWS: u16 = 16;
 /// hold every primitive a row crosses; one the list has no room for is set
 /// up again band after band).
 #[cfg(feature = "microbit")]
-const REFERENCE_SLOTS: usize = 12;
+const REFERENCE_SLOTS: usize = 20;
 /// Slots of the reference scene's active list on the LM3S6965: every
 /// primitive a row crosses ([`scene3d::ACTIVE_SLOTS`]).
 #[cfg(feature = "lm3s6965evb")]
@@ -215,12 +215,12 @@ const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
-    use fixel::pipeline::{Method, RowSpan};
+    use fixel::pipeline::Method;
     use fixel::RgbaZ;
     use scene3d::Binning;
     let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
-    let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
+    let mut firsts = [0; reference::TRIANGLES];
     let mut hashes = ReferenceHashes {
         exact: [None; 3],
         fast: [None; 3],
@@ -234,12 +234,12 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
             // Phong's walks are not paused: no list, and the deepest
             // calls (Phong's) get its RAM.
             let binning = Binning {
-                bins: &mut bins,
+                firsts: &mut firsts,
                 slots: &mut [],
             };
             reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, binning)
         } else {
-            listed_hash(method, &mut storage, &mut bins)
+            listed_hash(method, &mut storage, &mut firsts)
         };
         *hash = match drawn {
             Ok(h) => Some(h),
@@ -258,11 +258,11 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
 fn listed_hash(
     method: fixel::pipeline::Method,
     storage: &mut [fixel::RgbaZ],
-    bins: &mut [fixel::pipeline::RowSpan],
+    firsts: &mut [u16],
 ) -> Result<u32, scene3d::SceneError> {
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; REFERENCE_SLOTS];
     let binning = scene3d::Binning {
-        bins,
+        firsts,
         slots: &mut slots,
     };
     reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
@@ -407,12 +407,12 @@ fn show_oled() -> ! {
 
     let mut display = oled::Oled::new();
     let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
-    let mut bins = [fixel::pipeline::RowSpan::EMPTY; reference::TRIANGLES];
+    let mut firsts = [0; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
     let size = (OLED_WIDTH, OLED_HEIGHT);
     let drawn = reference::banded_scene(flash_mesh::mesh(), Method::Gouraud, size).and_then(|s| {
         let binning = scene3d::Binning {
-            bins: &mut bins,
+            firsts: &mut firsts,
             slots: &mut active,
         };
         s.draw_bands(OLED_ROWS, &mut storage, binning, |band| {

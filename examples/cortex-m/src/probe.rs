@@ -208,10 +208,10 @@ fn sphere(method: Method, lit: bool) -> Result<u32, SceneError> {
         size: (scene3d::WIDTH, scene3d::HEIGHT),
     };
     let mut storage = [RgbaZ::default(); scene3d::BAND_PIXELS];
-    let mut bins = [fixel::pipeline::RowSpan::EMPTY; scene3d::COUNTS.triangles];
+    let mut firsts = [0; scene3d::COUNTS.triangles];
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
     let binning = Binning {
-        bins: &mut bins,
+        firsts: &mut firsts,
         slots: &mut slots,
     };
     let mut hash = Fnv1a::new();
@@ -234,7 +234,6 @@ fn reference_lights(lit: bool, camera: &fixel::pipeline::Camera) -> Result<Light
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
 fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
-    use fixel::pipeline::RowSpan;
     let camera = reference::camera()?;
     let scene = BandedScene {
         lights: reference_lights(lit, &camera)?,
@@ -245,11 +244,11 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     };
     let rows = crate::REFERENCE_ROWS;
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
-    let mut bins = [RowSpan::EMPTY; reference::TRIANGLES];
+    let mut firsts = [0; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
     let mut hash = Fnv1a::new();
     let binning = Binning {
-        bins: &mut bins,
+        firsts: &mut firsts,
         slots: &mut active,
     };
     scene.draw_bands(rows, &mut storage, binning, |band| {

@@ -35,9 +35,7 @@ use fixel::fixed::types::{I16F16, I2F30, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{
-    ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method, RowSpan,
-};
+use fixel::pipeline::{ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
 use fixel::{Cull, Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ};
@@ -245,9 +243,9 @@ pub const ACTIVE_SLOTS: usize = 32;
 /// the others are set up again in each band they cross.
 pub const SPHERE_ACTIVE_SLOTS: usize = 4;
 
-/// How a frame drawn in bands finds each band's triangles: the mesh binned
-/// by rows first (one [`RowSpan`] a triangle, 4 bytes), each primitive set
-/// up once a frame, in the band where its triangle's first row lies, and
+/// How a frame drawn in bands finds each band's triangles: each triangle's
+/// first row found first (one `u16` a triangle), each primitive set up once
+/// a frame, in the band where its triangle's first row lies, and
 /// resumed in the bands below from an active list in `slots`
 /// (`MeshPass::draw_band_active`; a primitive the list has no room for is
 /// set up again in the next band, so any number of slots draws the same
@@ -260,8 +258,8 @@ pub const SPHERE_ACTIVE_SLOTS: usize = 4;
 /// one. The host tests draw every path.
 #[derive(Debug)]
 pub struct Binning<'b, M: Interpolation> {
-    /// One a triangle of the mesh.
-    pub bins: &'b mut [RowSpan],
+    /// One a triangle of the mesh (`MeshPass::first_rows`).
+    pub firsts: &'b mut [u16],
     /// The active list's storage.
     pub slots: &'b mut [ActiveSlot<M>],
 }
@@ -332,13 +330,13 @@ impl<const L: usize> BandedScene<'_, L> {
             Ok(pass) => pass,
             Err(e) => return Err(SceneError::Draw(*e)),
         };
-        let Binning { bins, slots } = binning;
-        pass.bin(bins).map_err(SceneError::Draw)?;
+        let Binning { firsts, slots } = binning;
+        pass.first_rows(firsts).map_err(SceneError::Draw)?;
         let mut active = ActiveList::new(slots);
         for y0 in (0..height).step_by(usize::from(rows.max(1))) {
             let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
             band.clear(self.background);
-            pass.draw_band_active(raster, &mut band, bins, &mut active, None)
+            pass.draw_band_active(raster, &mut band, firsts, &mut active, None)
                 .map_err(SceneError::Draw)?;
             each(&mut band);
         }
@@ -414,10 +412,10 @@ pub fn banded_hash(
     method: Method,
     storage: &mut [RgbaZ],
 ) -> Result<u32, SceneError> {
-    let mut bins = [RowSpan::EMPTY; COUNTS.triangles];
+    let mut firsts = [0; COUNTS.triangles];
     let mut slots = [ActiveSlot::EMPTY; SPHERE_ACTIVE_SLOTS];
     let binning = Binning {
-        bins: &mut bins,
+        firsts: &mut firsts,
         slots: &mut slots,
     };
     // Borrowed where it was made, not moved out of the `Result` (a second
