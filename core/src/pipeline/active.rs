@@ -360,11 +360,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             // The entry before the triangle's first piece.
             let before = at.prev;
             let visit = |prim: &Primitive| {
-                set_up += 1;
                 last = last.max(sample_rows(&prim.positions, S).1);
-                if again {
-                    return self.draw(raster, &mut *band, prim);
+                if again || !prim.is_pausable() {
+                    again = true;
+                    return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
                 }
+                set_up += 1;
                 let started = start_primitive(
                     raster,
                     &mut *band,
@@ -385,7 +386,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     }
                     Started::Wide => {
                         again = true;
-                        self.draw(raster, &mut *band, prim)?
+                        set_up -= 1;
+                        self.draw_in_band(raster, &mut *band, prim, &mut set_up)?
                     }
                 })
             };

@@ -287,6 +287,15 @@ pub struct Primitive {
     clipped: bool,
 }
 
+impl Primitive {
+    /// Whether its walk can be paused between bands
+    /// ([`MeshPass::draw_band_active`]): flat and Gouraud primitives (the
+    /// Phong walk's per-sample state is not paused).
+    fn is_pausable(&self) -> bool {
+        matches!(self.shading, Shading::Flat(_) | Shading::Gouraud(_))
+    }
+}
+
 /// What a primitive is shaded with, by its mesh's method: only what that
 /// method reads is built and copied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -200,6 +200,29 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         self.draw_band_skipping(raster, band, cache, |_| false)
     }
 
+    /// Draws `prim` into `band` when its rows meet the band's (counting it
+    /// in `set_up`); otherwise answers what the rasterizer would for a kept
+    /// primitive off the target (culled or of zero area, or kept) without
+    /// setting it up.
+    pub(super) fn draw_in_band<M, const S: u32>(
+        &self,
+        raster: &Rasterizer<M, S>,
+        band: &mut Band<'_>,
+        prim: &Primitive,
+        set_up: &mut usize,
+    ) -> Result<bool, DrawError>
+    where
+        M: Interpolation,
+    {
+        if touches(&prim.positions, band.row_range(), S) {
+            *set_up += 1;
+            self.draw(raster, band, prim)
+        } else {
+            let d = area2(&prim.positions, S);
+            Ok(d != 0 && !self.draw.cull.drops_area(d))
+        }
+    }
+
     /// [`MeshPass::draw_band`] passing over the triangles `skip` names.
     pub(super) fn draw_band_skipping<M, const S: u32>(
         &self,
@@ -212,21 +235,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         M: Interpolation,
     {
         let window = band.row_range();
-        let cull = self.draw.cull;
         let mut set_up = 0;
-        let visit = |prim: &Primitive| {
-            // Triangles that need no clipping were tested before lighting
-            // (`wanted` below); the pieces of clipped ones are tested here.
-            if touches(&prim.positions, window, S) {
-                set_up += 1;
-                self.draw(raster, &mut *band, prim)
-            } else {
-                // What the rasterizer would answer for a kept primitive off
-                // the target: culled or of zero area, or kept.
-                let d = area2(&prim.positions, S);
-                Ok(d != 0 && !cull.drops_area(d))
-            }
-        };
+        // Triangles that need no clipping were tested before lighting
+        // (`wanted` below); the pieces of clipped ones are tested here.
+        let visit = |prim: &Primitive| self.draw_in_band(raster, &mut *band, prim, &mut set_up);
         let wanted = |_, positions: &[Position; 3]| touches(positions, window, S);
         let frame = match cache {
             Some(cache) => self.run(&mut Cached(self.slots(cache)?), skip, wanted, visit)?,
