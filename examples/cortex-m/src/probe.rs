@@ -245,7 +245,7 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     let rows = crate::REFERENCE_ROWS;
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
-    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
+    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; crate::REFERENCE_SLOTS];
     let mut hash = Fnv1a::new();
     let binning = Binning {
         firsts: &mut firsts,
