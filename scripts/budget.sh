@@ -51,6 +51,7 @@
 #   address a store instruction wrote between the end of .bss (__sheap) and
 #   the top (the plugin's memory callback; the core's own stacking of an
 #   exception frame is not an instruction, and the firmware takes none).
+#   The log names the function whose store reached it.
 #
 # Each key of scripts/budget.json holds `budget` (the ceiling CI holds,
 # about 1 % above the value measured when it was set, ratcheted down as
@@ -308,6 +309,11 @@ measure_firmware() {
     done
   done
   grep -qx 'depth 0' "$tmp/$name.phases" || fail "$name: the count ended paused (a hash call not returned to)"
+  local deepest
+  deepest=$(awk '$1 == "stackpc" { print $2 }' "$tmp/$name.phases")
+  if [ -n "$deepest" ]; then
+    log "$name: the deepest store of the stack is in $(arm-none-eabi-addr2line -f -C -e "$elf" "0x$deepest" | head -n 1)"
+  fi
   awk -v name="$name" -v names="$names" -v out="$out" -v modes="$modes" '
     BEGIN { n = 0; while ((getline line < names) > 0) N[n++] = line; N[n] = "(outside any function)"
             nm = split(modes, mode, " "); split("flat gouraud phong", method, " ")

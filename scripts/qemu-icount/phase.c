@@ -23,7 +23,8 @@
      store instruction wrote, as "stack LOWEST" (sthi when none did): the
      stack's high-water mark is sthi - LOWEST. Stores by the core itself
      (exception entry stacking) are not instructions and are not seen;
-     and "stackphase PHASE LOWEST" for each phase that stored there.
+     and "stackphase PHASE LOWEST" for each phase that stored there, and
+     "stackpc ADDR", the instruction that stored at LOWEST.
 
    Build: gcc -O2 -shared -fPIC -fvisibility=hidden -o phase.so phase.c
    The declarations of QEMU's plugin API are written out below, as QEMU 7.2
@@ -63,7 +64,7 @@ static uint64_t slo[MAXS], shi[MAXS]; static int ns;
 static uint64_t marks[MAXM]; static int nm;
 static uint64_t pauses[MAXM], resumes[MAXM]; static int npause, nresume;
 static uint64_t paused[MAXP], pauses_begun; static long depth;
-static uint64_t stlo = 1, sthi = 0, stmin = UINT64_MAX, stph[MAXP];
+static uint64_t stlo = 1, sthi = 0, stmin = UINT64_MAX, stph[MAXP], stpc;
 static uint64_t counts[MAXP][MAXS + 1], calls[MAXP][MAXS + 1];
 static int phase;
 static uint64_t plo = 1, phi = 0; static uint64_t *pcc;  /* per-halfword counts in [plo, phi) per phase */
@@ -90,7 +91,7 @@ static void exec(unsigned int vcpu, void *p) {
 }
 static void store(unsigned int vcpu, qemu_plugin_meminfo_t info, uint64_t vaddr, void *p) {
     if (vaddr >= stlo && vaddr < sthi) {
-        if (vaddr < stmin) stmin = vaddr;
+        if (vaddr < stmin) { stmin = vaddr; stpc = (uint64_t)(uintptr_t)p; }
         if (!stph[phase] || vaddr < stph[phase]) stph[phase] = vaddr;
     }
 }
@@ -110,7 +111,7 @@ static void trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb) {
         for (int k = 0; k < nresume; k++) if (resumes[k] == pc) t->pr[i] = 2;
         if (sthi > stlo)
             qemu_plugin_register_vcpu_mem_cb(qemu_plugin_tb_get_insn(tb, i), store, QEMU_PLUGIN_CB_NO_REGS,
-                                             QEMU_PLUGIN_MEM_W, NULL);
+                                             QEMU_PLUGIN_MEM_W, (void *)(uintptr_t)pc);
         t->off[i] = (pc >= plo && pc < phi) ? (uint32_t)((pc - plo) / 2) : UINT32_MAX;
     }
     qemu_plugin_register_vcpu_tb_exec_cb(tb, exec, QEMU_PLUGIN_CB_NO_REGS, t);
@@ -129,6 +130,7 @@ static void at_exit(qemu_plugin_id_t id, void *p) {
         if (paused[ph]) fprintf(out_file, "paused %d %llu\n", ph, (unsigned long long)paused[ph]);
     if (npause || nresume) fprintf(out_file, "depth %ld\npauses %llu\n", depth, (unsigned long long)pauses_begun);
     if (sthi > stlo) fprintf(out_file, "stack %llu\n", (unsigned long long)(stmin < sthi ? stmin : sthi));
+    if (sthi > stlo && stpc) fprintf(out_file, "stackpc %llx\n", (unsigned long long)stpc);
     for (int ph = 0; sthi > stlo && ph <= phase; ph++)
         if (stph[ph]) fprintf(out_file, "stackphase %d %llu\n", ph, (unsigned long long)stph[ph]);
     fclose(out_file);
