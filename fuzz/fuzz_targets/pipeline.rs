@@ -9,7 +9,9 @@
 //! - the pipeline asks only for rows inside the target;
 //! - where a draw succeeds, every pixel written passed the depth test (its
 //!   Z decreased) and carries the material's alpha; drawing the mesh again
-//!   changes nothing; the vertex-cached draw writes the same frame.
+//!   changes nothing; the vertex-cached draw writes the same frame, and so
+//!   do bands of 1 to 3 rows with each primitive set up once
+//!   (`MeshPass::draw_band_active`, a list of two slots).
 #![no_main]
 
 use fixel::camera::{look_at, CameraError, Projection};
@@ -18,8 +20,10 @@ use fixel::geom::Affine;
 use fixel::light::{Light, LightError, Lights, Material, Viewer};
 use fixel::mesh::{Mesh, MeshError};
 use fixel::pipeline::{
-    draw_mesh, draw_mesh_cached, Camera, DrawError, MeshDraw, Method, VertexSlot,
+    draw_mesh, draw_mesh_cached, ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass,
+    Method, VertexSlot,
 };
+use fixel::target::band::Band;
 use fixel::{Cull, Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
 use libfuzzer_sys::arbitrary::{self, Arbitrary};
 use libfuzzer_sys::fuzz_target;
@@ -171,6 +175,46 @@ impl Target for Checked {
     }
 }
 
+/// The frame drawn in bands with each primitive set up once (a list of two
+/// slots, so that most fill it and are taken up again) is `frame`, pixel for
+/// pixel, in bands of 1 to 3 rows.
+fn bands_equal_frame<M: Interpolation, const S: u32>(
+    raster: &Rasterizer<M, S>,
+    frame: &Checked,
+    camera: &Camera,
+    lights: &Lights<CAPACITY>,
+    draw: &MeshDraw<'_>,
+    background: Rgba,
+) {
+    let (w, h) = (frame.width, frame.height);
+    if w == 0 || h == 0 {
+        return; // No band of an empty frame.
+    }
+    let pass = MeshPass::new(raster, camera, lights, draw, w, h).expect("the full frame's pass");
+    for rows in 1..=3u16 {
+        let mut firsts = vec![0; draw.mesh.len()];
+        pass.first_rows(&mut firsts)
+            .expect("the full frame's bin pass");
+        let mut slots = [ActiveSlot::<M>::EMPTY; 2];
+        let mut active = ActiveList::new(&mut slots);
+        let mut storage = vec![RgbaZ::default(); usize::from(w) * usize::from(rows)];
+        for y0 in (0..h).step_by(usize::from(rows)) {
+            let mut band = Band::new(&mut storage, w, h, y0, rows).expect("a band of the frame");
+            band.clear(background);
+            pass.draw_band_active(raster, &mut band, &mut firsts, &mut active, None)
+                .expect("the full frame's draw");
+            for y in band.rows() {
+                assert_eq!(
+                    band.row(y),
+                    Some(frame.row(y)),
+                    "row {y} in bands of {rows}"
+                );
+            }
+        }
+        assert!(active.is_empty(), "primitives left after the frame");
+    }
+}
+
 fn vec3(v: [Num; 3]) -> [I32F32; 3] {
     v.map(Num::i32f32)
 }
@@ -244,6 +288,7 @@ fn run<M: Interpolation, const S: u32>(
         );
     }
     if result.is_ok() {
+        bands_equal_frame(&raster, &frame, camera, lights, draw, background);
         let before = frame.pixels.clone();
         let again = draw_mesh(&raster, &mut frame, camera, lights, draw);
         assert_eq!(again, result);
