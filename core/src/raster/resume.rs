@@ -13,15 +13,17 @@
 //! bit: the setup is the one-shot setup's over more rows (the steppers'
 //! word and origin come from the full frame's rectangle either way), and a
 //! paused walk holds exactly the state the one-shot walk has between two
-//! rows. The contract's pixel operations get their specialized loop, the
-//! others share the general one. Only steppers in 32-bit words are paused (a [`Paused`] is then
-//! 140 to 220 bytes); a triangle whose planes need 64-bit words gets
+//! rows (packed between bands: columns in 16 bits, signs and flags in
+//! bits). The contract's pixel operations get their specialized loop, the
+//! others share the general one. Only steppers in 32-bit words are paused
+//! (a [`Paused`] is then 130 to 190 bytes); a triangle whose planes need
+//! 64-bit words gets
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
 use super::lit::{Cull, IntensityShader, Position, INTENSITY_MAX};
 use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
-use super::traverse::Traversal;
+use super::traverse::{PackedTraversal, Traversal};
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
 use crate::target::band::RowWindow;
@@ -43,7 +45,7 @@ enum Paint {
 /// draw the rows below in the next band.
 #[derive(Clone, Copy, Debug)]
 pub struct Paused<M: Interpolation> {
-    walk: Traversal,
+    walk: PackedTraversal,
     z: Step<M>,
     /// The intensity planes (unused by a flat triangle).
     colors: [Step<M>; 3],
@@ -145,7 +147,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             return Ok(Started::Wide);
         };
         let mut paused = Paused {
-            walk: Traversal::new(setup.rect, setup.edges),
+            walk: Traversal::new(setup.rect, setup.edges).pack(),
             z,
             colors,
             paint,
@@ -196,23 +198,21 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
     #[inline(always)]
     fn run<W: Writer>(self, w: W) {
         let Self { paused, band, last } = self;
+        let mut walk = paused.walk.unpack();
         match paused.paint {
             Paint::Flat(color) => {
                 let shader = FlatShader(color);
                 let mut cursor: (Step<M>, [Step<M>; 0]) = (paused.z, []);
-                paused
-                    .walk
-                    .rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
+                walk.rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
                 paused.z = cursor.0;
             }
             Paint::Intensity(alpha) => {
                 let shader = IntensityShader(alpha);
                 let mut cursor = (paused.z, paused.colors);
-                paused
-                    .walk
-                    .rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
+                walk.rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
                 (paused.z, paused.colors) = cursor;
             }
         }
+        paused.walk = walk.pack();
     }
 }

@@ -252,12 +252,6 @@ impl Traversal {
         }
     }
 
-    /// Whether every row has been drawn.
-    #[inline(always)]
-    pub(crate) fn is_done(&self) -> bool {
-        self.y > self.y1
-    }
-
     /// Calls `shade` on the covered samples of the rows from the next one
     /// to `until` (or the rectangle's last, if sooner), with `cursor` (the
     /// attributes at the cursor's sample, moved with it), and moves on to
@@ -320,6 +314,92 @@ impl Traversal {
                 w.next_row();
             }
         }
+    }
+}
+
+/// A [`Traversal`] in fewer bytes, for the walks strip rendering keeps
+/// between bands ([`super::resume::Paused`]): 72 bytes instead of 112.
+///
+/// Columns fit an `i16`: the setup refuses a target wider than the guard
+/// band, `2 * GUARD_BAND <= 2^11` pixels, and every column a walk holds
+/// lies within one of the rectangle (`-1..=2^11`). The signs and flags take
+/// one bit each.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PackedTraversal {
+    /// `v`, `vx`, `vy` of each walker.
+    steps: [[i32; 3]; 3],
+    /// `col` and `limit` of each walker.
+    cols: [[i16; 2]; 3],
+    flat: [i32; 2],
+    /// `x0`, `x1`, `cursor_x`, `cursor_y`, `y`, `y1`.
+    place: [u16; 6],
+    /// Bits 0-2: walker k's `left`; 3-5: its `dir` is -1; 6: `mid_left`;
+    /// 7: `has_flat`.
+    flags: u8,
+}
+
+impl Traversal {
+    /// This walk in fewer bytes.
+    pub(crate) fn pack(&self) -> PackedTraversal {
+        let mut flags = u8::from(self.mid_left) << 6 | u8::from(self.has_flat) << 7;
+        let mut steps = [[0; 3]; 3];
+        let mut cols = [[0; 2]; 3];
+        for (k, w) in self.walkers.iter().enumerate() {
+            steps[k] = [w.v, w.vx, w.vy];
+            // Columns in -1..=2^11 (see PackedTraversal): exact in an i16.
+            cols[k] = [w.col as i16, w.limit as i16];
+            flags |= u8::from(w.left) << k | u8::from(w.dir < 0) << (3 + k);
+        }
+        PackedTraversal {
+            steps,
+            cols,
+            flat: [self.flat_e, self.flat_dy],
+            // x0, x1 and the cursor's column lie in 0..2^11.
+            place: [
+                self.x0 as u16,
+                self.x1 as u16,
+                self.cursor_x as u16,
+                self.cursor_y,
+                self.y,
+                self.y1,
+            ],
+            flags,
+        }
+    }
+}
+
+impl PackedTraversal {
+    /// The walk, as it was packed.
+    pub(crate) fn unpack(&self) -> Traversal {
+        let bit = |b: u32| self.flags >> b & 1 == 1;
+        let walker = |k: usize| Walker {
+            col: i32::from(self.cols[k][0]),
+            v: self.steps[k][0],
+            vx: self.steps[k][1],
+            vy: self.steps[k][2],
+            dir: if bit(3 + k as u32) { -1 } else { 1 },
+            limit: i32::from(self.cols[k][1]),
+            left: bit(k as u32),
+        };
+        let [x0, x1, cursor_x, cursor_y, y, y1] = self.place;
+        Traversal {
+            walkers: [walker(0), walker(1), walker(2)],
+            mid_left: bit(6),
+            flat_e: self.flat[0],
+            flat_dy: self.flat[1],
+            has_flat: bit(7),
+            x0: i32::from(x0),
+            x1: i32::from(x1),
+            cursor_x: i32::from(cursor_x),
+            cursor_y,
+            y,
+            y1,
+        }
+    }
+
+    /// Whether every row has been drawn.
+    pub(crate) fn is_done(&self) -> bool {
+        self.place[4] > self.place[5]
     }
 }
 

@@ -199,11 +199,11 @@ const REFERENCE_ROWS: u16 = 1;
 const REFERENCE_ROWS: u16 = 16;
 
 /// Slots of the reference scene's active list on the micro:bit: what its
-/// RAM holds beside the band, the bins and the pipeline's stack (30 would
-/// hold every primitive a row crosses; one the list has no room for is set
-/// up again band after band).
+/// RAM holds beside the band, the first rows and the pipeline's stack, with
+/// about 1 KB to spare (30 would hold every primitive a row crosses; one
+/// the list has no room for is set up again band after band).
 #[cfg(feature = "microbit")]
-const REFERENCE_SLOTS: usize = 20;
+const REFERENCE_SLOTS: usize = 26;
 /// Slots of the reference scene's active list on the LM3S6965: every
 /// primitive a row crosses ([`scene3d::ACTIVE_SLOTS`]).
 #[cfg(feature = "lm3s6965evb")]
