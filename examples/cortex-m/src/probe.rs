@@ -229,6 +229,12 @@ fn reference_lights(lit: bool, camera: &fixel::pipeline::Camera) -> Result<Light
     lights(ambient, light, viewer, lit, camera)
 }
 
+/// Slots of the probes' reference list: the probes' build (opt-level `s`,
+/// every scene) has less stack to spare than the reference build, and the
+/// frame, a ninth of the pixels, crosses fewer primitives a row.
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+const PROBE_SLOTS: usize = 8;
+
 /// The reference scene with `method`, ambient or `lit`, in bands with row
 /// bins as the board draws it: its colors' hash.
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
@@ -245,7 +251,7 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     let rows = crate::REFERENCE_ROWS;
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
-    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; crate::REFERENCE_SLOTS];
+    let mut active = [fixel::pipeline::ActiveSlot::EMPTY; PROBE_SLOTS];
     let mut hash = Fnv1a::new();
     let binning = Binning {
         firsts: &mut firsts,
