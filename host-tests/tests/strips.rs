@@ -221,16 +221,20 @@ enum Vertices {
     /// primitives find it full and are taken up again band after band, and
     /// a cache kept between the bands.
     ActiveTight,
+    /// [`Vertices::Active`] with no slot at all: every primitive that goes
+    /// on below its first band is taken up again in each band.
+    ActiveNone,
 }
 
 /// Every way of drawing a band, for the tests that cycle through them.
-const ALL_VERTICES: [Vertices; 6] = [
+const ALL_VERTICES: [Vertices; 7] = [
     Vertices::Uncached,
     Vertices::Kept,
     Vertices::PerBand,
     Vertices::Binned,
     Vertices::Active,
     Vertices::ActiveTight,
+    Vertices::ActiveNone,
 ];
 
 /// The active list of [`Vertices::Active`].
@@ -397,9 +401,19 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         &mut tight[k],
                         Some(&mut caches[k]),
                     ),
+                    Vertices::ActiveNone => pass.draw_band_active(
+                        &raster,
+                        &mut band,
+                        &mut active_bins[k],
+                        &mut ActiveList::new(&mut []),
+                        None,
+                    ),
                 }
                 .unwrap();
-                if matches!(vertices, Vertices::Active | Vertices::ActiveTight) {
+                if matches!(
+                    vertices,
+                    Vertices::Active | Vertices::ActiveTight | Vertices::ActiveNone
+                ) {
                     active_set_up[k] += stats.set_up;
                     active_again[k] += stats.again;
                     set_up_total += stats.set_up;
@@ -436,7 +450,10 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
             assert_rows_equal(&band, &full, w, &what);
             bands += 1;
         }
-        if matches!(vertices, Vertices::Active | Vertices::ActiveTight) {
+        if matches!(
+            vertices,
+            Vertices::Active | Vertices::ActiveTight | Vertices::ActiveNone
+        ) {
             for (k, (list, tight)) in lists.iter().zip(&tight).enumerate() {
                 assert!(
                     list.is_empty() && tight.is_empty(),

@@ -48,6 +48,7 @@ pub(crate) struct Rect {
 /// `|e| < 2^31` (see [`Edge`]), so `v` (`e` or `-e - 1`) fits an `i32`; so
 /// do `vx = ±step_x` and `vy = ±step_y` (below `2^23`).
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(test, derive(PartialEq, Eq))]
 struct Walker {
     col: i32,
     v: i32,
@@ -164,6 +165,7 @@ pub(crate) fn traverse<T, A>(
 /// are ever visited, which is what the steppers' range checks cover. The
 /// cursor is the caller's, so that it can keep it apart between calls.
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(test, derive(PartialEq, Eq))]
 pub(crate) struct Traversal {
     /// A left boundary first, a right one last, and between them the third
     /// edge, on the side `mid_left` says: a triangle has one or two edges on
@@ -419,5 +421,53 @@ fn span<A: Attributes>(row: &mut [RgbaZ], start: &A, shade: &mut impl FnMut(&mut
     for i in 0..row.len() {
         shade(&mut row[i], &a);
         a.step_x();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Packing keeps every field, at the ends of the ranges the walks hold:
+    /// columns one outside a rectangle of the guard band's widest target
+    /// (`-1..=2^11`), edge values and steps of both signs, both directions
+    /// and every flag.
+    #[test]
+    fn packing_keeps_the_walk() {
+        let ends = [-1, 0, 1, 2047, 2048];
+        let values = [i32::MIN, -(1 << 23), -1, 0, 1, 1 << 23, i32::MAX];
+        let mut k = 0usize;
+        for &col in &ends {
+            for &limit in &ends {
+                for &v in &values {
+                    k += 1;
+                    let walker = |j: usize| Walker {
+                        col,
+                        v: v.wrapping_add(j as i32),
+                        vx: values[(k + j) % values.len()],
+                        vy: values[(k + 2 * j) % values.len()],
+                        dir: if (k + j) % 2 == 0 { 1 } else { -1 },
+                        limit,
+                        left: (k >> j) % 2 == 0,
+                    };
+                    let walk = Traversal {
+                        walkers: [walker(0), walker(1), walker(2)],
+                        mid_left: k % 3 == 0,
+                        flat_e: v,
+                        flat_dy: values[k % values.len()],
+                        has_flat: k % 5 == 0,
+                        x0: 0,
+                        x1: 2047,
+                        cursor_x: (k % 2048) as i32,
+                        cursor_y: (k % 65535) as u16,
+                        y: 65534,
+                        y1: (k % 300) as u16,
+                    };
+                    let back = walk.pack().unpack();
+                    assert_eq!(back, walk, "walk {k}");
+                    assert_eq!(walk.pack().is_done(), walk.y > walk.y1);
+                }
+            }
+        }
     }
 }
