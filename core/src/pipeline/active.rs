@@ -339,17 +339,20 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             prev: NIL,
             cur: active.head,
         };
-        // The triangle of the first waiting entry: most triangles of a band
-        // have none before them, and are passed over with two comparisons.
+        // The triangle of the first waiting entry: the waiting entries of
+        // the triangles before an arrival are resumed before it is taken
+        // up, so the band draws in mesh order.
         let mut waiting = active.triangle_at(at.cur);
-        for (k, first) in firsts.iter_mut().enumerate() {
+        let mut from = 0;
+        while let Some(k) = next_arrival(firsts, from, window) {
+            from = k + 1;
             if waiting < k {
                 active.resume_before(k, band, &mut at);
                 waiting = active.triangle_at(at.cur);
             }
-            if *first < window.0 || *first >= window.1 {
-                continue;
-            }
+            let Some(first) = firsts.get_mut(k) else {
+                break;
+            };
             // Whether a primitive of the triangle could not be paused: its
             // pieces are then drawn in this band alone, and the triangle is
             // taken up again in the next.
@@ -412,6 +415,20 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         active.resume_before(usize::MAX, band, &mut at);
         Ok(stats)
     }
+}
+
+/// The first triangle from `from` on whose first row lies in `window`
+/// (`first .. end`): the band's arrivals, found by one comparison a
+/// triangle. Never inlined: the scan has the registers to itself.
+#[inline(never)]
+fn next_arrival(firsts: &[u16], from: usize, window: (u16, u16)) -> Option<usize> {
+    let rows = window.1.wrapping_sub(window.0);
+    // f - first wraps past `rows` for every f below `first`.
+    let k = firsts
+        .get(from..)?
+        .iter()
+        .position(|&f| f.wrapping_sub(window.0) < rows)?;
+    Some(from + k)
 }
 
 /// Adds `b`'s counts to `a`'s.
