@@ -117,7 +117,7 @@ impl<M: Interpolation> ActiveSlot<M> {
 /// caller storage: one [`ActiveSlot`] a primitive held at once (at most
 /// 65,535 are used).
 ///
-/// A slot takes 150 to 240 bytes (the exact mode's steppers are the larger;
+/// A slot takes about 130 to 200 bytes (the exact mode's steppers are the larger;
 /// `core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
 /// mesh pass at a time: empty it with [`ActiveList::clear`] before the first
 /// band of each frame.
@@ -202,14 +202,13 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
     /// Holds `paused` of `triangle` after the slot `at` (first for `NIL`);
     /// returns its slot, `None` (nothing kept) when every slot is taken.
     fn insert_after(&mut self, at: u16, triangle: usize, paused: Paused<M>) -> Option<u16> {
-        let free = self.free;
+        let (free, next) = (self.free, self.next_of(at));
         let slot = self.slots.get_mut(usize::from(free))?;
         self.free = slot.next;
-        slot.entry = Some(Entry { triangle, paused });
-        let next = self.next_of(at);
-        if let Some(slot) = self.slots.get_mut(usize::from(free)) {
-            slot.next = next;
-        }
+        *slot = ActiveSlot {
+            entry: Some(Entry { triangle, paused }),
+            next,
+        };
         self.link(at, free);
         self.len += 1;
         self.peak = self.peak.max(self.len);
@@ -241,14 +240,6 @@ struct Cursor {
 }
 
 impl<M: Interpolation> ActiveList<'_, M> {
-    /// The triangle of the entry in slot `at`, `usize::MAX` for none.
-    fn triangle_at(&self, at: u16) -> usize {
-        match self.slots.get(usize::from(at)) {
-            Some(ActiveSlot { entry: Some(e), .. }) => e.triangle,
-            _ => usize::MAX,
-        }
-    }
-
     /// Resumes into `band`, in order, the waiting entries whose triangles
     /// come before `triangle` in the mesh; those done are freed.
     fn resume_before(&mut self, triangle: usize, band: &mut Band<'_>, at: &mut Cursor) {
@@ -339,17 +330,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             prev: NIL,
             cur: active.head,
         };
-        // The triangle of the first waiting entry: the waiting entries of
-        // the triangles before an arrival are resumed before it is taken
-        // up, so the band draws in mesh order.
-        let mut waiting = active.triangle_at(at.cur);
         let mut from = 0;
         while let Some(k) = next_arrival(firsts, from, window) {
             from = k + 1;
-            if waiting < k {
-                active.resume_before(k, band, &mut at);
-                waiting = active.triangle_at(at.cur);
-            }
+            // The waiting entries of the triangles before this one first, so
+            // that the band draws in mesh order.
+            active.resume_before(k, band, &mut at);
             let Some(first) = firsts.get_mut(k) else {
                 break;
             };
@@ -368,7 +354,6 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     again = true;
                     return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
                 }
-                set_up += 1;
                 let started = start_primitive(
                     raster,
                     &mut *band,
@@ -377,7 +362,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     &self.shader,
                     &self.options,
                 )?;
-                Ok(match started {
+                let kept = match started {
+                    Started::Wide => {
+                        again = true;
+                        return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
+                    }
                     Started::Culled => false,
                     Started::Done => true,
                     Started::Paused(paused) => {
@@ -387,12 +376,9 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                         }
                         true
                     }
-                    Started::Wide => {
-                        again = true;
-                        set_up -= 1;
-                        self.draw_in_band(raster, &mut *band, prim, &mut set_up)?
-                    }
-                })
+                };
+                set_up += 1;
+                Ok(kept)
             };
             let frame = self.run_range(corners, k..k + 1, |_| false, |_, _| true, visit)?;
             add(&mut stats.frame, &frame);

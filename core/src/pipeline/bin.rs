@@ -153,12 +153,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     /// [`MeshPass::for_each`] (the bins of the triangles from it on are
     /// empty).
     pub fn bin(&self, bins: &mut [RowSpan]) -> Result<DrawStats, DrawError> {
-        let n = self.draw.mesh.indices().len();
-        let bins = bins
-            .get_mut(..n)
-            .ok_or(DrawError::BinsTooSmall { needed: n })?;
-        bins.fill(RowSpan::EMPTY);
-        self.bin_into(Cell::from_mut(bins).as_slice_of_cells(), RowSpan::union)
+        self.bin_into(self.bin_cells(bins, RowSpan::EMPTY)?, RowSpan::union)
     }
 
     /// [`MeshPass::bin`] keeping each triangle's first row alone (2 bytes a
@@ -169,13 +164,23 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ///
     /// As [`MeshPass::bin`].
     pub fn first_rows(&self, firsts: &mut [u16]) -> Result<DrawStats, DrawError> {
+        let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
+        self.bin_into(self.bin_cells(firsts, u16::MAX)?, first)
+    }
+
+    /// The first entry of `out` for every mesh triangle, set to `empty`, as
+    /// cells for the bin pass.
+    fn bin_cells<'b, T: Copy>(
+        &self,
+        out: &'b mut [T],
+        empty: T,
+    ) -> Result<&'b [Cell<T>], DrawError> {
         let n = self.draw.mesh.indices().len();
-        let firsts = firsts
+        let out = out
             .get_mut(..n)
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
-        firsts.fill(u16::MAX);
-        let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
-        self.bin_into(Cell::from_mut(firsts).as_slice_of_cells(), first)
+        out.fill(empty);
+        Ok(Cell::from_mut(out).as_slice_of_cells())
     }
 
     /// The bin pass: `out[k]` becomes `merge(out[k], rows)` for the rows of

@@ -23,7 +23,7 @@
 //! RAM: the mesh is 86 x 12 (positions) + 86 x 12 (normals) + 168 x 6
 //! (indices) = 3,072 bytes, the band 3,072 bytes, both on the stack of
 //! [`Hashes3d::compute`], and [`banded_hash`]'s first rows (336 bytes) and
-//! active list ([`SPHERE_ACTIVE_SLOTS`] slots of about 240 bytes); no vertex
+//! active list ([`SPHERE_ACTIVE_SLOTS`] slots of about 200 bytes); no vertex
 //! cache, so each triangle's vertices are projected and lit when it is set
 //! up, once a frame.
 //!
