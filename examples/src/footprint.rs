@@ -22,7 +22,7 @@
 //! - the lights, `size_of::<Lights<L>>()`.
 //!
 //! The sizes are those of the host that runs the tool. [`RgbaZ`], [`Rgba`],
-//! [`VertexSlot`] (14 bytes, asserted at compile time), [`RowSpan`] and the
+//! [`VertexSlot`] (16 bytes, asserted at compile time), [`RowSpan`] and the
 //! mesh element types have the same size on every target; [`Lights`] holds
 //! `i64` and `usize` fields, so on a 32-bit Cortex-M it can be smaller
 //! (never larger) than reported here.
@@ -574,7 +574,7 @@ pub fn markdown(rows: &[Footprint], flash: &FlashResult) -> String {
     out.push_str(
         "\nThe front plane of double buffering (`fixel::DoubleBuffer`) is modelled as 4 bytes \
          (Rgba) a pixel over the whole frame; a front of display colors such as Rgb565 takes \
-         less. VertexSlot is 14 bytes on every target; Lights holds i64 and usize \
+         less. VertexSlot is 16 bytes on every target; Lights holds i64 and usize \
          fields: on a 32-bit target it can be smaller than on this host, never larger. \
          Row bins (bands only) are one \
          RowSpan a triangle, filled by `MeshPass::bin` so that each band visits only the \

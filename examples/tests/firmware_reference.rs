@@ -114,11 +114,14 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
         let mut firsts = vec![0; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
-        for rows in [1, 2, 7, 16, 240] {
+        // Caches of the micro:bit's 64 slots, one slot and 3 (most vertices
+        // computed again), one slot a vertex.
+        for (rows, slots) in [(1, 64), (2, 1), (7, 3), (16, 482), (240, 64)] {
             let mesh = sphere.mesh();
             let binning = Binning {
                 firsts: &mut firsts,
                 slots: &mut active,
+                cache: &mut cache[..slots],
             };
             let once = reference::banded_hash(mesh, method, rows, &mut storage, binning);
             assert_eq!(
@@ -148,10 +151,11 @@ fn fast_bands_and_full_frames_hash_as_fixel_render_fast() {
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
         let mut firsts = vec![0; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Fast>::EMPTY; scene3d::ACTIVE_SLOTS];
-        for rows in [1, 7, 16, 240] {
+        for (rows, slots) in [(1, 64), (7, 1), (16, 3), (240, 482)] {
             let binning = Binning {
                 firsts: &mut firsts,
                 slots: &mut active,
+                cache: &mut cache[..slots],
             };
             let once = reference::banded_hash_fast(mesh, method, rows, &mut storage, binning);
             assert_eq!(
@@ -207,7 +211,7 @@ fn the_active_list_never_fills() {
         let mut frame = FrameBuf::new(&mut full, 320, 240).unwrap();
         let drawn = draw_mesh(&scene3d::RASTER, &mut frame, camera, lights, draw).unwrap();
         let mut firsts = vec![0; reference::TRIANGLES];
-        pass.first_rows(&mut firsts).unwrap();
+        pass.first_rows(&mut firsts, None).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         let mut active = ActiveList::new(&mut slots);
         let mut storage = vec![RgbaZ::default(); 320];

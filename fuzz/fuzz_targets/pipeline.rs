@@ -177,7 +177,9 @@ impl Target for Checked {
 
 /// The frame drawn in bands with each primitive set up once (a list of two
 /// slots, so that most fill it and are taken up again) is `frame`, pixel for
-/// pixel, in bands of 1 to 3 rows.
+/// pixel, in bands of 1 to 3 rows, with a vertex cache of 1 to 3 slots
+/// (fewer than most meshes' vertices) shared by the first rows and the
+/// bands.
 fn bands_equal_frame<M: Interpolation, const S: u32>(
     raster: &Rasterizer<M, S>,
     frame: &Checked,
@@ -193,7 +195,8 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
     let pass = MeshPass::new(raster, camera, lights, draw, w, h).expect("the full frame's pass");
     for rows in 1..=3u16 {
         let mut firsts = vec![0; draw.mesh.len()];
-        pass.first_rows(&mut firsts)
+        let mut cache = vec![VertexSlot::EMPTY; usize::from(rows)];
+        pass.first_rows(&mut firsts, Some(&mut cache))
             .expect("the full frame's bin pass");
         let mut slots = [ActiveSlot::<M>::EMPTY; 2];
         let mut active = ActiveList::new(&mut slots);
@@ -201,8 +204,14 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
         for y0 in (0..h).step_by(usize::from(rows)) {
             let mut band = Band::new(&mut storage, w, h, y0, rows).expect("a band of the frame");
             band.clear(background);
-            pass.draw_band_active(raster, &mut band, &mut firsts, &mut active, None)
-                .expect("the full frame's draw");
+            pass.draw_band_active(
+                raster,
+                &mut band,
+                &mut firsts,
+                &mut active,
+                Some(&mut cache),
+            )
+            .expect("the full frame's draw");
             for y in band.rows() {
                 assert_eq!(
                     band.row(y),

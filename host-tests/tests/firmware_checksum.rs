@@ -182,7 +182,7 @@ fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
         let drawn = draw_mesh(&scene3d::RASTER, &mut *frame, &camera, &lights, &draw).unwrap();
         let pass = MeshPass::new(&scene3d::RASTER, &camera, &lights, &draw, w, h).unwrap();
         let mut firsts = vec![0; scene3d::COUNTS.triangles];
-        pass.first_rows(&mut firsts).unwrap();
+        pass.first_rows(&mut firsts, None).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; 9];
         let mut active = ActiveList::new(&mut slots);
         let mut storage = vec![fixel::RgbaZ::default(); scene3d::BAND_PIXELS];

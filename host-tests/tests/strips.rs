@@ -215,19 +215,28 @@ enum Vertices {
     Binned,
     /// Binned, each primitive set up once a frame and paused in a list
     /// large enough for every scene here ([`MeshPass::draw_band_active`]),
-    /// no cache.
+    /// with a cache of [`FEW_SLOTS`] (4 used) shared by the first rows and
+    /// the bands.
     Active,
     /// [`Vertices::Active`] with a list of two entries, so that most
     /// primitives find it full and are taken up again band after band, and
     /// a cache kept between the bands.
     ActiveTight,
     /// [`Vertices::Active`] with no slot at all: every primitive that goes
-    /// on below its first band is taken up again in each band.
+    /// on below its first band is taken up again in each band; no cache.
     ActiveNone,
+    /// A cache of 3 slots a mesh (2 used: most vertices are computed again,
+    /// and often two of a triangle's take turns in one slot), cleared once
+    /// a frame and kept between bands.
+    Few,
 }
 
+/// The cache of [`Vertices::Active`]: fewer slots than most meshes here
+/// have vertices, not a power of two.
+const FEW_SLOTS: usize = 5;
+
 /// Every way of drawing a band, for the tests that cycle through them.
-const ALL_VERTICES: [Vertices; 7] = [
+const ALL_VERTICES: [Vertices; 8] = [
     Vertices::Uncached,
     Vertices::Kept,
     Vertices::PerBand,
@@ -235,6 +244,7 @@ const ALL_VERTICES: [Vertices; 7] = [
     Vertices::Active,
     Vertices::ActiveTight,
     Vertices::ActiveNone,
+    Vertices::Few,
 ];
 
 /// The active list of [`Vertices::Active`].
@@ -343,17 +353,23 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
             .iter()
             .map(|d| vec![VertexSlot::EMPTY; d.mesh.positions().len()])
             .collect();
-        for (pass, cache) in passes.iter().zip(&mut caches) {
-            pass.clear_cache(cache).unwrap();
+        let mut few = vec![vec![VertexSlot::EMPTY; 3]; passes.len()];
+        let mut small = vec![vec![VertexSlot::EMPTY; FEW_SLOTS]; passes.len()];
+        for (k, pass) in passes.iter().enumerate() {
+            pass.clear_cache(&mut caches[k]).unwrap();
+            pass.clear_cache(&mut few[k]).unwrap();
+            pass.clear_cache(&mut small[k]).unwrap();
         }
         // The first rows of the active path, the bins' first rows (it moves
         // the triangles it takes up again).
         let mut active_bins: Vec<Vec<u16>> = passes
             .iter()
             .zip(&bins)
-            .map(|(p, b)| {
+            .zip(&mut small)
+            .map(|((p, b), small)| {
                 let mut firsts = vec![0; b.len()];
-                p.first_rows(&mut firsts).unwrap();
+                let cache = (vertices == Vertices::Active).then_some(&mut small[..]);
+                p.first_rows(&mut firsts, cache).unwrap();
                 let from_bins: Vec<u16> = b
                     .iter()
                     .map(|r| r.rows().map_or(u16::MAX, |r| r.0))
@@ -392,7 +408,7 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         &mut band,
                         &mut active_bins[k],
                         &mut lists[k],
-                        None,
+                        Some(&mut small[k]),
                     ),
                     Vertices::ActiveTight => pass.draw_band_active(
                         &raster,
@@ -408,6 +424,7 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         &mut ActiveList::new(&mut []),
                         None,
                     ),
+                    Vertices::Few => pass.draw_band(&raster, &mut band, Some(&mut few[k])),
                 }
                 .unwrap();
                 if matches!(

@@ -61,7 +61,7 @@
 //! // is empty); then the bands, top to bottom.
 //! let pass = MeshPass::new(&raster, &camera, &lights, &draw, 32, 24).unwrap();
 //! let mut firsts = [0; 2];
-//! pass.first_rows(&mut firsts).unwrap();
+//! pass.first_rows(&mut firsts, None).unwrap();
 //! let mut slots = [ActiveSlot::<Fast>::EMPTY; 4];
 //! let mut active = ActiveList::new(&mut slots);
 //! let mut storage = [RgbaZ::default(); 32 * 2];
@@ -81,12 +81,17 @@
 use super::shade::start_primitive;
 use super::strip::{sample_rows, BandStats};
 use super::VertexSlot;
-use super::{Cached, Corners, DrawError, DrawStats, MeshPass, Primitive, Uncached};
+use super::{Corners, DrawError, DrawStats, MeshPass, Primitive};
 use crate::raster::{Interpolation, Paused, Rasterizer, Started};
 use crate::target::band::{Band, RowWindow};
 
 /// No slot: the end of a chain.
 const NIL: u16 = u16::MAX;
+
+/// Slots of the vertex cache [`MeshPass::draw_band_active`] and
+/// [`MeshPass::first_rows`] keep on their stack when given none (64
+/// bytes): most triangles find their other corners there.
+pub const BAND_CACHE: usize = 4;
 
 /// A paused primitive and the mesh triangle it belongs to.
 #[derive(Clone, Copy, Debug)]
@@ -275,8 +280,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     /// to bottom, each starting at the row after the last one's, with the
     /// same `firsts` and `active` (both change: a triangle that could not be
     /// paused is moved to the next band in `firsts`). With `Some(cache)`
-    /// ([`MeshPass::clear_cache`] once a frame too) a vertex shared by
-    /// triangles arriving in different bands is projected and lit once.
+    /// ([`MeshPass::clear_cache`] once a frame too, the cache
+    /// [`MeshPass::first_rows`] filled) a vertex shared by triangles
+    /// arriving in different bands is projected and lit once while the
+    /// cache keeps it (any number of slots from one, [`VertexSlot`]); with
+    /// `None` the band has a cache of its own of [`BAND_CACHE`] slots (on
+    /// its stack, emptied at every call).
     ///
     /// Returns the statistics of the triangles taken up in this band
     /// ([`BandStats::frame`]) and the primitives set up
@@ -303,13 +312,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         let firsts = firsts
             .get_mut(..n)
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
-        match cache {
-            Some(cache) => {
-                let slots = self.slots(cache)?;
-                self.band_active(raster, band, firsts, active, &mut Cached(slots))
-            }
-            None => self.band_active(raster, band, firsts, active, &mut Uncached(None)),
-        }
+        // One kind of corners: a single copy of the band loop in the
+        // firmware's flash.
+        let mut own = [VertexSlot::EMPTY; BAND_CACHE];
+        let mut cached = self.cached(cache.unwrap_or(&mut own))?;
+        self.band_active(raster, band, firsts, active, &mut cached)
     }
 
     /// [`MeshPass::draw_band_active`] with the vertices from `corners`.

@@ -6,7 +6,7 @@
 //! mesh 60 times. [`MeshPass::bin`] projects it once and keeps, for each
 //! triangle, the rows of samples it can cover ([`RowSpan`], 4 bytes a
 //! triangle: 3,840 bytes for the 960 triangles of the reference sphere,
-//! against 14 bytes a vertex, 6,748 for its 482 vertices, for the vertex
+//! against 16 bytes a vertex, 7,712 for its 482 vertices, for a whole vertex
 //! cache);
 //! [`MeshPass::draw_band_binned`] then visits only the triangles whose rows
 //! meet the band, so each triangle is projected once more for each band it
@@ -70,7 +70,7 @@ use core::cell::Cell;
 
 use super::corner::area2;
 use super::strip::{sample_rows, BandStats};
-use super::{DrawError, DrawStats, MeshPass, Uncached, VertexSlot};
+use super::{Corners, DrawError, DrawStats, MeshPass, Uncached, VertexSlot};
 use crate::raster::{Interpolation, Position, Rasterizer};
 use crate::target::band::{Band, RowWindow};
 
@@ -153,19 +153,36 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     /// [`MeshPass::for_each`] (the bins of the triangles from it on are
     /// empty).
     pub fn bin(&self, bins: &mut [RowSpan]) -> Result<DrawStats, DrawError> {
-        self.bin_into(self.bin_cells(bins, RowSpan::EMPTY)?, RowSpan::union)
+        let cells = self.bin_cells(bins, RowSpan::EMPTY)?;
+        self.bin_into(cells, RowSpan::union, &mut Uncached(None))
     }
 
     /// [`MeshPass::bin`] keeping each triangle's first row alone (2 bytes a
     /// triangle, `u16::MAX` for none), what [`MeshPass::draw_band_active`]
     /// reads: 1,920 bytes for the 960 triangles of the reference sphere.
     ///
+    /// With `Some(cache)` the vertices are projected into the cache the
+    /// bands then read (clear it with [`MeshPass::clear_cache`] first, once
+    /// a frame): a vertex shared by triangles close together in the mesh is
+    /// projected once, and the bands find it there. Any number of slots
+    /// from one up ([`VertexSlot`]); with `None`, a cache of
+    /// [`BAND_CACHE`](super::BAND_CACHE) slots on the stack.
+    ///
     /// # Errors
     ///
-    /// As [`MeshPass::bin`].
-    pub fn first_rows(&self, firsts: &mut [u16]) -> Result<DrawStats, DrawError> {
+    /// As [`MeshPass::bin`], and [`DrawError::CacheTooSmall`] for an empty
+    /// cache.
+    pub fn first_rows(
+        &self,
+        firsts: &mut [u16],
+        cache: Option<&mut [VertexSlot]>,
+    ) -> Result<DrawStats, DrawError> {
         let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
-        self.bin_into(self.bin_cells(firsts, u16::MAX)?, first)
+        let cells = self.bin_cells(firsts, u16::MAX)?;
+        // One kind of corners, as in the band loop.
+        let mut own = [VertexSlot::EMPTY; super::BAND_CACHE];
+        let mut cached = self.cached(cache.unwrap_or(&mut own))?;
+        self.bin_into(cells, first, &mut cached)
     }
 
     /// The first entry of `out` for every mesh triangle, set to `empty`, as
@@ -184,11 +201,13 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     }
 
     /// The bin pass: `out[k]` becomes `merge(out[k], rows)` for the rows of
-    /// each primitive of triangle `k` the rasterizer would keep.
+    /// each primitive of triangle `k` the rasterizer would keep, the
+    /// vertices from `corners`.
     fn bin_into<T: Copy>(
         &self,
         out: &[Cell<T>],
         merge: impl Fn(T, RowSpan) -> T,
+        corners: &mut impl Corners<L, STEPS, TABLE>,
     ) -> Result<DrawStats, DrawError> {
         let set = |k: usize, span: RowSpan| {
             if let Some(bin) = out.get(k) {
@@ -209,7 +228,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             }
             Ok(kept)
         };
-        self.run(&mut Uncached(None), |_| false, wanted, visit)
+        self.run(corners, |_| false, wanted, visit)
     }
 
     /// [`MeshPass::draw_band`] over the triangles whose `bins` (from

@@ -198,22 +198,47 @@ pub(crate) fn area2(p: &[Position; 3], s: u32) -> i64 {
 }
 
 /// A cache entry for one mesh vertex, for
-/// [`MeshPass::for_each_cached`](super::MeshPass::for_each_cached):
-/// each vertex shared by several triangles is transformed, projected and
-/// lit once. 14 bytes an entry: the snapped position and depth, the
-/// outcode and the Gouraud intensity; what clipping, flat faces and Phong
-/// need besides is recomputed from the mesh vertex.
+/// [`MeshPass::for_each_cached`](super::MeshPass::for_each_cached) and
+/// the band paths: each vertex shared by several triangles is transformed,
+/// projected and lit once while it stays in the cache. 16 bytes an entry:
+/// the snapped position and depth, the outcode, the Gouraud intensity and
+/// the vertex's index (a cache of fewer slots than the mesh has vertices
+/// holds each vertex in one slot, in turn with others); what clipping, flat
+/// faces and Phong need besides is recomputed from the mesh vertex.
+///
+/// The whole-frame paths ([`MeshPass::for_each_cached`](super::MeshPass::for_each_cached),
+/// [`draw_mesh_cached`](super::draw_mesh_cached)) take one slot a mesh
+/// vertex. The others ([`MeshPass::for_each_reusing`](super::MeshPass::for_each_reusing),
+/// the band paths and [`MeshPass::first_rows`](super::MeshPass::first_rows))
+/// take any number from one up: with fewer slots than vertices, `2^k` of
+/// them used, vertex `i` lives in slot `i mod 2^k` until another vertex
+/// needs it. The frame is the same, bit for bit (a vertex computed again
+/// is computed by the same functions), for a fraction of the RAM, and the
+/// triangles that share vertices and come close together in the mesh (a
+/// tessellated surface's, row by row) find them still there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct VertexSlot(pub(crate) Corner);
+pub struct VertexSlot {
+    pub(crate) corner: Corner,
+    /// The mesh vertex held, unless the corner is empty.
+    pub(crate) vertex: u16,
+}
 
 impl VertexSlot {
     /// An empty slot.
-    pub const EMPTY: Self = Self(Corner::EMPTY);
+    pub const EMPTY: Self = Self {
+        corner: Corner::EMPTY,
+        vertex: 0,
+    };
+
+    /// Whether the slot holds mesh vertex `i`.
+    pub(crate) fn holds(&self, i: usize) -> bool {
+        !self.corner.is_empty() && usize::from(self.vertex) == i
+    }
 }
 
-// 14 bytes on every target: seven `u16`-sized fields, no pointer or
+// 16 bytes on every target: eight `u16`-sized fields, no pointer or
 // `usize` (the firmware's thumbv6m build checks it too).
-const _: () = assert!(core::mem::size_of::<VertexSlot>() == 14);
+const _: () = assert!(core::mem::size_of::<VertexSlot>() == 16);
 
 impl Default for VertexSlot {
     fn default() -> Self {
@@ -292,7 +317,7 @@ mod tests {
     }
 
     #[test]
-    fn a_slot_is_14_bytes() {
-        assert_eq!(core::mem::size_of::<VertexSlot>(), 14);
+    fn a_slot_is_16_bytes() {
+        assert_eq!(core::mem::size_of::<VertexSlot>(), 16);
     }
 }

@@ -77,7 +77,7 @@ use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
-pub use active::{ActiveList, ActiveSlot};
+pub use active::{ActiveList, ActiveSlot, BAND_CACHE};
 pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
@@ -154,7 +154,9 @@ pub enum DrawError {
     /// This build does not carry the shading method (its cargo feature
     /// is off).
     MethodDisabled(Method),
-    /// The vertex cache has fewer slots than the mesh has vertices.
+    /// The vertex cache has no slot (for a mesh with vertices), or fewer
+    /// slots than the mesh has vertices where each needs one of its own
+    /// ([`MeshPass::for_each_cached`]).
     CacheTooSmall {
         /// The slots needed.
         needed: usize,
@@ -456,22 +458,47 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         cache: &mut [VertexSlot],
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        let cache = self.slots(cache)?;
+        let n = self.draw.mesh.positions().len();
+        let cache = cache
+            .get_mut(..n)
+            .ok_or(DrawError::CacheTooSmall { needed: n })?;
         cache.fill(VertexSlot::EMPTY);
-        self.run(&mut Cached(cache), |_| false, |_, _| true, visit)
+        self.run(&mut self.cached(cache)?, |_| false, |_, _| true, visit)
     }
 
-    /// The first slot of `cache` for every mesh vertex.
-    fn slots<'c>(&self, cache: &'c mut [VertexSlot]) -> Result<&'c mut [VertexSlot], DrawError> {
+    /// `cache` as this pass's vertex cache: one slot a mesh vertex when it
+    /// has as many, else `2^k` slots (the most it has), vertex `i` in slot
+    /// `i mod 2^k`.
+    fn cached<'c>(&self, cache: &'c mut [VertexSlot]) -> Result<Cached<'c>, DrawError> {
         let n = self.draw.mesh.positions().len();
-        cache
-            .get_mut(..n)
-            .ok_or(DrawError::CacheTooSmall { needed: n })
+        let len = cache.len();
+        let mask = if len >= n {
+            usize::MAX
+        } else if len > 0 {
+            // 2^ilog2(len) <= len: every masked index is in the cache.
+            (1 << len.ilog2()) - 1
+        } else {
+            return Err(DrawError::CacheTooSmall { needed: 1 });
+        };
+        Ok(Cached { slots: cache, mask })
     }
 
     /// Mesh vertex `i` projected, unlit (normal and intensity zero).
     fn project(&self, i: usize) -> Option<ClipVertex> {
         self.tf.project(*self.draw.mesh.positions().get(i)?)
+    }
+
+    /// Puts mesh vertex `i`, projected, into the cache slot `slot`.
+    /// Never inlined: the projected vertex stays in this frame, read where
+    /// it lies (moving it out of its `Option` copies 80 bytes twice on the
+    /// M0).
+    #[inline(never)]
+    fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
+        let v = self.project(i);
+        slot.corner = self.corner(v.as_ref()?);
+        // Mesh indices are `u16`: so is every vertex used.
+        slot.vertex = u16::try_from(i).ok()?;
+        Some(())
     }
 
     /// The screen corner of projected vertex `v`.
@@ -614,33 +641,52 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 continue;
             }
             stats.clipped += 1;
-            let mut v = corners.vertices(self, idx).ok_or(out_of_range)?;
-            let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
-            let poly = clip_polygon_to(v, &self.planes);
-            for j in 1..poly.len().saturating_sub(1) {
-                let vertices = [poly[0], poly[j], poly[j + 1]];
-                let snapped = vertices
-                    .map(|v| snap_in_band(&v.clip, self.width, self.height, self.subpixel_bits));
-                let [Some(p0), Some(p1), Some(p2)] = snapped else {
-                    // w <= 0 cannot survive near-plane clipping; a piece
-                    // that somehow does is dropped rather than drawn wrapped.
-                    stats.culled += 1;
-                    continue;
-                };
-                let prim = Primitive {
-                    triangle: k,
-                    positions: [p0, p1, p2],
-                    shading: self.vertex_shading(&vertices, flat),
-                    clipped: true,
-                };
-                if visit(&prim)? {
-                    stats.drawn += 1;
-                } else {
-                    stats.culled += 1;
-                }
-            }
+            self.run_clipped(corners, k, idx, &mut stats, &mut visit)?;
         }
         Ok(stats)
+    }
+
+    /// [`MeshPass::run_range`]'s triangle `k` (mesh vertices `idx`) that
+    /// needs clipping: its pieces visited and counted into `stats`. Never
+    /// inlined: the clipped polygon (up to nine whole vertices, 80 bytes
+    /// each, and their copies) stays out of the hot loop's stack frame,
+    /// which the band paths keep while they draw.
+    #[inline(never)]
+    fn run_clipped(
+        &self,
+        corners: &mut impl Corners<L, STEPS, TABLE>,
+        k: usize,
+        idx: [usize; 3],
+        stats: &mut DrawStats,
+        visit: &mut impl FnMut(&Primitive) -> Result<bool, DrawError>,
+    ) -> Result<(), DrawError> {
+        let out_of_range = DrawError::OutOfRange { triangle: k };
+        let mut v = corners.vertices(self, idx).ok_or(out_of_range)?;
+        let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
+        let poly = clip_polygon_to(v, &self.planes);
+        for j in 1..poly.len().saturating_sub(1) {
+            let vertices = [poly[0], poly[j], poly[j + 1]];
+            let snapped = vertices
+                .map(|v| snap_in_band(&v.clip, self.width, self.height, self.subpixel_bits));
+            let [Some(p0), Some(p1), Some(p2)] = snapped else {
+                // w <= 0 cannot survive near-plane clipping; a piece
+                // that somehow does is dropped rather than drawn wrapped.
+                stats.culled += 1;
+                continue;
+            };
+            let prim = Primitive {
+                triangle: k,
+                positions: [p0, p1, p2],
+                shading: self.vertex_shading(&vertices, flat),
+                clipped: true,
+            };
+            if visit(&prim)? {
+                stats.drawn += 1;
+            } else {
+                stats.culled += 1;
+            }
+        }
+        Ok(())
     }
 
     /// Rasterizes one primitive of this pass with the mesh's method and
@@ -753,8 +799,20 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
     }
 }
 
-/// Vertices kept in caller storage, one slot a mesh vertex.
-struct Cached<'c>(&'c mut [VertexSlot]);
+/// Vertices kept in caller storage: vertex `i` in slot `i & mask` (`mask`
+/// all ones when there is a slot a vertex, else `2^k - 1` for a cache of
+/// at least `2^k` slots), which holds it until another vertex takes it.
+struct Cached<'c> {
+    slots: &'c mut [VertexSlot],
+    mask: usize,
+}
+
+impl Cached<'_> {
+    /// The slot of mesh vertex `i`.
+    fn slot(&mut self, i: usize) -> Option<&mut VertexSlot> {
+        self.slots.get_mut(i & self.mask)
+    }
+}
 
 impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TABLE> for Cached<'_> {
     fn screen(
@@ -762,16 +820,20 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])> {
-        let slots = &mut self.0;
-        let c = all3(core::array::from_fn(|k| {
-            let slot = slots.get_mut(idx[k])?;
-            if slot.0.is_empty() {
-                slot.0 = pass.corner(&pass.project(idx[k])?);
-            }
-            Some(slot.0)
-        }))?;
         let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
-        Some((c.map(|c| c.out()), c.map(|c| c.position(w, h, s))))
+        let mut out = [0; 3];
+        let mut pos = [Position::new(I16F16::ZERO, I16F16::ZERO, 0); 3];
+        // A loop, not a closure a corner: each is read where it lies, not
+        // copied out.
+        for k in 0..3 {
+            let i = idx[k];
+            let slot = self.slot(i)?;
+            if !slot.holds(i) {
+                pass.fill(slot, i)?;
+            }
+            (out[k], pos[k]) = (slot.corner.out(), slot.corner.position(w, h, s));
+        }
+        Some((out, pos))
     }
 
     fn intensities(
@@ -779,18 +841,27 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[[u16; 3]; 3]> {
-        let slots = &mut self.0;
-        all3(core::array::from_fn(|k| {
+        let mut rgb = [[0; 3]; 3];
+        for k in 0..3 {
             let i = idx[k];
-            let c = &mut slots.get_mut(i)?.0;
-            if let Some(rgb) = c.rgb() {
-                return Some(rgb);
-            }
-            // The view-space position, recomputed: the projection's.
-            let rgb = pass.intensity(i, pass.tf.view(*pass.draw.mesh.positions().get(i)?)?);
-            c.set_rgb(rgb);
-            Some(rgb)
-        }))
+            let slot = self.slot(i)?;
+            let held = slot.holds(i);
+            rgb[k] = match slot.corner.rgb() {
+                Some(c) if held => c,
+                _ => {
+                    // The view-space position, recomputed: the projection's.
+                    let view = pass.tf.view(*pass.draw.mesh.positions().get(i)?)?;
+                    let c = pass.intensity(i, view);
+                    // Kept unless another vertex of the triangle took the
+                    // slot.
+                    if held {
+                        slot.corner.set_rgb(c);
+                    }
+                    c
+                }
+            };
+        }
+        Some(rgb)
     }
 
     fn unclipped(

@@ -19,12 +19,21 @@
 //!   stages for the whole mesh: `bands x` the full frame's projections
 //!   (lighting only for the triangles that meet the band), and no RAM
 //!   beyond the band. Right for few bands, or when RAM is the limit.
-//! - With a cache of one [`VertexSlot`] a mesh vertex (14 bytes
+//! - With a cache of one [`VertexSlot`] a mesh vertex (16 bytes
 //!   each) kept between the bands ([`MeshPass::draw_band`] with `Some`,
 //!   cleared once a frame by [`MeshPass::clear_cache`]), each vertex is
 //!   transformed and lit once a frame, when the first band that needs it
 //!   asks; later bands only re-run the per-triangle primitive stage (bounds
 //!   test, culling on the cached snapped positions) for the mesh.
+//! - A cache of fewer slots, `2^k` of them used, holds vertex `i` in slot
+//!   `i mod 2^k` until another vertex needs that slot: the same frame, bit
+//!   for bit (a vertex computed again is computed by the same functions),
+//!   for a fraction of the RAM. Triangles that share vertices and come close
+//!   together in the mesh (a tessellated surface's, row by row) find them
+//!   still there: on the reference sphere (482 vertices) drawn in 1-row
+//!   bands with [`MeshPass::draw_band_active`], 64 slots shared with
+//!   [`MeshPass::first_rows`] make 675 projections a frame, against 4,248
+//!   without a cache.
 //!
 //! Either way the pixel work is the full frame's: a primitive spanning
 //! several bands has its setup repeated per band, but each sample is visited
@@ -85,8 +94,7 @@ use fixed::types::I16F16;
 
 use super::corner::area2;
 use super::{
-    Cached, Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, RowSpan, Uncached,
-    VertexSlot,
+    Camera, DrawError, DrawStats, MeshDraw, MeshPass, Primitive, RowSpan, Uncached, VertexSlot,
 };
 use crate::light::Lights;
 use crate::raster::{Interpolation, Position, Rasterizer};
@@ -142,33 +150,33 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ///
     /// Call [`MeshPass::clear_cache`] before the first call of a frame: a
     /// slot filled by another pass (another mesh, camera, light or target
-    /// size) would be used as if it were this one's.
+    /// size) would be used as if it were this one's. `cache` may have fewer
+    /// slots than the mesh has vertices ([`VertexSlot`]): the same
+    /// primitives, some vertices computed again.
     ///
     /// # Errors
     ///
-    /// As [`MeshPass::for_each_cached`].
+    /// [`DrawError::CacheTooSmall`] when `cache` has no slot and the mesh
+    /// has vertices; else as [`MeshPass::for_each`].
     pub fn for_each_reusing(
         &self,
         cache: &mut [VertexSlot],
         visit: impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<DrawStats, DrawError> {
-        self.run(
-            &mut Cached(self.slots(cache)?),
-            |_| false,
-            |_, _| true,
-            visit,
-        )
+        self.run(&mut self.cached(cache)?, |_| false, |_, _| true, visit)
     }
 
-    /// Empties the first slot of `cache` for every mesh vertex, for
-    /// [`MeshPass::for_each_reusing`] and [`MeshPass::draw_band`].
+    /// Empties every slot of `cache`, for [`MeshPass::for_each_reusing`]
+    /// and the band paths ([`MeshPass::draw_band`], ...): one slot a mesh
+    /// vertex, or fewer ([`VertexSlot`]).
     ///
     /// # Errors
     ///
-    /// [`DrawError::CacheTooSmall`] when `cache` has fewer slots than the
-    /// mesh has vertices.
+    /// [`DrawError::CacheTooSmall`] when `cache` has no slot and the mesh
+    /// has vertices.
     pub fn clear_cache(&self, cache: &mut [VertexSlot]) -> Result<(), DrawError> {
-        self.slots(cache)?.fill(VertexSlot::EMPTY);
+        self.cached(cache)?;
+        cache.fill(VertexSlot::EMPTY);
         Ok(())
     }
 
@@ -241,7 +249,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         let visit = |prim: &Primitive| self.draw_in_band(raster, &mut *band, prim, &mut set_up);
         let wanted = |_, positions: &[Position; 3]| touches(positions, window, S);
         let frame = match cache {
-            Some(cache) => self.run(&mut Cached(self.slots(cache)?), skip, wanted, visit)?,
+            Some(cache) => self.run(&mut self.cached(cache)?, skip, wanted, visit)?,
             None => self.run(&mut Uncached(None), skip, wanted, visit)?,
         };
         Ok(BandStats {

@@ -189,7 +189,7 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
 }
 
 /// Rows of a reference band on the micro:bit: 320 x 1 x 6 = 1,920 bytes of
-/// its 16K, beside the 3,840 bytes of row bins. With two rows (3,840 bytes)
+/// its 16K, beside the 1,920 bytes of first rows. With two rows (3,840 bytes)
 /// the pipeline's deepest calls overflow the stack (a lockup under QEMU).
 #[cfg(feature = "microbit")]
 const REFERENCE_ROWS: u16 = 1;
@@ -199,11 +199,23 @@ const REFERENCE_ROWS: u16 = 1;
 const REFERENCE_ROWS: u16 = 16;
 
 /// Slots of the reference scene's active list on the micro:bit: what its
-/// RAM holds beside the band, the first rows and the pipeline's stack, with
-/// about 1 KB to spare (30 would hold every primitive a row crosses; one
-/// the list has no room for is set up again band after band).
+/// RAM holds beside the band, the first rows, the vertex cache and the
+/// pipeline's stack, with about 600 bytes to spare (30 would hold every
+/// primitive a row crosses; one the list has no room for is set up again
+/// band after band: 1.012 setups a primitive with 28).
 #[cfg(feature = "microbit")]
-const REFERENCE_SLOTS: usize = 26;
+const REFERENCE_SLOTS: usize = 28;
+/// Slots of the reference scene's vertex cache on the micro:bit: 64 of its
+/// 482 vertices (two rings of the sphere's 32), 1,024 bytes, shared by the
+/// first rows and the bands: 675 projections a frame instead of 4,248
+/// without a cache (32 slots, one ring, keep too few).
+#[cfg(feature = "microbit")]
+const REFERENCE_CACHE_SLOTS: usize = 64;
+/// Slots of the reference scene's vertex cache on the LM3S6965: one a
+/// vertex, 7,712 bytes.
+#[cfg(feature = "lm3s6965evb")]
+const REFERENCE_CACHE_SLOTS: usize = reference::VERTICES;
+
 /// Slots of the reference scene's active list on the LM3S6965: every
 /// primitive a row crosses ([`scene3d::ACTIVE_SLOTS`]).
 #[cfg(feature = "lm3s6965evb")]
@@ -217,8 +229,6 @@ const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::pipeline::Method;
     use fixel::RgbaZ;
-    use scene3d::Binning;
-    let mesh = flash_mesh::mesh();
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
     let mut hashes = ReferenceHashes {
@@ -233,11 +243,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         let drawn = if method == Method::Phong {
             // Phong's walks are not paused: no list, and the deepest
             // calls (Phong's) get its RAM.
-            let binning = Binning {
-                firsts: &mut firsts,
-                slots: &mut [],
-            };
-            reference::banded_hash(mesh, method, REFERENCE_ROWS, &mut storage, binning)
+            unlisted_hash(method, &mut storage, &mut firsts)
         } else {
             listed_hash(method, &mut storage, &mut firsts)
         };
@@ -251,6 +257,24 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
     hashes
 }
 
+/// The reference scene's hash drawn with `method` in bands without an
+/// active list, its vertex cache in a stack frame of its own.
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[inline(never)]
+fn unlisted_hash(
+    method: fixel::pipeline::Method,
+    storage: &mut [fixel::RgbaZ],
+    firsts: &mut [u16],
+) -> Result<u32, scene3d::SceneError> {
+    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
+    let binning = scene3d::Binning {
+        firsts,
+        slots: &mut [],
+        cache: &mut cache,
+    };
+    reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
+}
+
 /// The reference scene's hash drawn with `method` in bands, with an active
 /// list of [`REFERENCE_SLOTS`] in a stack frame of its own.
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
@@ -261,9 +285,11 @@ fn listed_hash(
     firsts: &mut [u16],
 ) -> Result<u32, scene3d::SceneError> {
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; REFERENCE_SLOTS];
+    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let binning = scene3d::Binning {
         firsts,
         slots: &mut slots,
+        cache: &mut cache,
     };
     reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
 }
@@ -409,11 +435,13 @@ fn show_oled() -> ! {
     let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
+    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let size = (OLED_WIDTH, OLED_HEIGHT);
     let drawn = reference::banded_scene(flash_mesh::mesh(), Method::Gouraud, size).and_then(|s| {
         let binning = scene3d::Binning {
             firsts: &mut firsts,
             slots: &mut active,
+            cache: &mut cache,
         };
         s.draw_bands(OLED_ROWS, &mut storage, binning, |band| {
             let y0 = band.rows().start;

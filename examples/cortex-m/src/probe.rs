@@ -210,9 +210,11 @@ fn sphere(method: Method, lit: bool) -> Result<u32, SceneError> {
     let mut storage = [RgbaZ::default(); scene3d::BAND_PIXELS];
     let mut firsts = [0; scene3d::COUNTS.triangles];
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
+    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; scene3d::SPHERE_CACHE_SLOTS];
     let binning = Binning {
         firsts: &mut firsts,
         slots: &mut slots,
+        cache: &mut cache,
     };
     let mut hash = Fnv1a::new();
     scene.draw_bands(scene3d::BAND_ROWS, &mut storage, binning, |band| {
@@ -252,10 +254,12 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; PROBE_SLOTS];
+    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; crate::REFERENCE_CACHE_SLOTS];
     let mut hash = Fnv1a::new();
     let binning = Binning {
         firsts: &mut firsts,
         slots: &mut active,
+        cache: &mut cache,
     };
     scene.draw_bands(rows, &mut storage, binning, |band| {
         for y in band.rows() {

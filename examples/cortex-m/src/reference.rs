@@ -47,6 +47,8 @@ pub const STACKS: u16 = 16;
 pub const SLICES: u16 = 32;
 /// The sphere's triangles: 960, one [`RowSpan`] each when binned by rows.
 pub const TRIANGLES: usize = fixel::surface::uv_sphere_counts(STACKS, SLICES).triangles;
+/// The reference sphere's vertices (482).
+pub const VERTICES: usize = fixel::surface::uv_sphere_counts(STACKS, SLICES).vertices;
 
 /// The background, `[12, 16, 32, 255]`.
 pub const BACKGROUND: Rgba = Rgba::new(12, 16, 32, 255);

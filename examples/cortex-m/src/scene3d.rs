@@ -23,9 +23,10 @@
 //! RAM: the mesh is 86 x 12 (positions) + 86 x 12 (normals) + 168 x 6
 //! (indices) = 3,072 bytes, the band 3,072 bytes, both on the stack of
 //! [`Hashes3d::compute`], and [`banded_hash`]'s first rows (336 bytes) and
-//! active list ([`SPHERE_ACTIVE_SLOTS`] slots of about 200 bytes); no vertex
-//! cache, so each triangle's vertices are projected and lit when it is set
-//! up, once a frame.
+//! active list ([`SPHERE_ACTIVE_SLOTS`] slots of about 200 bytes) and vertex
+//! cache ([`SPHERE_CACHE_SLOTS`] of 16 bytes, fewer than the mesh's
+//! vertices: one evicted is projected and lit again when a later triangle
+//! needs it).
 //!
 //! Every constant is written as raw fixed-point bits: no floating point, in
 //! the firmware or at compile time.
@@ -35,7 +36,9 @@ use fixel::fixed::types::{I16F16, I2F30, I32F32};
 use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method};
+use fixel::pipeline::{
+    ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method, VertexSlot,
+};
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
 use fixel::{Cull, Exact, Fast, Interpolation, Rasterizer, Rgba, RgbaZ};
@@ -243,13 +246,21 @@ pub const ACTIVE_SLOTS: usize = 32;
 /// the others are set up again in each band they cross.
 pub const SPHERE_ACTIVE_SLOTS: usize = 4;
 
+/// Slots of this scene's vertex cache: 32 of its 86 vertices, two rings
+/// and a half of the sphere's, 512 bytes.
+pub const SPHERE_CACHE_SLOTS: usize = 32;
+
 /// How a frame drawn in bands finds each band's triangles: each triangle's
 /// first row found first (one `u16` a triangle), each primitive set up once
 /// a frame, in the band where its triangle's first row lies, and
 /// resumed in the bands below from an active list in `slots`
 /// (`MeshPass::draw_band_active`; a primitive the list has no room for is
 /// set up again in the next band, so any number of slots draws the same
-/// frame).
+/// frame), the vertices kept in `cache` between the first rows and the
+/// bands (any number of slots from one: the same frame, each vertex the
+/// cache does not keep computed again). Always a cache: the core's
+/// uncached copies of the banded paths would not fit in the LM3S6965's
+/// flash beside the cached ones.
 ///
 /// The core's other banded paths (`MeshPass::draw_band`, which projects the
 /// whole mesh for every band, and `MeshPass::draw_band_binned`, which sets a
@@ -262,6 +273,8 @@ pub struct Binning<'b, M: Interpolation> {
     pub firsts: &'b mut [u16],
     /// The active list's storage.
     pub slots: &'b mut [ActiveSlot<M>],
+    /// The vertex cache's storage, at least one slot.
+    pub cache: &'b mut [VertexSlot],
 }
 
 /// What a frame drawn in bands shows: one mesh draw seen by a camera under
@@ -283,7 +296,7 @@ pub struct BandedScene<'a, const L: usize> {
 impl<const L: usize> BandedScene<'_, L> {
     /// Draws the frame one band of `rows` rows at a time in `storage` (at
     /// least `width x rows` pixels), calling `each` with every band once it
-    /// is drawn, top to bottom. One pass for all bands and no vertex cache.
+    /// is drawn, top to bottom. One pass for all bands.
     ///
     /// `binning` says how each band finds its triangles; either way a band
     /// lights only its own triangles, and the frame is the same.
@@ -330,13 +343,19 @@ impl<const L: usize> BandedScene<'_, L> {
             Ok(pass) => pass,
             Err(e) => return Err(SceneError::Draw(*e)),
         };
-        let Binning { firsts, slots } = binning;
-        pass.first_rows(firsts).map_err(SceneError::Draw)?;
+        let Binning {
+            firsts,
+            slots,
+            cache,
+        } = binning;
+        pass.clear_cache(cache).map_err(SceneError::Draw)?;
+        pass.first_rows(firsts, Some(&mut *cache))
+            .map_err(SceneError::Draw)?;
         let mut active = ActiveList::new(slots);
         for y0 in (0..height).step_by(usize::from(rows.max(1))) {
             let mut band = Band::new(storage, width, height, y0, rows).map_err(SceneError::Band)?;
             band.clear(self.background);
-            pass.draw_band_active(raster, &mut band, firsts, &mut active, None)
+            pass.draw_band_active(raster, &mut band, firsts, &mut active, Some(&mut *cache))
                 .map_err(SceneError::Draw)?;
             each(&mut band);
         }
@@ -414,9 +433,11 @@ pub fn banded_hash(
 ) -> Result<u32, SceneError> {
     let mut firsts = [0; COUNTS.triangles];
     let mut slots = [ActiveSlot::EMPTY; SPHERE_ACTIVE_SLOTS];
+    let mut cache = [VertexSlot::EMPTY; SPHERE_CACHE_SLOTS];
     let binning = Binning {
         firsts: &mut firsts,
         slots: &mut slots,
+        cache: &mut cache,
     };
     // Borrowed where it was made, not moved out of the `Result` (a second
     // copy on the stack while the frame is drawn).
