@@ -88,6 +88,10 @@ use crate::target::band::{Band, RowWindow};
 /// No slot: the end of a chain.
 const NIL: u16 = u16::MAX;
 
+/// Runs of triangles the arrival scan summarizes ([`ActiveList`]'s
+/// `pending`): a band scans only the runs where a triangle arrives.
+const BLOCKS: usize = 32;
+
 /// Slots of the vertex cache [`MeshPass::draw_band_active`] and
 /// [`MeshPass::first_rows`] keep on their stack when given none (64
 /// bytes): most triangles find their other corners there.
@@ -120,7 +124,9 @@ impl<M: Interpolation> ActiveSlot<M> {
 /// The primitives of a frame drawn in bands whose rows go on below the band
 /// drawn last, set up once and paused ([`MeshPass::draw_band_active`]), in
 /// caller storage: one [`ActiveSlot`] a primitive held at once (at most
-/// 65,535 are used).
+/// 65,535 are used). It also keeps, for the bands still to come, which runs
+/// of the mesh's triangles have some still to arrive, so that a band looks
+/// only at those runs' first rows.
 ///
 /// A slot takes about 130 to 200 bytes (the exact mode's steppers are the larger;
 /// `core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
@@ -137,6 +143,11 @@ pub struct ActiveList<'s, M: Interpolation> {
     len: usize,
     /// The most entries held at once since the last clear.
     peak: usize,
+    /// The arrival scan's summary of the first rows: for each of
+    /// [`BLOCKS`] runs of consecutive triangles, the lowest of their first
+    /// rows from the next band's first row on (`u16::MAX` for none), 0
+    /// when not known yet (the run is scanned).
+    pending: [u16; BLOCKS],
 }
 
 impl<'s, M: Interpolation> ActiveList<'s, M> {
@@ -148,6 +159,7 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
             free: NIL,
             len: 0,
             peak: 0,
+            pending: [0; BLOCKS],
         };
         list.clear();
         list
@@ -166,6 +178,7 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
         self.free = if n > 0 { 0 } else { NIL };
         self.len = 0;
         self.peak = 0;
+        self.pending = [0; BLOCKS];
     }
 
     /// The primitives held.
@@ -337,9 +350,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             prev: NIL,
             cur: active.head,
         };
-        let mut from = 0;
-        while let Some(k) = next_arrival(firsts, from, window) {
-            from = k + 1;
+        let mut arrivals = Arrivals::new(firsts.len());
+        while let Some(k) = arrivals.next(firsts, &mut active.pending, window) {
             // The waiting entries of the triangles before this one first, so
             // that the band draws in mesh order.
             active.resume_before(k, band, &mut at);
@@ -410,15 +422,67 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     }
 }
 
-/// The first triangle from `from` on whose first row lies in `window`
-/// (`first .. end`): the band's arrivals, found by one comparison a
-/// triangle. Never inlined: the scan has the registers to itself.
+/// A band's scan for the triangles arriving in it, in mesh order, run by
+/// run ([`BLOCKS`] runs of `run` triangles, the last one shorter).
+struct Arrivals {
+    run: usize,
+    /// The run being scanned.
+    block: usize,
+    /// The next triangle to look at in it.
+    from: usize,
+}
+
+impl Arrivals {
+    /// The scan of a frame of `n` triangles, from the first.
+    fn new(n: usize) -> Self {
+        Self {
+            run: n.div_ceil(BLOCKS).max(1),
+            block: 0,
+            from: 0,
+        }
+    }
+
+    /// The next triangle whose first row (in `firsts`) lies in `window`.
+    /// A run whose `pending` entry (the lowest first row at or after the
+    /// band's) lies past the window is passed over unscanned; one scanned
+    /// to its end gets its entry for the next band, once its arrivals are
+    /// taken up (a triangle moved to the next band's first row counts).
+    fn next(
+        &mut self,
+        firsts: &[u16],
+        pending: &mut [u16; BLOCKS],
+        window: (u16, u16),
+    ) -> Option<usize> {
+        let n = firsts.len();
+        while let Some(p) = pending.get_mut(self.block) {
+            let lo = self.block * self.run;
+            if lo >= n {
+                return None;
+            }
+            let hi = (lo + self.run).min(n);
+            if *p < window.1 {
+                if let Some(k) = next_arrival(firsts, self.from.max(lo), hi, window) {
+                    self.from = k + 1;
+                    return Some(k);
+                }
+                let later = firsts.get(lo..hi).unwrap_or(&[]).iter();
+                *p = later.fold(u16::MAX, |m, &f| if f >= window.1 { m.min(f) } else { m });
+            }
+            self.block += 1;
+        }
+        None
+    }
+}
+
+/// The first triangle from `from` on, before `to`, whose first row lies in
+/// `window` (`first .. end`): the band's arrivals, found by one comparison
+/// a triangle. Never inlined: the scan has the registers to itself.
 #[inline(never)]
-fn next_arrival(firsts: &[u16], from: usize, window: (u16, u16)) -> Option<usize> {
+fn next_arrival(firsts: &[u16], from: usize, to: usize, window: (u16, u16)) -> Option<usize> {
     let rows = window.1.wrapping_sub(window.0);
     // f - first wraps past `rows` for every f below `first`.
     let k = firsts
-        .get(from..)?
+        .get(from..to)?
         .iter()
         .position(|&f| f.wrapping_sub(window.0) < rows)?;
     Some(from + k)
