@@ -46,9 +46,10 @@ enum Paint {
 #[derive(Clone, Copy, Debug)]
 pub struct Paused<M: Interpolation> {
     walk: PackedTraversal,
-    z: Step<M>,
-    /// The intensity planes (unused by a flat triangle).
-    colors: [Step<M>; 3],
+    /// The depth plane and the intensity planes (unused by a flat
+    /// triangle), as the walk's cursor: stepped where they lie, not copied
+    /// out and back at every resume.
+    cursor: (Step<M>, [Step<M>; 3]),
     paint: Paint,
     ops: PixelOps,
 }
@@ -143,13 +144,12 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             Prepared::Empty => return Ok(Started::Done),
             Prepared::Ready(setup) => setup,
         };
-        let Some((z, colors)) = steppers(&setup) else {
+        let Some(cursor) = steppers(&setup) else {
             return Ok(Started::Wide);
         };
         let mut paused = Paused {
             walk: Traversal::new(setup.rect, setup.edges).pack(),
-            z,
-            colors,
+            cursor,
             paint,
             ops,
         };
@@ -202,15 +202,15 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
         match paused.paint {
             Paint::Flat(color) => {
                 let shader = FlatShader(color);
-                let mut cursor: (Step<M>, [Step<M>; 0]) = (paused.z, []);
+                let mut cursor: (Step<M>, [Step<M>; 0]) = (paused.cursor.0, []);
                 walk.rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
-                paused.z = cursor.0;
+                paused.cursor.0 = cursor.0;
             }
             Paint::Intensity(alpha) => {
                 let shader = IntensityShader(alpha);
-                let mut cursor = (paused.z, paused.colors);
-                walk.rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
-                (paused.z, paused.colors) = cursor;
+                walk.rows(band, &mut paused.cursor, last, |px, a| {
+                    shader.shade(px, a, w)
+                });
             }
         }
         paused.walk = walk.pack();
