@@ -128,8 +128,9 @@ impl<M: Interpolation> ActiveSlot<M> {
 /// of the mesh's triangles have some still to arrive, so that a band looks
 /// only at those runs' first rows.
 ///
-/// A slot takes about 130 to 200 bytes (the exact mode's steppers are the larger;
-/// `core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
+/// A slot takes 212 bytes in the exact mode on a 32-bit target, fewer in
+/// the fast mode, whose steppers are smaller
+/// (`core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
 /// mesh pass at a time: empty it with [`ActiveList::clear`] before the first
 /// band of each frame.
 #[derive(Debug)]

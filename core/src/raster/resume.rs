@@ -13,17 +13,17 @@
 //! bit: the setup is the one-shot setup's over more rows (the steppers'
 //! word and origin come from the full frame's rectangle either way), and a
 //! paused walk holds exactly the state the one-shot walk has between two
-//! rows (packed between bands: columns in 16 bits, signs and flags in
-//! bits). The contract's pixel operations get their specialized loop, the
+//! rows (its columns in 16 bits, the walk stepped where it lies, never
+//! copied). The contract's pixel operations get their specialized loop, the
 //! others share the general one. Only steppers in 32-bit words are paused
-//! (a [`Paused`] is then 130 to 190 bytes); a triangle whose planes need
+//! (a [`Paused`] is then at most 204 bytes); a triangle whose planes need
 //! 64-bit words gets
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
 use super::lit::{Cull, IntensityShader, Position, INTENSITY_MAX};
 use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
-use super::traverse::{PackedTraversal, Traversal};
+use super::traverse::Traversal;
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
 use crate::target::band::RowWindow;
@@ -45,7 +45,8 @@ enum Paint {
 /// draw the rows below in the next band.
 #[derive(Clone, Copy, Debug)]
 pub struct Paused<M: Interpolation> {
-    walk: PackedTraversal,
+    /// Columns in 16 bits: 28 bytes less than the one-shot walk's.
+    walk: Traversal<i16>,
     /// The depth plane and the intensity planes (unused by a flat
     /// triangle), as the walk's cursor: stepped where they lie, not copied
     /// out and back at every resume.
@@ -148,7 +149,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             return Ok(Started::Wide);
         };
         let mut paused = Paused {
-            walk: Traversal::new(setup.rect, setup.edges).pack(),
+            walk: Traversal::new(setup.rect, setup.edges),
             cursor,
             paint,
             ops,
@@ -198,7 +199,7 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
     #[inline(always)]
     fn run<W: Writer>(self, w: W) {
         let Self { paused, band, last } = self;
-        let mut walk = paused.walk.unpack();
+        let walk = &mut paused.walk;
         match paused.paint {
             Paint::Flat(color) => {
                 let shader = FlatShader(color);
@@ -213,6 +214,5 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
                 });
             }
         }
-        paused.walk = walk.pack();
     }
 }

@@ -47,27 +47,63 @@ pub(crate) struct Rect {
 /// Every column involved lies at most one pixel outside the rectangle, where
 /// `|e| < 2^31` (see [`Edge`]), so `v` (`e` or `-e - 1`) fits an `i32`; so
 /// do `vx = ±step_x` and `vy = ±step_y` (below `2^23`).
+///
+/// Columns are kept in a [`Column`] word: an `i32` for a walk drawn in
+/// one go, an `i16` for one that strip rendering keeps between bands.
 #[derive(Clone, Copy, Debug)]
-#[cfg_attr(test, derive(PartialEq, Eq))]
-struct Walker {
-    col: i32,
+struct Walker<C> {
     v: i32,
     /// Change of `v` per step of `col` by `dir`.
     vx: i32,
     /// Change of `v` per row.
     vy: i32,
-    /// `+1` or `-1`.
-    dir: i32,
+    col: C,
     /// The column the walk stops at.
-    limit: i32,
-    /// Whether the edge bounds the span on the left (`step_x > 0`).
-    left: bool,
+    limit: C,
+    /// `+1` or `-1`.
+    dir: C,
 }
 
-impl Walker {
-    /// The walker of a sloped edge (`step_x != 0`), settled on the first row.
+/// The word of a walk's columns. Every column a walk holds lies in
+/// `-1..=2^11`: the setup refuses a target wider than the guard band,
+/// `2 * GUARD_BAND <= 2^11` pixels, and a column lies at most one pixel
+/// outside the rectangle. So an `i16` holds them exactly.
+pub(crate) trait Column: Copy + core::fmt::Debug {
+    /// Column `c`, in `-1..=2^11`.
+    fn of(c: i32) -> Self;
+    /// The column.
+    fn get(self) -> i32;
+}
+
+impl Column for i32 {
     #[inline(always)]
-    fn new(edge: &Edge, rect: &Rect) -> Self {
+    fn of(c: i32) -> Self {
+        c
+    }
+    #[inline(always)]
+    fn get(self) -> i32 {
+        self
+    }
+}
+
+impl Column for i16 {
+    #[inline(always)]
+    fn of(c: i32) -> Self {
+        // In -1..=2^11 (see Column): exact.
+        c as i16
+    }
+    #[inline(always)]
+    fn get(self) -> i32 {
+        i32::from(self)
+    }
+}
+
+impl<C: Column> Walker<C> {
+    /// The walker of a sloped edge (`step_x != 0`), settled on the first
+    /// row, and whether the edge bounds the span on the left
+    /// (`step_x > 0`).
+    #[inline(always)]
+    fn new(edge: &Edge, rect: &Rect) -> (Self, bool) {
         let (lo, hi) = (i32::from(rect.x0), i32::from(rect.x1));
         let (step_x, step_y) = (edge.step_x, edge.step_y);
         let mut col = lo;
@@ -103,37 +139,38 @@ impl Walker {
         // last column right when step_y > 0, the other way otherwise.
         let dir = if left == (step_y > 0) { -1 } else { 1 };
         let dsx = dir * step_x;
-        if step_y > 0 {
+        let narrow = C::of;
+        let walker = if step_y > 0 {
             let limit = if left { lo } else { hi };
             Self {
-                col,
                 v: -(e + dsx) - 1,
                 vx: -dsx,
                 vy: -step_y,
-                dir,
-                limit,
-                left,
+                col: narrow(col),
+                limit: narrow(limit),
+                dir: narrow(dir),
             }
         } else {
             let limit = if left { hi + 1 } else { lo - 1 };
             Self {
-                col,
                 v: e,
                 vx: dsx,
                 vy: step_y,
-                dir,
-                limit,
-                left,
+                col: narrow(col),
+                limit: narrow(limit),
+                dir: narrow(dir),
             }
-        }
+        };
+        (walker, left)
     }
 
     /// Moves to the next row.
     #[inline(always)]
     fn next_row(&mut self) {
         self.v += self.vy;
-        while self.v < 0 && self.col != self.limit {
-            self.col += self.dir;
+        // The column walks towards the limit and stops there.
+        while self.v < 0 && self.col.get() != self.limit.get() {
+            self.col = C::of(self.col.get() + self.dir.get());
             self.v += self.vx;
         }
     }
@@ -152,12 +189,14 @@ pub(crate) fn traverse<T, A>(
     T: RowWindow + ?Sized,
     A: Attributes,
 {
-    Traversal::new(rect, edges).rows(target, &mut cursor, rect.y1, shade);
+    Traversal::<i32>::new(rect, edges).rows(target, &mut cursor, rect.y1, shade);
 }
 
 /// A triangle's walk down the rows of its rectangle, which can stop after
 /// any row and go on later: strip rendering draws each band's rows of a
-/// triangle set up once a frame ([`super::resume`]).
+/// triangle set up once a frame ([`super::resume`]), and keeps the walk as
+/// it is between bands (84 bytes with columns in 16 bits, `C = i16`; see
+/// [`Column`]).
 ///
 /// The steppers travel with a cursor: down one row, then along the row to
 /// the span's first sample (by the left boundary's slope), then across the
@@ -165,22 +204,22 @@ pub(crate) fn traverse<T, A>(
 /// are ever visited, which is what the steppers' range checks cover. The
 /// cursor is the caller's, so that it can keep it apart between calls.
 #[derive(Clone, Copy, Debug)]
-#[cfg_attr(test, derive(PartialEq, Eq))]
-pub(crate) struct Traversal {
+pub(crate) struct Traversal<C> {
     /// A left boundary first, a right one last, and between them the third
     /// edge, on the side `mid_left` says: a triangle has one or two edges on
     /// each side (the horizontal edge's idle walker counts as a left one).
-    walkers: [Walker; 3],
+    walkers: [Walker<C>; 3],
     mid_left: bool,
     /// The horizontal edge's function on the current row, if any.
     flat_e: i32,
     /// Its change per row.
     flat_dy: i32,
     has_flat: bool,
-    x0: i32,
-    x1: i32,
+    /// The rectangle's columns.
+    x0: C,
+    x1: C,
     /// The cursor's sample.
-    cursor_x: i32,
+    cursor_x: C,
     cursor_y: u16,
     /// The next row to draw.
     y: u16,
@@ -188,7 +227,7 @@ pub(crate) struct Traversal {
     y1: u16,
 }
 
-impl Traversal {
+impl<C: Column> Traversal<C> {
     /// The walk of `rect` (the rows to visit, the columns every row may
     /// use) bounded by `edges`, set up on the rectangle's first row, where
     /// the cursor starts too.
@@ -199,32 +238,32 @@ impl Traversal {
         // that never moves nor bounds the span (column x0 on the left,
         // v = 0), so the row loop always handles three. A triangle of
         // positive area has at most one horizontal edge.
+        let (x0, x1) = (C::of(i32::from(rect.x0)), C::of(i32::from(rect.x1)));
         let idle = Walker {
-            col: i32::from(rect.x0),
             v: 0,
             vx: 0,
             vy: 0,
-            dir: 1,
-            limit: 0,
-            left: true,
+            col: x0,
+            limit: C::of(0),
+            dir: C::of(1),
         };
         let mut flat = (0, 0, false);
         let mut walker = |e: Edge| {
             if e.step_x == 0 {
                 flat = (e.value, e.step_y, true);
-                idle
+                (idle, true)
             } else {
                 Walker::new(&e, &rect)
             }
         };
         let [ea, eb, ec] = edges;
-        let [a, b, c] = [walker(ea), walker(eb), walker(ec)];
+        let [(a, al), (b, bl), (c, cl)] = [walker(ea), walker(eb), walker(ec)];
         // Two on one side and one on the other: the edges' vertical extents
         // sum to zero around the triangle, so three sloped edges are never
         // on one side, and with a horizontal edge (its idle walker a left
         // one) the two sloped ones are on opposite sides. The pair keeps
         // the first (left) or last (right) place and the middle one.
-        let (walkers, mid_left) = match (a.left, b.left, c.left) {
+        let (walkers, mid_left) = match (al, bl, cl) {
             (true, true, false) => ([a, b, c], true),
             (true, false, true) => ([a, c, b], true),
             (false, true, true) => ([b, c, a], true),
@@ -238,7 +277,6 @@ impl Traversal {
             (false, false, false) => ([a, b, c], false),
         };
         let (flat_e, flat_dy, has_flat) = flat;
-        let (x0, x1) = (i32::from(rect.x0), i32::from(rect.x1));
         Self {
             walkers,
             mid_left,
@@ -273,23 +311,23 @@ impl Traversal {
         if self.y > stop {
             return;
         }
-        let (x0, x1) = (self.x0, self.x1);
+        let (x0, x1) = (self.x0.get(), self.x1.get());
         let mut y = self.y;
         loop {
             let [l, m, r] = &self.walkers;
-            let (mut first, mut last) = (x0.max(l.col), x1.min(r.col));
+            let (mut first, mut last) = (x0.max(l.col.get()), x1.min(r.col.get()));
             if self.mid_left {
-                first = first.max(m.col);
+                first = first.max(m.col.get());
             } else {
-                last = last.min(m.col);
+                last = last.min(m.col.get());
             }
             if (!self.has_flat || self.flat_e >= 0) && first <= last {
                 while self.cursor_y < y {
                     cursor.step_y();
                     self.cursor_y += 1;
                 }
-                cursor.advance(first - self.cursor_x);
-                self.cursor_x = first;
+                cursor.advance(first - self.cursor_x.get());
+                self.cursor_x = C::of(first);
                 // first..=last lies in x0..=x1, inside the row.
                 span(
                     &mut target.frame_row_mut(y)[first as usize..=last as usize],
@@ -319,91 +357,15 @@ impl Traversal {
     }
 }
 
-/// A [`Traversal`] in fewer bytes, for the walks strip rendering keeps
-/// between bands ([`super::resume::Paused`]): 72 bytes instead of 112.
-///
-/// Columns fit an `i16`: the setup refuses a target wider than the guard
-/// band, `2 * GUARD_BAND <= 2^11` pixels, and every column a walk holds
-/// lies within one of the rectangle (`-1..=2^11`). The signs and flags take
-/// one bit each.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct PackedTraversal {
-    /// `v`, `vx`, `vy` of each walker.
-    steps: [[i32; 3]; 3],
-    /// `col` and `limit` of each walker.
-    cols: [[i16; 2]; 3],
-    flat: [i32; 2],
-    /// `x0`, `x1`, `cursor_x`, `cursor_y`, `y`, `y1`.
-    place: [u16; 6],
-    /// Bits 0-2: walker k's `left`; 3-5: its `dir` is -1; 6: `mid_left`;
-    /// 7: `has_flat`.
-    flags: u8,
-}
-
-impl Traversal {
-    /// This walk in fewer bytes.
-    pub(crate) fn pack(&self) -> PackedTraversal {
-        let mut flags = u8::from(self.mid_left) << 6 | u8::from(self.has_flat) << 7;
-        let mut steps = [[0; 3]; 3];
-        let mut cols = [[0; 2]; 3];
-        for (k, w) in self.walkers.iter().enumerate() {
-            steps[k] = [w.v, w.vx, w.vy];
-            // Columns in -1..=2^11 (see PackedTraversal): exact in an i16.
-            cols[k] = [w.col as i16, w.limit as i16];
-            flags |= u8::from(w.left) << k | u8::from(w.dir < 0) << (3 + k);
-        }
-        PackedTraversal {
-            steps,
-            cols,
-            flat: [self.flat_e, self.flat_dy],
-            // x0, x1 and the cursor's column lie in 0..2^11.
-            place: [
-                self.x0 as u16,
-                self.x1 as u16,
-                self.cursor_x as u16,
-                self.cursor_y,
-                self.y,
-                self.y1,
-            ],
-            flags,
-        }
-    }
-}
-
-impl PackedTraversal {
-    /// The walk, as it was packed.
-    pub(crate) fn unpack(&self) -> Traversal {
-        let bit = |b: u32| self.flags >> b & 1 == 1;
-        let walker = |k: usize| Walker {
-            col: i32::from(self.cols[k][0]),
-            v: self.steps[k][0],
-            vx: self.steps[k][1],
-            vy: self.steps[k][2],
-            dir: if bit(3 + k as u32) { -1 } else { 1 },
-            limit: i32::from(self.cols[k][1]),
-            left: bit(k as u32),
-        };
-        let [x0, x1, cursor_x, cursor_y, y, y1] = self.place;
-        Traversal {
-            walkers: [walker(0), walker(1), walker(2)],
-            mid_left: bit(6),
-            flat_e: self.flat[0],
-            flat_dy: self.flat[1],
-            has_flat: bit(7),
-            x0: i32::from(x0),
-            x1: i32::from(x1),
-            cursor_x: i32::from(cursor_x),
-            cursor_y,
-            y,
-            y1,
-        }
-    }
-
+impl<C> Traversal<C> {
     /// Whether every row has been drawn.
     pub(crate) fn is_done(&self) -> bool {
-        self.place[4] > self.place[5]
+        self.y > self.y1
     }
 }
+
+// 84 bytes with 16-bit columns on every target: no pointer or `usize`.
+const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 84);
 
 /// Shades one span of covered samples, the attributes starting at its first.
 ///
@@ -421,53 +383,5 @@ fn span<A: Attributes>(row: &mut [RgbaZ], start: &A, shade: &mut impl FnMut(&mut
     for i in 0..row.len() {
         shade(&mut row[i], &a);
         a.step_x();
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Packing keeps every field, at the ends of the ranges the walks hold:
-    /// columns one outside a rectangle of the guard band's widest target
-    /// (`-1..=2^11`), edge values and steps of both signs, both directions
-    /// and every flag.
-    #[test]
-    fn packing_keeps_the_walk() {
-        let ends = [-1, 0, 1, 2047, 2048];
-        let values = [i32::MIN, -(1 << 23), -1, 0, 1, 1 << 23, i32::MAX];
-        let mut k = 0usize;
-        for &col in &ends {
-            for &limit in &ends {
-                for &v in &values {
-                    k += 1;
-                    let walker = |j: usize| Walker {
-                        col,
-                        v: v.wrapping_add(j as i32),
-                        vx: values[(k + j) % values.len()],
-                        vy: values[(k + 2 * j) % values.len()],
-                        dir: if (k + j) % 2 == 0 { 1 } else { -1 },
-                        limit,
-                        left: (k >> j) % 2 == 0,
-                    };
-                    let walk = Traversal {
-                        walkers: [walker(0), walker(1), walker(2)],
-                        mid_left: k % 3 == 0,
-                        flat_e: v,
-                        flat_dy: values[k % values.len()],
-                        has_flat: k % 5 == 0,
-                        x0: 0,
-                        x1: 2047,
-                        cursor_x: (k % 2048) as i32,
-                        cursor_y: (k % 65535) as u16,
-                        y: 65534,
-                        y1: (k % 300) as u16,
-                    };
-                    let back = walk.pack().unpack();
-                    assert_eq!(back, walk, "walk {k}");
-                    assert_eq!(walk.pack().is_done(), walk.y > walk.y1);
-                }
-            }
-        }
     }
 }
