@@ -6,7 +6,20 @@
 /// full intensity (and, for alpha, fully opaque). This is the storage format
 /// of the frame; lighting results are clamped to `[0, 1]` and rounded to the
 /// nearest `x * 255` before they become a `Rgba`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    Hash,
+    zerocopy::IntoBytes,
+    zerocopy::FromBytes,
+    zerocopy::Immutable,
+    zerocopy::KnownLayout,
+)]
+#[repr(C)]
 pub struct Rgba {
     /// Red, `0..=255`.
     pub r: u8,

@@ -219,7 +219,7 @@ impl<'a> Band<'a> {
 
     /// Sets every pixel of the band to `color` at the far plane.
     pub fn clear(&mut self, color: Rgba) {
-        self.pixels.fill(RgbaZ::cleared(color));
+        super::pixel::fill(self.pixels, RgbaZ::cleared(color));
     }
 
     /// Sets every pixel's R, G, B and A of the band to `color`, leaving Z as

@@ -77,4 +77,9 @@ impl<const W: usize, const H: usize> Target for Frame<W, H> {
     fn row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
         &mut self.rows[usize::from(y)]
     }
+
+    /// The whole frame at once, in word stores.
+    fn clear(&mut self, color: Rgba) {
+        super::pixel::fill(self.rows.as_flattened_mut(), RgbaZ::cleared(color));
+    }
 }

@@ -1,6 +1,7 @@
 //! A frame over storage the caller owns.
 
 use super::{RgbaZ, Target};
+use crate::color::Rgba;
 
 /// The storage handed to [`FrameBuf::new`] does not hold `width x height` pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,5 +91,12 @@ impl Target for FrameBuf<'_> {
         assert!(y < self.height, "row {y} outside the frame");
         let span = self.span(y);
         &mut self.pixels[span]
+    }
+
+    /// The whole frame at once, in word stores.
+    fn clear(&mut self, color: Rgba) {
+        let n = usize::from(self.width) * usize::from(self.height);
+        let pixels = self.pixels.get_mut(..n).unwrap_or(&mut []);
+        super::pixel::fill(pixels, RgbaZ::cleared(color));
     }
 }

@@ -50,7 +50,7 @@ pub trait Target {
     /// Sets every pixel to `color` at the far plane (Z = 65535).
     fn clear(&mut self, color: Rgba) {
         for y in 0..self.height() {
-            self.row_mut(y).fill(RgbaZ::cleared(color));
+            pixel::fill(self.row_mut(y), RgbaZ::cleared(color));
         }
     }
 

@@ -14,7 +14,18 @@ pub const Z_FAR: u16 = u16::MAX;
 /// `z` is the 16-bit depth of the contract: 0 at the near plane, 65535
 /// ([`Z_FAR`]) at the far plane. A fragment passes the depth test when its Z is
 /// strictly less than the stored one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    zerocopy::IntoBytes,
+    zerocopy::FromBytes,
+    zerocopy::Immutable,
+    zerocopy::KnownLayout,
+)]
 #[repr(C)]
 pub struct RgbaZ {
     /// Red, green, blue and alpha.
@@ -34,9 +45,79 @@ impl RgbaZ {
     }
 }
 
+/// Sets every pixel of `pixels` to `value` in word stores: two pixels are
+/// three 32-bit words, stored as such over the word-aligned part of the
+/// slice (all but at most one pixel at each end), where a pixel by pixel
+/// fill stores three half-words a pixel. The clear of every frame and band.
+pub(crate) fn fill(pixels: &mut [RgbaZ], value: RgbaZ) {
+    use zerocopy::{FromBytes, IntoBytes};
+    // Pixels are 2-aligned and 6 bytes long: when the slice starts half a
+    // word in, the pixel after its first starts on a word.
+    let misaligned = pixels.as_ptr() as usize % 4 != 0;
+    let (head, rest) = pixels.split_at_mut(usize::from(misaligned).min(pixels.len()));
+    head.fill(value);
+    let pairs = rest.len() / 2;
+    let (body, tail) = rest.split_at_mut(2 * pairs);
+    tail.fill(value);
+    // Three values, not an array in memory: kept in registers.
+    let [a, b, c] = pair_words(value);
+    // With the count given, not found by a division (the M0 has no divider).
+    match <[[u32; 3]]>::mut_from_prefix_with_elems(body.as_mut_bytes(), pairs) {
+        Ok((groups, _)) => {
+            for g in groups {
+                *g = [a, b, c];
+            }
+        }
+        // Not reached (the body is word-aligned and holds the pairs);
+        // filled all the same.
+        Err(_) => body.fill(value),
+    }
+}
+
+/// Two pixels `value` as three words. Never inlined: the fill then stores
+/// the words it gets, where it would otherwise store the pixels' half-words
+/// it can see.
+#[inline(never)]
+fn pair_words(value: RgbaZ) -> [u32; 3] {
+    zerocopy::transmute!([value, value])
+}
+
 impl Default for RgbaZ {
     /// Opaque black at the far plane.
     fn default() -> Self {
         Self::cleared(Rgba::BLACK)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The word fill sets exactly the slice's pixels, whichever half-word
+    /// it starts on and whatever its length.
+    #[test]
+    fn fill_sets_the_slice_and_nothing_else() {
+        let old = RgbaZ {
+            color: Rgba::new(1, 2, 3, 4),
+            z: 0x0506,
+        };
+        let value = RgbaZ {
+            color: Rgba::new(0xa1, 0xb2, 0xc3, 0xd4),
+            z: 0xe5f6,
+        };
+        for start in 0..2 {
+            for len in 0..10 {
+                let mut pixels = [old; 12];
+                fill(&mut pixels[start..start + len], value);
+                for (k, p) in pixels.iter().enumerate() {
+                    let want = if (start..start + len).contains(&k) {
+                        value
+                    } else {
+                        old
+                    };
+                    assert_eq!(*p, want, "start {start}, length {len}, pixel {k}");
+                }
+            }
+        }
     }
 }
