@@ -7,17 +7,7 @@
 /// of the frame; lighting results are clamped to `[0, 1]` and rounded to the
 /// nearest `x * 255` before they become a `Rgba`.
 #[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    Hash,
-    zerocopy::IntoBytes,
-    zerocopy::FromBytes,
-    zerocopy::Immutable,
-    zerocopy::KnownLayout,
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, zerocopy::IntoBytes, zerocopy::FromBytes,
 )]
 #[repr(C)]
 pub struct Rgba {

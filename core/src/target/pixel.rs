@@ -14,18 +14,7 @@ pub const Z_FAR: u16 = u16::MAX;
 /// `z` is the 16-bit depth of the contract: 0 at the near plane, 65535
 /// ([`Z_FAR`]) at the far plane. A fragment passes the depth test when its Z is
 /// strictly less than the stored one.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    PartialEq,
-    Eq,
-    Hash,
-    zerocopy::IntoBytes,
-    zerocopy::FromBytes,
-    zerocopy::Immutable,
-    zerocopy::KnownLayout,
-)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, zerocopy::IntoBytes, zerocopy::FromBytes)]
 #[repr(C)]
 pub struct RgbaZ {
     /// Red, green, blue and alpha.
