@@ -621,7 +621,16 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     Method::Gouraud => {
                         Shading::Gouraud(corners.intensities(self, idx).ok_or(out_of_range)?)
                     }
-                    _ => {
+                    // The face from the view-space positions alone, as
+                    // light_triangle finds it (flat lights no vertex).
+                    Method::Flat => {
+                        let views = corners.views(self, idx).ok_or(out_of_range)?;
+                        let flat = flat_intensity(views, |n, p| {
+                            shade::intensity(&self.shader, self.kernel, n, p)
+                        });
+                        Shading::Flat(flat.ok_or(out_of_range)?)
+                    }
+                    Method::Phong => {
                         let mut v = corners.unclipped(self, idx).ok_or(out_of_range)?;
                         let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
                         self.vertex_shading(&v, flat)
@@ -752,6 +761,13 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
     ) -> Option<[ClipVertex; 3]> {
         self.vertices(pass, idx)
     }
+    /// The view-space positions of [`Corners::unclipped`], without the
+    /// rest of three whole vertices (what a flat face reads).
+    fn views(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[[i64; 3]; 3]>;
 }
 
 /// Every triangle's vertices computed afresh (no storage): the view-space
@@ -796,6 +812,14 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         _idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
         Some(self.0?.map(ClipVertex::at_view))
+    }
+
+    fn views(
+        &mut self,
+        _pass: &MeshPass<'_, L, STEPS, TABLE>,
+        _idx: [usize; 3],
+    ) -> Option<[[i64; 3]; 3]> {
+        self.0
     }
 }
 
@@ -869,11 +893,16 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
+        Some(self.views(pass, idx)?.map(ClipVertex::at_view))
+    }
+
+    fn views(
+        &mut self,
+        pass: &MeshPass<'_, L, STEPS, TABLE>,
+        idx: [usize; 3],
+    ) -> Option<[[i64; 3]; 3]> {
         // The view-space positions alone, by the projection's transform.
-        all3(idx.map(|i| {
-            let view = pass.tf.view(*pass.draw.mesh.positions().get(i)?)?;
-            Some(ClipVertex::at_view(view))
-        }))
+        all3(idx.map(|i| pass.tf.view(*pass.draw.mesh.positions().get(i)?)))
     }
 }
 
