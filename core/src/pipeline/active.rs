@@ -220,14 +220,16 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
 
     /// Holds `paused` of `triangle` after the slot `at` (first for `NIL`);
     /// returns its slot, `None` (nothing kept) when every slot is taken.
-    fn insert_after(&mut self, at: u16, triangle: usize, paused: Paused<M>) -> Option<u16> {
+    /// Copied from where it lies, once, straight into the slot.
+    fn insert_after(&mut self, at: u16, triangle: usize, paused: &Paused<M>) -> Option<u16> {
         let (free, next) = (self.free, self.next_of(at));
         let slot = self.slots.get_mut(usize::from(free))?;
         self.free = slot.next;
-        *slot = ActiveSlot {
-            entry: Some(Entry { triangle, paused }),
-            next,
-        };
+        slot.entry = Some(Entry {
+            triangle,
+            paused: *paused,
+        });
+        slot.next = next;
         self.link(at, free);
         self.len += 1;
         self.peak = self.peak.max(self.len);
@@ -382,7 +384,9 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     &self.shader,
                     &self.options,
                 )?;
-                let kept = match started {
+                // By reference: the paused walk is copied once, into its
+                // slot.
+                let kept = match &started {
                     Started::Wide => {
                         again = true;
                         return self.draw_in_band(raster, &mut *band, prim, &mut set_up);

@@ -148,17 +148,19 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let Some(cursor) = steppers(&setup) else {
             return Ok(Started::Wide);
         };
-        let mut paused = Paused {
+        // Made where it is returned, and resumed there.
+        let mut started = Started::Paused(Paused {
             walk: Traversal::new(setup.rect, setup.edges),
             cursor,
             paint,
             ops,
-        };
-        Ok(if paused.resume(band) {
-            Started::Done
-        } else {
-            Started::Paused(paused)
-        })
+        });
+        if let Started::Paused(paused) = &mut started {
+            if paused.resume(band) {
+                return Ok(Started::Done);
+            }
+        }
+        Ok(started)
     }
 }
 
