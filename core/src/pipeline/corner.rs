@@ -129,13 +129,18 @@ impl Corner {
     /// two to spare. The conversion is checked all the same: a position
     /// that did not fit would be marked unsnapped and clipped.
     pub fn new(v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) -> Self {
-        let mut c = Self {
-            x: 0,
-            y: 0,
-            z: 0,
-            out: outcode(&v.clip, guard),
-            rgb: [0; 3],
-        };
+        let mut c = Self::EMPTY;
+        c.set(v, guard, width, height, s);
+        c
+    }
+
+    /// Makes this [`Corner::new`]`(v, ...)`, field by field where it lies
+    /// (a cache slot: a 14-byte, 2-aligned copy is a byte loop on the M0).
+    pub fn set(&mut self, v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) {
+        let c = self;
+        (c.x, c.y, c.z) = (0, 0, 0);
+        c.out = outcode(&v.clip, guard);
+        c.rgb = [0; 3];
         if c.out & CLIP_MASK == 0 {
             // Grid values: the I16F16 bits are whole subpixel units, `2^(16
             // - s)` each, below 2^31.
@@ -150,7 +155,6 @@ impl Corner {
                 None => c.out |= UNSNAPPED,
             }
         }
-        c
     }
 
     /// Whether the slot holds no vertex.

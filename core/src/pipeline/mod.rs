@@ -495,7 +495,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     #[inline(never)]
     fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
         let v = self.project(i);
-        slot.corner = self.corner(v.as_ref()?);
+        let (w, h, s) = (self.width, self.height, self.subpixel_bits);
+        slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
         // Mesh indices are `u16`: so is every vertex used.
         slot.vertex = u16::try_from(i).ok()?;
         Some(())
