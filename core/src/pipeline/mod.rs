@@ -255,7 +255,9 @@ fn flat_intensity(
 /// r_b + r_c) + 3) / 6)`. Each `|q| <= 2^63 / 6 + 1`, their sum below
 /// `2^62 + 3`; doubled, it can pass `i64` by a few units (three values
 /// near `i64::MIN`), but the mean lies among the three, an `i64`, so the
-/// last two steps wrap: exact modulo `2^64`, they give it.
+/// last two steps wrap: exact modulo `2^64`, they give it. Values below
+/// `2^60` (every view-space coordinate in practice) take one division of
+/// the doubled sum instead of four.
 fn centroid(v: [i64; 3]) -> i64 {
     // The reciprocal of 6, taken at compile time (6 > 0: never `None`).
     const SIX: crate::num::Divisor = match crate::num::Divisor::new(6) {
@@ -263,6 +265,12 @@ fn centroid(v: [i64; 3]) -> i64 {
         None => panic!("6 is not zero"),
     };
     let six = SIX;
+    // One division where the doubled sum fits an i64, as view-space
+    // coordinates always do: each below 2^60 in magnitude, the sum below
+    // 3 2^60 and twice it plus 3 below 2^63.
+    if v.iter().all(|x| x.unsigned_abs() < 1 << 60) {
+        return six.div_floor(2 * (v[0] + v[1] + v[2]) + 3).0;
+    }
     let (mut q, mut r) = (0i64, 0i64);
     for x in v {
         let (qx, rx) = six.div_floor(x);
@@ -991,6 +999,8 @@ mod tests {
         let ends = [
             i64::MIN,
             i64::MIN + 1,
+            -(1 << 60),
+            -(1 << 60) + 1,
             -7,
             -6,
             -5,
@@ -1001,6 +1011,8 @@ mod tests {
             5,
             6,
             7,
+            (1 << 60) - 1,
+            1 << 60,
             i64::MAX - 1,
             i64::MAX,
         ];
