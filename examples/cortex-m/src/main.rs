@@ -200,7 +200,7 @@ const REFERENCE_ROWS: u16 = 16;
 
 /// Slots of the reference scene's active list on the micro:bit: what its
 /// RAM holds beside the band, the first rows, the vertex cache and the
-/// pipeline's stack, with about 600 bytes to spare (30 would hold every
+/// pipeline's stack, with about 700 bytes to spare (30 would hold every
 /// primitive a row crosses; one the list has no room for is set up again
 /// band after band: 1.012 setups a primitive with 28).
 #[cfg(feature = "microbit")]
