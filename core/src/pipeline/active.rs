@@ -328,10 +328,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         let firsts = firsts
             .get_mut(..n)
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
-        // One kind of corners: a single copy of the band loop in the
-        // firmware's flash.
-        let mut own = [VertexSlot::EMPTY; BAND_CACHE];
-        let mut cached = self.cached(cache.unwrap_or(&mut own))?;
+        let mut own = None;
+        let mut cached = self.cached_or_own(cache, &mut own)?;
         self.band_active(raster, band, firsts, active, &mut cached)
     }
 

@@ -179,9 +179,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ) -> Result<DrawStats, DrawError> {
         let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
         let cells = self.bin_cells(firsts, u16::MAX)?;
-        // One kind of corners, as in the band loop.
-        let mut own = [VertexSlot::EMPTY; super::BAND_CACHE];
-        let mut cached = self.cached(cache.unwrap_or(&mut own))?;
+        let mut own = None;
+        let mut cached = self.cached_or_own(cache, &mut own)?;
         self.bin_into(cells, first, &mut cached)
     }
 

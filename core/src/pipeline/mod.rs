@@ -491,6 +491,21 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         Ok(Cached { slots: cache, mask })
     }
 
+    /// [`MeshPass::cached`] of `cache`, or of [`BAND_CACHE`] slots put in
+    /// `own` (the caller's stack) for none: the band loop and the first
+    /// rows with one kind of corners, a single copy of each in the
+    /// firmware's flash.
+    fn cached_or_own<'c>(
+        &self,
+        cache: Option<&'c mut [VertexSlot]>,
+        own: &'c mut Option<[VertexSlot; BAND_CACHE]>,
+    ) -> Result<Cached<'c>, DrawError> {
+        match cache {
+            Some(cache) => self.cached(cache),
+            None => self.cached(own.insert([VertexSlot::EMPTY; BAND_CACHE])),
+        }
+    }
+
     /// Mesh vertex `i` projected, unlit (normal and intensity zero).
     fn project(&self, i: usize) -> Option<ClipVertex> {
         self.tf.project(*self.draw.mesh.positions().get(i)?)

@@ -243,9 +243,9 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         let drawn = if method == Method::Phong {
             // Phong's walks are not paused: no list, and the deepest
             // calls (Phong's) get its RAM.
-            unlisted_hash(method, &mut storage, &mut firsts)
+            listed_hash::<0>(method, &mut storage, &mut firsts)
         } else {
-            listed_hash(method, &mut storage, &mut firsts)
+            listed_hash::<REFERENCE_SLOTS>(method, &mut storage, &mut firsts)
         };
         *hash = match drawn {
             Ok(h) => Some(h),
@@ -257,34 +257,18 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
     hashes
 }
 
-/// The reference scene's hash drawn with `method` in bands without an
-/// active list, its vertex cache in a stack frame of its own.
-#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
-#[inline(never)]
-fn unlisted_hash(
-    method: fixel::pipeline::Method,
-    storage: &mut [fixel::RgbaZ],
-    firsts: &mut [u16],
-) -> Result<u32, scene3d::SceneError> {
-    let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
-    let binning = scene3d::Binning {
-        firsts,
-        slots: &mut [],
-        cache: &mut cache,
-    };
-    reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
-}
-
 /// The reference scene's hash drawn with `method` in bands, with an active
-/// list of [`REFERENCE_SLOTS`] in a stack frame of its own.
+/// list of `SLOTS` and the vertex cache in a stack frame of their own (one
+/// frame for each list size: Phong's, without a list, has the RAM the list
+/// would take for its deeper calls).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
-fn listed_hash(
+fn listed_hash<const SLOTS: usize>(
     method: fixel::pipeline::Method,
     storage: &mut [fixel::RgbaZ],
     firsts: &mut [u16],
 ) -> Result<u32, scene3d::SceneError> {
-    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; REFERENCE_SLOTS];
+    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let binning = scene3d::Binning {
         firsts,
