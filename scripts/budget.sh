@@ -36,7 +36,11 @@
 #   the AN386's firmware built for thumbv6m-none-eabi and run on QEMU's
 #   mps2-an386 (full frame, vertex cache), m0_banded the micro:bit's
 #   (thumbv6m, 1-row bands with row bins, 16 KiB of RAM), m4f_full the
-#   AN386's for thumbv7em-none-eabihf.
+#   AN386's for thumbv7em-none-eabihf. The AN386 builds add the core's
+#   `specialize` feature (a default of the core: one pixel loop per draw
+#   setting), as a board with the flash for it would; the micro:bit's
+#   256 KiB hold the general loop only, which checks the settings at each
+#   pixel. Both give the same pixels.
 # - m0_span_gouraud_per_px (m0_span_exact_gouraud_per_px): the
 #   instructions inside the span loops (fixel::raster::traverse::span,
 #   self) of m0_full's fast (exact) Gouraud frame,
@@ -164,9 +168,9 @@ build_firmware() {
   (cd examples/cortex-m && thumb_cargo build -q --release --locked --target "$2" --features "$3")
   cp "$thumb_target/$2/release/fixel-cortex-m" "$out/$1.elf"
 }
-build_firmware m0_full thumbv6m-none-eabi mps2-an386
+build_firmware m0_full thumbv6m-none-eabi "mps2-an386 specialize"
 build_firmware m0_banded thumbv6m-none-eabi microbit
-build_firmware m4f_full thumbv7em-none-eabihf mps2-an386
+build_firmware m4f_full thumbv7em-none-eabihf "mps2-an386 specialize"
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/phase.so" scripts/qemu-icount/phase.c
 
 # --- x86-64 -----------------------------------------------------------------

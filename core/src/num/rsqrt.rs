@@ -116,6 +116,12 @@ pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
 /// 2 LSB of `I2F30` for 3 steps, `2^-21.8` (about 300 LSB) for 2 and
 /// `2^-11.4` (about 0.00037) for 1, plus the rounding. Fewer steps trade
 /// accuracy for 3 multiplies each (a knob of [`crate::light::Shader`]).
+///
+/// Inlined: Phong shading calls it at every sample (through
+/// [`normalize_i64_steps`], and for a local viewer's direction); left to
+/// the compiler, whether it was inlined changed from build to build with
+/// unrelated code, and the x86-64 Phong frame by 4 %.
+#[inline]
 pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
     let s = v
@@ -166,6 +172,10 @@ pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
 
 /// [`normalize_i64`] with `STEPS` Newton steps (see
 /// [`normalize_raw_steps`]; 1 LSB more than its bound).
+///
+/// Inlined, as [`normalize_raw_steps`] is into it: Phong shading calls it
+/// at every sample.
+#[inline]
 pub fn normalize_i64_steps<const STEPS: u32>(v: [i64; 3]) -> Option<[i32; 3]> {
     // The magnitude's bit length; |c| < 2^31 for every c after the shift.
     let bits = bit_length_i64(&v);

@@ -21,6 +21,28 @@ use crate::target::RgbaZ;
 /// clipped to it.
 pub const INTENSITY_MAX: u16 = 255 * 256;
 
+/// The half of an 8.8 intensity's last byte, added to every vertex value of
+/// the intensity planes: a sample's byte is then the top byte of its
+/// stepped value (`(v + 128) >> 8` of the unbiased `v` is `v' >> 8`), one
+/// shift a channel in the pixel loop.
+const INTENSITY_BIAS: u16 = 128;
+
+/// The R, G, B planes of the 8.8 `intensity` at the three vertices, each
+/// clipped to [`INTENSITY_MAX`] and biased by [`INTENSITY_BIAS`].
+///
+/// Biased values lie in `128..=65408`, 16-bit like the plain ones, so every
+/// bound of the planes holds as before. The bias moves the plane by exactly
+/// `128` at every sample (the three edge functions sum to `D`), so both
+/// modes step `v + 128` with the same rounding as `v`: the exact mode's
+/// `floor(v + 1/2)` and the fast mode's rounded numerators move by the
+/// integer `128` (times `2^F`), bit for bit.
+#[inline(always)]
+pub(super) fn intensity_planes(setup: &Setup, intensity: &[[u16; 3]; 3]) -> [Plane; 3] {
+    let channel =
+        |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX) + INTENSITY_BIAS));
+    [channel(0), channel(1), channel(2)]
+}
+
 /// The largest magnitude of a linear attribute component: `2^30 - 1`.
 /// Inputs beyond it are clipped to `±LINEAR_MAX`.
 pub const LINEAR_MAX: i32 = (1 << 30) - 1;
@@ -225,16 +247,13 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         intensity: [[u16; 3]; 3],
         alpha: u8,
     ) -> Result<Result<Planes<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
-        Ok(Self::prepare(target, pos, cull)?.map(|setup| {
-            let channel = |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX)));
-            Planes {
-                z: setup.plane(pos.map(|p| p.z)),
-                colors: [channel(0), channel(1), channel(2)],
-                setup,
-                target,
-                shader: IntensityShader(alpha),
-                mode: PhantomData,
-            }
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| Planes {
+            z: setup.plane(pos.map(|p| p.z)),
+            colors: intensity_planes(&setup, &intensity),
+            setup,
+            target,
+            shader: IntensityShader(alpha),
+            mode: PhantomData,
         }))
     }
 
@@ -411,12 +430,12 @@ where
         if M::fits::<i32, 16>(&z, cols, rows) {
             let attrs = (M::stepper_down::<i32, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
-                w.put(px, a.0.value(), || shade(&a.1.v))
+                w.put(px, &a.0, || shade(&a.1.v))
             });
         } else {
             let attrs = (M::stepper_down::<i64, 16>(&z, setup.skip), lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
-                w.put(px, a.0.value(), || shade(&a.1.v))
+                w.put(px, &a.0, || shade(&a.1.v))
             });
         }
         true
@@ -435,13 +454,12 @@ impl PixelShader<3> for IntensityShader {
         (z, [r, g, b]): &(Z, [C; 3]),
         w: W,
     ) {
-        // At covered samples each channel lies in 0..=INTENSITY_MAX (exact:
-        // a rounded convex combination; fast: below the exact value plus 1,
-        // an integer, so at most INTENSITY_MAX, and above -1), and
-        // (65280 + 128) >> 8 = 255: the byte fits.
-        let byte = |c: &C| ((c.value() + 128) >> 8) as u8;
-        w.put(px, z.value(), || {
-            Rgba::new(byte(r), byte(g), byte(b), self.0)
-        });
+        // At covered samples each biased channel lies in 128..=65408
+        // (exact: a rounded convex combination of INTENSITY_MAX + 128 at
+        // most; fast: below the exact value plus 1, an integer, so at most
+        // that, and above 127), and 65408 >> 8 = 255: the byte fits, and it
+        // is the unbiased value's (v + 128) >> 8.
+        let byte = |c: &C| (c.value() >> 8) as u8;
+        w.put(px, z, || Rgba::new(byte(r), byte(g), byte(b), self.0));
     }
 }

@@ -628,7 +628,7 @@ struct FlatShader(Rgba);
 impl PixelShader<0> for FlatShader {
     #[inline(always)]
     fn shade<Z: Stepper, C: Stepper, W: Writer>(&self, px: &mut RgbaZ, (z, _): &(Z, [C; 0]), w: W) {
-        w.put(px, z.value(), || self.0);
+        w.put(px, z, || self.0);
     }
 }
 
@@ -647,7 +647,7 @@ impl PixelShader<4> for GouraudShader {
     ) {
         // At covered samples each channel is a convex combination of 8-bit
         // vertex values, rounded: it lies in 0..=255.
-        w.put(px, z.value(), || {
+        w.put(px, z, || {
             Rgba::new(
                 r.value() as u8,
                 g.value() as u8,
@@ -673,7 +673,7 @@ impl PixelShader<3> for GouraudShader3 {
         w: W,
     ) {
         // As GouraudShader: each channel lies in 0..=255 at covered samples.
-        w.put(px, z.value(), || {
+        w.put(px, z, || {
             Rgba::new(r.value() as u8, g.value() as u8, b.value() as u8, self.0)
         });
     }

@@ -11,6 +11,7 @@
 //! The loops compiled and the effect of the cargo features are listed on
 //! [`PixelOps`].
 
+use super::interp::Stepper;
 use crate::color::Rgba;
 use crate::target::RgbaZ;
 
@@ -171,9 +172,9 @@ pub(crate) trait Writer: Copy {
     /// settings; `color` is called only when the fragment is written
     /// (hidden samples cost no shading).
     ///
-    /// `z` is the interpolated depth at a covered sample, a convex
-    /// combination of 16-bit vertex depths: `0..=65535`.
-    fn put(&self, px: &mut RgbaZ, z: i32, color: impl FnOnce() -> Rgba);
+    /// `z` is the depth stepper at a covered sample, whose value is a
+    /// convex combination of 16-bit vertex depths: `0..=65535`.
+    fn put(&self, px: &mut RgbaZ, z: &impl Stepper, color: impl FnOnce() -> Rgba);
 }
 
 /// The writer compiled for one setting: the depth test when `TEST`, Z
@@ -190,7 +191,7 @@ impl<const TEST: bool, const ZWRITE: bool, const ALPHA: bool> Writer
     const SPECIALIZED: bool = true;
 
     #[inline(always)]
-    fn put(&self, px: &mut RgbaZ, z: i32, color: impl FnOnce() -> Rgba) {
+    fn put(&self, px: &mut RgbaZ, z: &impl Stepper, color: impl FnOnce() -> Rgba) {
         store(px, z, color, TEST && DEPTH, ZWRITE && DEPTH, ALPHA);
     }
 }
@@ -218,7 +219,7 @@ impl Writer for General {
     const SPECIALIZED: bool = false;
 
     #[inline(always)]
-    fn put(&self, px: &mut RgbaZ, z: i32, color: impl FnOnce() -> Rgba) {
+    fn put(&self, px: &mut RgbaZ, z: &impl Stepper, color: impl FnOnce() -> Rgba) {
         store(px, z, color, self.test, self.zwrite, self.alpha);
     }
 }
@@ -237,17 +238,17 @@ pub(crate) const DEFAULT_WRITER: General = General::new(PixelOps::DEFAULT);
 #[inline(always)]
 fn store(
     px: &mut RgbaZ,
-    z: i32,
+    z: &impl Stepper,
     color: impl FnOnce() -> Rgba,
     test: bool,
     zwrite: bool,
     alpha: bool,
 ) {
-    // Covered samples interpolate 16-bit vertex depths convexly: 0..=65535.
-    let z = z as u16;
-    if test && z >= px.z {
+    if test && !z.below(px.z) {
         return;
     }
+    // Covered samples interpolate 16-bit vertex depths convexly: 0..=65535.
+    let z = z.value() as u16;
     let c = color();
     if alpha && zwrite {
         *px = RgbaZ { color: c, z };
@@ -323,6 +324,19 @@ mod tests {
             })
     }
 
+    /// A depth that does not move: `value()` and the default test.
+    #[derive(Clone, Copy, Debug)]
+    struct Still(i32);
+
+    impl Stepper for Still {
+        fn value(&self) -> i32 {
+            self.0
+        }
+        fn step_x(&mut self) {}
+        fn step_y(&mut self) {}
+        fn advance(&mut self, _: i32) {}
+    }
+
     /// A pass of one pixel: the stored pixel after writing a fragment.
     struct One(RgbaZ, i32, Rgba);
 
@@ -330,7 +344,7 @@ mod tests {
         type Output = (RgbaZ, bool);
         fn run<W: Writer>(self, w: W) -> (RgbaZ, bool) {
             let (mut px, mut shaded) = (self.0, false);
-            w.put(&mut px, self.1, || {
+            w.put(&mut px, &Still(self.1), || {
                 shaded = true;
                 self.2
             });

@@ -21,7 +21,7 @@
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
-use super::lit::{Cull, IntensityShader, Position, INTENSITY_MAX};
+use super::lit::{intensity_planes, Cull, IntensityShader, Position};
 use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
 use super::traverse::Traversal;
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
@@ -112,8 +112,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     ) -> Result<Started<M>, RasterError> {
         Self::start_with(band, pos, cull, Paint::Intensity(alpha), ops, |setup| {
             let z = setup.plane(pos.map(|p| p.z));
-            let channel = |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX)));
-            let planes = [channel(0), channel(1), channel(2)];
+            let planes = intensity_planes(setup, &intensity);
             let (cols, rows) = setup.cols_rows();
             let narrow = M::fits::<i32, 16>(&z, cols, rows)
                 && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
