@@ -18,8 +18,10 @@
 # m0_banded.METHOD are its exact frames (the ones it draws).
 #
 # - x86_64.METHOD, x86_64_exact.METHOD: valgrind's callgrind over
-#   `fixel-render SCENE --hash --mode fast|exact`, collecting only inside fixel_examples' render_world_with
-#   (--toggle-collect, inclusive of everything it calls): the frame's
+#   `fixel-render SCENE --hash --mode fast|exact`, collecting only inside
+#   fixel_examples::render::world::render_world_with (--toggle-collect on
+#   that exact name, inclusive of everything it calls; a wildcard would
+#   also match its closures, whose entry toggles the collection off): the frame's
 #   allocation and clear, camera and lights, the vertex cache and the draw.
 #   Parsing the scene file, the PNG or hash output and freeing the frame
 #   are not counted.
@@ -179,7 +181,7 @@ for mode in fast exact; do
     log "x86-64: callgrind over fixel-render reference-$m.json --hash --mode $mode"
     cg=$tmp/callgrind-$mode-$m.out
     printed=$(valgrind --tool=callgrind --callgrind-out-file="$cg" \
-      --toggle-collect='*render_world_with*' \
+      --toggle-collect='fixel_examples::render::world::render_world_with' \
       "$render" "examples/scenes/reference-$m.json" --hash --mode $mode 2>"$tmp/valgrind.log") ||
       fail "valgrind failed on reference-$m.json: $(tail -5 "$tmp/valgrind.log")"
     [ "$printed" = "fnv1a=${host_hash[$mode.$m]}" ] || fail "fixel-render under valgrind printed '$printed'"

@@ -39,9 +39,9 @@ mod rsqrt;
 mod trig;
 mod wide;
 
-pub(crate) use bits::bit_length_i128;
 #[cfg(feature = "lighting")]
 pub(crate) use bits::lz128;
+pub(crate) use bits::{bit_length_i128, bit_length_i64};
 pub(crate) use divisor::Divisor;
 pub use pow::{powi_unit, PowTable};
 pub use recip::{recip, recip_u64, Recip};

@@ -6,6 +6,7 @@ use fixed::types::I16F16;
 
 use super::clip::{distance, Plane};
 use super::screen::snap;
+use super::screen_map::Snapped;
 use super::vertex::ClipVertex;
 use crate::raster::Position;
 
@@ -13,11 +14,11 @@ use crate::raster::Position;
 /// `z >= -w` (the near plane), `z <= w`.
 pub(crate) const VIEW_MASK: u16 = 0x3f;
 /// Outside the near plane.
-const NEAR_BIT: u16 = 1 << 4;
+pub(crate) const NEAR_BIT: u16 = 1 << 4;
 /// Bits 6..=9: outside a guard-band plane (x min, x max, y min, y max).
-const GUARD_SHIFT: u32 = 6;
+pub(crate) const GUARD_SHIFT: u32 = 6;
 /// Not snapped (it lies outside a clipping plane, or could not be).
-const UNSNAPPED: u16 = 1 << 10;
+pub(crate) const UNSNAPPED: u16 = 1 << 10;
 /// A triangle with any of these bits at a vertex needs clipping.
 pub(crate) const CLIP_MASK: u16 = NEAR_BIT | (0xf << GUARD_SHIFT) | UNSNAPPED;
 /// The outcode's bits, [`VIEW_MASK`] and [`CLIP_MASK`].
@@ -37,7 +38,7 @@ pub(crate) struct Corner {
     /// The snapped position relative to the target's centre pixel corner
     /// `((W / 2) 2^s, (H / 2) 2^s)`, in subpixel units; meaningful when
     /// `out & CLIP_MASK == 0`. A vertex inside the guard band's four planes
-    /// snaps to `-2^14..2^14` units from the centre (see [`Corner::new`]),
+    /// snaps to `-2^14..2^14` units from the centre (see [`Corner::set`]),
     /// half the range of an `i16`.
     x: i16,
     y: i16,
@@ -116,8 +117,10 @@ impl Corner {
         rgb: [0; 3],
     };
 
-    /// `v` with its outcode and, when it needs no clipping, its snapped
-    /// position on a `width x height` target with `s` subpixel bits.
+    /// Makes this `v` with its outcode and, when it needs no clipping, its
+    /// snapped position on a `width x height` target with `s` subpixel
+    /// bits (the 64-bit path), field by field where it lies (a cache slot:
+    /// a 14-byte, 2-aligned copy is a byte loop on the M0).
     ///
     /// Why the position fits an `i16` from the centre: with no guard-band
     /// bit set, `XL <= X <= XH` holds for the exact `X = K (x / w + 1)`,
@@ -128,14 +131,6 @@ impl Corner {
     /// guard band (`GUARD` of `raster/snap.rs`), in an `i16` with a factor
     /// two to spare. The conversion is checked all the same: a position
     /// that did not fit would be marked unsnapped and clipped.
-    pub fn new(v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) -> Self {
-        let mut c = Self::EMPTY;
-        c.set(v, guard, width, height, s);
-        c
-    }
-
-    /// Makes this [`Corner::new`]`(v, ...)`, field by field where it lies
-    /// (a cache slot: a 14-byte, 2-aligned copy is a byte loop on the M0).
     pub fn set(&mut self, v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) {
         let c = self;
         (c.x, c.y, c.z) = (0, 0, 0);
@@ -155,6 +150,14 @@ impl Corner {
                 None => c.out |= UNSNAPPED,
             }
         }
+    }
+
+    /// Makes this the corner [`ScreenMap::snap`](super::screen_map::ScreenMap::snap)
+    /// found, in place as [`Corner::set`].
+    pub fn set_snapped(&mut self, s: &Snapped) {
+        let c = self;
+        (c.x, c.y, c.z, c.out) = (s.x, s.y, s.z, s.out);
+        c.rgb = [0; 3];
     }
 
     /// Whether the slot holds no vertex.

@@ -60,6 +60,7 @@ mod options;
 #[cfg(feature = "phong")]
 mod phong;
 mod screen;
+mod screen_map;
 mod shade;
 mod strip;
 #[cfg(all(feature = "phong", feature = "gouraud", feature = "specialize"))]
@@ -84,6 +85,7 @@ pub use corner::VertexSlot;
 use corner::{area2, Corner, CLIP_MASK, VIEW_MASK};
 pub use options::{DrawOptions, Skips};
 use screen::snap_in_band;
+use screen_map::ScreenMap;
 use shade::shade_primitive;
 pub use strip::{draw_band, sample_rows, BandStats};
 use vertex::{ClipVertex, Needs, PhongVertex, Transforms};
@@ -334,6 +336,9 @@ pub struct MeshPass<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize
     shader: Shader<'a, L, STEPS, TABLE>,
     needs: Needs,
     tf: Transforms,
+    /// The 32-bit path from mesh positions to snapped corners, where the
+    /// transform allows it (else `None`: the 64-bit path, `Corner::set`).
+    map: Option<ScreenMap>,
     planes: [clip::Plane; 4],
     width: u16,
     height: u16,
@@ -408,6 +413,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             draw,
             shader,
             needs,
+            map: ScreenMap::new(&model_view, &clip_map, width, height, S),
             tf: Transforms::new(model_view, clip_map),
             planes: guard_band_planes(width, height, S),
             width,
@@ -517,17 +523,31 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// M0).
     #[inline(never)]
     fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
-        let v = self.project(i);
-        let (w, h, s) = (self.width, self.height, self.subpixel_bits);
-        slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
+        if let Some(map) = &self.map {
+            let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
+            slot.corner.set_snapped(&map.snap(&p));
+        } else {
+            let v = self.project(i);
+            let (w, h, s) = (self.width, self.height, self.subpixel_bits);
+            slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
+        }
         // Mesh indices are `u16`: so is every vertex used.
         slot.vertex = u16::try_from(i).ok()?;
         Some(())
     }
 
     /// The screen corner of projected vertex `v`.
-    fn corner(&self, v: &ClipVertex) -> Corner {
-        Corner::new(v, &self.planes, self.width, self.height, self.subpixel_bits)
+    /// The corner of mesh vertex `i`, projected as `v`: the 32-bit path's
+    /// where the pass has one, as [`MeshPass::fill`] makes it.
+    fn corner(&self, i: usize, v: &ClipVertex) -> Option<Corner> {
+        let mut c = Corner::EMPTY;
+        if let Some(map) = &self.map {
+            let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
+            c.set_snapped(&map.snap(&p));
+        } else {
+            c.set(v, &self.planes, self.width, self.height, self.subpixel_bits);
+        }
+        Some(c)
     }
 
     /// Projected vertex `v` of mesh vertex `i` lit as the method needs
@@ -674,13 +694,17 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 continue;
             }
             stats.clipped += 1;
-            self.run_clipped(corners, k, idx, &mut stats, &mut visit)?;
+            let unclipped = out.map(|o| o & CLIP_MASK == 0);
+            self.run_clipped(corners, k, idx, (unclipped, pos), &mut stats, &mut visit)?;
         }
         Ok(stats)
     }
 
     /// [`MeshPass::run_range`]'s triangle `k` (mesh vertices `idx`) that
-    /// needs clipping: its pieces visited and counted into `stats`. Never
+    /// needs clipping: its pieces visited and counted into `stats`. A
+    /// vertex of the triangle that is a vertex of a piece keeps its corner's
+    /// snapped position where it has one (`snapped`: whether it does, and
+    /// the positions), as its unclipped neighbours draw it. Never
     /// inlined: the clipped polygon (up to nine whole vertices, 80 bytes
     /// each, and their copies) stays out of the hot loop's stack frame,
     /// which the band paths keep while they draw.
@@ -690,17 +714,26 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         corners: &mut impl Corners<L, STEPS, TABLE>,
         k: usize,
         idx: [usize; 3],
+        (unclipped, pos): ([bool; 3], [Position; 3]),
         stats: &mut DrawStats,
         visit: &mut impl FnMut(&Primitive) -> Result<bool, DrawError>,
     ) -> Result<(), DrawError> {
         let out_of_range = DrawError::OutOfRange { triangle: k };
         let mut v = corners.vertices(self, idx).ok_or(out_of_range)?;
         let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
+        let original = v.map(|v| v.clip);
         let poly = clip_polygon_to(v, &self.planes);
+        let snap = |c: &ClipVertex| {
+            // A piece's vertex with the clip coordinates of a vertex of the
+            // triangle is that vertex (the clipper copies the ones it keeps).
+            match (0..3).find(|&n| unclipped[n] && original[n] == c.clip) {
+                Some(n) => Some(pos[n]),
+                None => snap_in_band(&c.clip, self.width, self.height, self.subpixel_bits),
+            }
+        };
         for j in 1..poly.len().saturating_sub(1) {
             let vertices = [poly[0], poly[j], poly[j + 1]];
-            let snapped = vertices
-                .map(|v| snap_in_band(&v.clip, self.width, self.height, self.subpixel_bits));
+            let snapped = vertices.each_ref().map(snap);
             let [Some(p0), Some(p1), Some(p2)] = snapped else {
                 // w <= 0 cannot survive near-plane clipping; a piece
                 // that somehow does is dropped rather than drawn wrapped.
@@ -814,7 +847,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         let mut pos = [Position::new(I16F16::ZERO, I16F16::ZERO, 0); 3];
         for k in 0..3 {
             let v = pass.project(idx[k])?;
-            let c = pass.corner(&v);
+            let c = pass.corner(idx[k], &v)?;
             (views[k], out[k], pos[k]) = (v.view, c.out(), c.position(w, h, s));
         }
         self.0 = Some(views);

@@ -1,0 +1,576 @@
+//! Mesh positions straight to the subpixel grid in 32-bit words: the
+//! model-view transform, the perspective projection and the viewport
+//! composed once a mesh and frame, then a few `i32 x i32 -> i64` products
+//! and one reciprocal a vertex.
+//!
+//! # The rows
+//!
+//! With `P = p 2^-16` a mesh position (raw `I16F16` `p`), `view = L P + t`
+//! the model-view transform, `x_c = s_x view_x`, `y_c = s_y view_y`,
+//! `w = -view_z` the perspective projection and `K_x = W 2^(s-1)`,
+//! `C_x = floor(W/2) 2^s` the viewport's scale and centre in subpixel
+//! units, the snapped screen position relative to the centre is
+//!
+//! ```text
+//! X - C_x = H_x / w,  H_x = K_x x_c + (K_x - C_x) w
+//! Y - C_y = H_y / w,  H_y = -K_y y_c + (K_y - C_y) w
+//! ```
+//!
+//! and `H_x`, `H_y` are affine in `p`. Each is kept as three `i32`
+//! coefficients `a_j` and an `i64` constant `T` in units of `2^E` (one `E` a
+//! row), rounded once from the exact composition of the `I32F32` entries:
+//! `E` makes `sum_j |a_j| < 2^30`, so `|sum_j a_j p_j| < 2^61` for any
+//! `p`, and the constant is kept only when `|T| < 2^62` (the sum then stays
+//! below `2^63`). The rounding of the coefficients moves `H` by at most
+//! `(sum_j |p_j| + 1) 2^(E-1)`, about `2^-31` of the row's size: with the
+//! reciprocal of `w` (good to `2^-30`) and the narrowing of `H` to 32 bits
+//! before the product (`2^-31`), `X` is within `|X - C_x| 2^-29` units (at
+//! most `2^-14` in the guard band, `2^-18` on a target's own pixels) of the
+//! exact value before its rounding, a few times the error of the 64-bit
+//! path (`screen::snap`).
+//!
+//! Depth takes the 64-bit path's `w` (the model-view's third row, exact in
+//! `i128` and rounded to `I32F32`, [`Affine::point16_raw`]'s third
+//! coordinate) and `Z = 32767.5 (1 - a + b / w)`, its constant and the
+//! factor of `1 / w` computed once: within `2^-13` units at `w = n / 16`.
+//!
+//! # Outcodes
+//!
+//! The planes are tested on the rounded values: `X < 0`, `X > 2 K_x`, ...
+//! for the view volume's sides (trivial rejection only: a triangle wholly
+//! past one lights no sample), and with a margin for the planes the
+//! clipper uses: a vertex within one unit of the guard band's edge, or
+//! within `2^-8` of the near plane in `Z`, is marked outside. Those
+//! vertices are clipped by the 64-bit path, which decides on its own
+//! arithmetic; a vertex marked inside here lies inside by the 64-bit
+//! path's tests too (the errors are far below the margins), so a triangle
+//! clipped for another of its vertices keeps it, at the position this map
+//! snapped, as its unclipped neighbours do.
+//!
+//! A mesh whose transform could take a vertex out of the ranges these
+//! bounds need (or out of `I32F32`, which the 64-bit path reports as an
+//! error), and every orthographic projection, goes through the 64-bit path
+//! instead ([`ScreenMap::new`] is `None`).
+
+use super::corner::{GUARD_SHIFT, NEAR_BIT, UNSNAPPED};
+use crate::camera::ClipMap;
+use crate::geom::{round_raw, Affine};
+use crate::num::{bit_length_i64, mul_i32, mul_i64, mul_u32, recip_u64};
+
+/// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
+/// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
+/// top 62 bits and sums of two stay inside `i128`, each within `2^-118` of
+/// its exact value relative to the larger operand.
+#[derive(Clone, Copy, Debug)]
+struct Real {
+    m: i128,
+    e: i32,
+}
+
+impl Real {
+    const ZERO: Self = Self { m: 0, e: 0 };
+
+    /// `x 2^e`, normalized (the shift right rounds towards -infinity).
+    fn new(x: i128, e: i32) -> Self {
+        if x == 0 {
+            return Self::ZERO;
+        }
+        let bits = 128 - x.unsigned_abs().leading_zeros() as i32;
+        if bits > 120 {
+            Self {
+                m: x >> (bits - 120),
+                e: e + bits - 120,
+            }
+        } else {
+            Self {
+                m: x << (120 - bits),
+                e: e - (120 - bits),
+            }
+        }
+    }
+
+    /// A raw `I32F32` value.
+    fn fixed(raw: i64) -> Self {
+        Self::new(raw.into(), -32)
+    }
+
+    fn mul(self, o: Self) -> Self {
+        // Top 62 bits of each (below 2^62 in magnitude): the product is
+        // below 2^124.
+        Self::new((self.m >> 58) * (o.m >> 58), self.e + o.e + 116)
+    }
+
+    fn add(self, o: Self) -> Self {
+        if self.m == 0 {
+            return o;
+        }
+        if o.m == 0 {
+            return self;
+        }
+        let e = self.e.max(o.e);
+        let down = |r: Self| {
+            let d = e - r.e;
+            if d >= 127 {
+                0
+            } else {
+                r.m >> d
+            }
+        };
+        // Both below 2^120 in magnitude: the sum is below 2^121.
+        Self::new(down(self) + down(o), e)
+    }
+
+    fn neg(self) -> Self {
+        Self {
+            m: -self.m,
+            e: self.e,
+        }
+    }
+
+    fn abs(self) -> Self {
+        Self {
+            m: self.m.abs(),
+            e: self.e,
+        }
+    }
+
+    /// `floor(log2 |x|) + 1`: `|x| < 2^bits`; 0 for zero (any `E` fits it).
+    fn bits(self) -> i32 {
+        if self.m == 0 {
+            i32::MIN / 2
+        } else {
+            self.e + 120
+        }
+    }
+
+    /// `round(x 2^-e)` (ties towards +infinity), or `None` beyond `i64`.
+    fn at(self, e: i32) -> Option<i64> {
+        let shift = self.e - e;
+        if shift >= 0 {
+            // |m| < 2^120: exact when the result fits.
+            if shift > 6 {
+                return (self.m == 0).then_some(0);
+            }
+            i64::try_from(self.m << shift).ok()
+        } else if -shift >= 122 {
+            Some(0)
+        } else {
+            let s = -shift;
+            i64::try_from((self.m + (1 << (s - 1))) >> s).ok()
+        }
+    }
+}
+
+/// One affine row `sum_j a_j p_j + t`, in units of `2^e`: `sum_j |a_j| <=
+/// 2^30 + 1`, `|t| < 2^62`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Row {
+    a: [i32; 3],
+    t: i64,
+    e: i32,
+}
+
+impl Row {
+    /// The row of the coefficients `c` (per raw unit of `p`) and the
+    /// constant `c3`, or `None` when the constant does not fit beside them.
+    fn new(c: [Real; 3], c3: Real) -> Option<Self> {
+        let l1 = c[0].abs().add(c[1].abs()).add(c[2].abs());
+        // The sum of the |c_j| 2^-e is below 2^30 (l1 within 2^-118 of it,
+        // relative), each rounded a_j within 1/2 of its c_j 2^-e: the sum
+        // of the |a_j| is at most 2^30 + 1, and each fits an i32.
+        let e = if l1.m != 0 {
+            l1.bits() - 30
+        } else if c3.m != 0 {
+            c3.bits() - 61
+        } else {
+            0
+        };
+        let a = [c[0].at(e)?, c[1].at(e)?, c[2].at(e)?].map(|v| v as i32);
+        let t = c3.at(e)?;
+        (t.unsigned_abs() < 1 << 62).then_some(Self { a, t, e })
+    }
+
+    /// The row at raw `p`: below `2^63` in magnitude (the bounds above).
+    #[inline(always)]
+    fn at(&self, p: &[i32; 3]) -> i64 {
+        // Each |a_j p_j| <= |a_j| 2^31, their sum at most 2^61 + 2^31.
+        mul_i32(self.a[0], p[0]) + mul_i32(self.a[1], p[1]) + mul_i32(self.a[2], p[2]) + self.t
+    }
+}
+
+/// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
+/// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
+/// narrowed to its top 31 bits first (rounded, a relative change below
+/// `2^-30`), so the product is one `u32 x u32 -> u64`.
+#[inline(always)]
+fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
+    let sat: i64 = 1 << SAT;
+    if h == 0 {
+        return 0;
+    }
+    let k = bit_length_i64(&[h]).saturating_sub(31);
+    let magnitude = h.unsigned_abs();
+    // |h| < 2^63 and the half below 2^31: no overflow; the rounded top is
+    // at most 2^31.
+    let top = if k == 0 {
+        magnitude
+    } else {
+        (magnitude + (1 << (k - 1))) >> k
+    };
+    // top <= 2^31 and m <= 2^31: below 2^62.
+    let p = mul_u32(top as u32, m) as i64;
+    let p = if h < 0 { -p } else { p };
+    let shift = e + k as i32;
+    let v = if shift >= 0 {
+        if shift > SAT as i32 || p.unsigned_abs() >= (sat as u64) >> shift {
+            return if p < 0 { -sat } else { sat };
+        }
+        p << shift
+    } else {
+        let s = -shift;
+        if s >= 63 {
+            0
+        } else {
+            // |p| < 2^62 and the half below 2^62: no overflow.
+            (p + (1 << (s - 1))) >> s
+        }
+    };
+    v.clamp(-sat, sat)
+}
+
+/// The snapped corner of one mesh vertex: outcode, position relative to
+/// the target's centre (meaningful without a clipping bit) and depth.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Snapped {
+    pub out: u16,
+    pub x: i16,
+    pub y: i16,
+    pub z: u16,
+}
+
+/// The margin, in units of `2^-16` of `Z`, within which a vertex in front
+/// of the near plane is left to the clipper: `2^-8`.
+const NEAR_MARGIN: i64 = 1 << 8;
+
+/// A mesh's model-view, perspective and viewport composed (module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct ScreenMap {
+    x: Row,
+    y: Row,
+    /// The model-view's third row, raw `I32F32` (`point16_raw`'s).
+    depth: [i64; 4],
+    /// `Z = z0 + zb / w`: `z0` in units of `2^-16`, `zb` a mantissa in
+    /// `2^30 <= |zb| < 2^31` (or zero) times `2^zb_e` per unit of `1 / w`
+    /// in `I32F32` raw units of `w`.
+    z0: i64,
+    zb: i32,
+    zb_e: i32,
+    /// The view volume's sides on the grid: `2 K_x - C_x` and `-C_x` (the
+    /// same in y), relative to the centre.
+    x_hi: i32,
+    x_lo: i32,
+    y_hi: i32,
+    y_lo: i32,
+}
+
+impl ScreenMap {
+    /// The map of `model_view` and `clip` for a `width x height` target
+    /// with `s` subpixel bits, or `None` for an orthographic projection or
+    /// a transform outside the ranges of the module docs.
+    pub fn new(
+        model_view: &Affine,
+        clip: &ClipMap,
+        width: u16,
+        height: u16,
+        s: u32,
+    ) -> Option<Self> {
+        if !clip.perspective {
+            return None;
+        }
+        let rows = model_view.rows().map(|r| r.map(|e| e.to_bits()));
+        // Every view coordinate of an I16F16 position: |view_i| <= sum_j
+        // |L_ij| 2^15 + |t_i| (real), in raw units below 2^63 for
+        // point16_raw to succeed; and the clip coordinates of ClipMap::clip
+        // inside i64 (products below 2^95 before the shift by 32).
+        let bound = |r: &[i64; 4]| -> i128 {
+            let l: i128 = r[..3].iter().map(|&e| i128::from(e).abs()).sum();
+            (l << 15) + i128::from(r[3]).abs() + 1
+        };
+        let v = [bound(&rows[0]), bound(&rows[1]), bound(&rows[2])];
+        let inside = |k: i64, v: i128| {
+            i128::from(k)
+                .abs()
+                .checked_mul(v)
+                .is_some_and(|p| p < 1 << 94)
+        };
+        let zb_bound = i128::from(clip.b).abs() << 32;
+        if v.iter().any(|&v| v >= 1 << 63)
+            || !inside(clip.sx, v[0])
+            || !inside(clip.sy, v[1])
+            || i128::from(clip.a).abs() * v[2] + zb_bound >= 1 << 94
+        {
+            return None;
+        }
+        let (w, h) = (i64::from(width), i64::from(height));
+        let (kx, ky) = (w << (s - 1), h << (s - 1));
+        let (cx, cy) = ((w / 2) << s, (h / 2) << s);
+        let l = |i: usize, j: usize| Real::fixed(rows[i][j]);
+        // Per raw unit of p: 2^-16 of the real coefficient.
+        let per_raw = |r: Real| Real {
+            m: r.m,
+            e: r.e - 16,
+        };
+        let int = |k: i64| Real::new(k.into(), 0);
+        // H_x = K_x s_x view_x - (K_x - C_x) view_z; H_y = -K_y s_y view_y
+        // - (K_y - C_y) view_z.
+        let row = |i: usize, k: Real, off: Real| {
+            let coef = |j: usize| per_raw(k.mul(l(i, j)).add(off.mul(l(2, j)).neg()));
+            let c3 = k.mul(l(i, 3)).add(off.mul(l(2, 3)).neg());
+            Row::new([coef(0), coef(1), coef(2)], c3)
+        };
+        let x = row(0, int(kx).mul(Real::fixed(clip.sx)), int(kx - cx))?;
+        let y = row(1, int(-ky).mul(Real::fixed(clip.sy)), int(ky - cy))?;
+        // Z = 32767.5 (1 - a) + 32767.5 b / w: in units of 2^-16, z0 =
+        // 65535 (2^32 - a_raw) 2^-17, below 2^16 2^64 2^-17 before the
+        // shift; the factor 32767.5 b_raw 2^-32 per unit of 1 / w (real),
+        // i.e. 65535 b_raw 2^-33 2^32 per unit of 1 / w_raw.
+        let z0 = (65535 * ((1i128 << 32) - i128::from(clip.a)) + (1 << 16)) >> 17;
+        let z0 = i64::try_from(z0)
+            .ok()
+            .filter(|z| z.unsigned_abs() < 1 << 60)?;
+        let zb = Real::new(65535 * i128::from(clip.b), -1);
+        // The mantissa's top 31 bits: |zb.m| >> 89 in [2^30, 2^31).
+        let (zb_m, zb_e) = if zb.m == 0 {
+            (0, 0)
+        } else {
+            ((zb.m >> 89) as i32, zb.e + 89)
+        };
+        let side = |k: i64, c: i64| ((2 * k - c) as i32, -c as i32);
+        let (x_hi, x_lo) = side(kx, cx);
+        let (y_hi, y_lo) = side(ky, cy);
+        Some(Self {
+            x,
+            y,
+            depth: rows[2],
+            z0,
+            zb: zb_m,
+            zb_e,
+            x_hi,
+            x_lo,
+            y_hi,
+            y_lo,
+        })
+    }
+
+    /// The outcode, position and depth of raw mesh position `p`.
+    pub fn snap(&self, p: &[i32; 3]) -> Snapped {
+        let mut c = Snapped {
+            out: NEAR_BIT | UNSNAPPED,
+            x: 0,
+            y: 0,
+            z: 0,
+        };
+        // view_z exactly as Affine::point16_raw forms it (the bounds of
+        // ScreenMap::new keep it inside I32F32), and w = -view_z.
+        let d = &self.depth;
+        let mut s = i128::from(d[3]) << 16;
+        for (j, &pj) in p.iter().enumerate() {
+            s += mul_i64(d[j], pj.into());
+        }
+        let Some(view_z) = round_raw(s << 16) else {
+            return c;
+        };
+        let w = -view_z;
+        let Some(r) = (w > 0).then(|| recip_u64(w as u64)).flatten() else {
+            return c;
+        };
+        // 1 / w_raw = m 2^(exp - 31); H 2^E / w = H m 2^(E + 32 + exp - 31)
+        // with w = w_raw 2^-32 (the rows' units are real ones).
+        let m = r.mantissa().to_bits();
+        // Saturated at 2^20 units, beyond the guard band; both below 2^31.
+        let x = scaled::<20>(self.x.at(p), m, self.x.e + 1 + r.exp()) as i32;
+        let y = scaled::<20>(self.y.at(p), m, self.y.e + 1 + r.exp()) as i32;
+        // Z 2^16 = z0 + zb 2^zb_e m 2^(exp - 31) 2^16, the second term
+        // saturated at 2^40 (far in front of the near plane's 0 for w
+        // towards 0): below 2^61 in all.
+        let z = self.z0 + scaled::<40>(i64::from(self.zb), m, self.zb_e + r.exp() - 15);
+        let mut out = 0;
+        let view = [
+            x < self.x_lo,
+            x > self.x_hi,
+            y > self.y_hi,
+            y < self.y_lo,
+            z < 0,
+            z > 65535 << 16,
+        ];
+        for (k, outside) in view.into_iter().enumerate() {
+            out |= u16::from(outside) << k;
+        }
+        // The guard band's planes, a unit inside its edges: -2^14 + 1
+        // ..= 2^14 - 2 relative to the centre.
+        let g = 1 << 14;
+        let guard = [x <= -g, x >= g - 1, y <= -g, y >= g - 1];
+        for (k, outside) in guard.into_iter().enumerate() {
+            out |= u16::from(outside) << (GUARD_SHIFT + k as u32);
+        }
+        // Just in front of the near plane: clipped, not rejected (the near
+        // bit is one of the view volume's).
+        if (0..NEAR_MARGIN).contains(&z) {
+            out |= UNSNAPPED;
+        }
+        c.out = out;
+        if out & (NEAR_BIT | UNSNAPPED | (0xf << GUARD_SHIFT)) == 0 {
+            // Inside the band: |x|, |y| < 2^14, an i16; z rounded to the
+            // grid of 1 and clamped.
+            c.x = x as i16;
+            c.y = y as i16;
+            c.z = ((z + (1 << 15)) >> 16).clamp(0, 65535) as u16;
+        }
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use fixed::types::I32F32;
+
+    use super::super::clip::guard_band_planes;
+    use super::super::corner::{Corner, CLIP_MASK, VIEW_MASK};
+    use super::super::vertex::Transforms;
+    use super::*;
+    use crate::camera::{look_at, Projection};
+
+    /// A small xorshift generator.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        /// A value in `-1..1` as `I32F32`, times `scale`.
+        fn unit(&mut self, scale: i64) -> I32F32 {
+            I32F32::from_bits(((self.next() as i64) >> 31) * scale)
+        }
+    }
+
+    /// Cameras, models, targets and positions of many sizes: the 32-bit
+    /// corner against the 64-bit one. Where the 32-bit path snaps, the
+    /// 64-bit one snaps too, to within one unit (the same point but where
+    /// the exact value lies near a tie), and the depth likewise; where
+    /// only the 64-bit path snaps, the vertex lies at the margins of the
+    /// module docs. The view volume's bits agree but within a unit of a
+    /// side.
+    #[test]
+    fn corners_match_the_64_bit_path() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut both, mut equal) = (0, 0);
+        for case in 0..400 {
+            let (w, h, s) = [(320, 240, 4), (128, 64, 8), (2047, 1, 4), (96, 96, 6)][case % 4];
+            let eye = [rng.unit(8), rng.unit(8), rng.unit(8) + I32F32::from_num(9)];
+            let view = look_at(
+                eye,
+                [rng.unit(1), rng.unit(1), rng.unit(1)],
+                [I32F32::ZERO, I32F32::ONE, I32F32::ZERO],
+            )
+            .unwrap();
+            let scale = 1 << (case % 5);
+            let model = Affine::from_rows(core::array::from_fn(|i| {
+                core::array::from_fn(|j| {
+                    if j == 3 {
+                        rng.unit(4)
+                    } else {
+                        rng.unit(scale) + if i == j { I32F32::ONE } else { I32F32::ZERO }
+                    }
+                })
+            }));
+            let mv = model.then(&view).unwrap();
+            let near = [1, 16, 256][case % 3];
+            let projection = Projection::Perspective {
+                focal: I32F32::from_num(1) + rng.unit(1).abs(),
+                near: I32F32::ONE / near,
+                far: I32F32::from_num(20 + case as i32),
+            };
+            let clip = projection.clip_map(w, h).unwrap();
+            let map = ScreenMap::new(&mv, &clip, w, h, s).expect("a transform in range");
+            let tf = Transforms::new(mv, clip);
+            let guard = guard_band_planes(w, h, s);
+            for _ in 0..50 {
+                let p: [i32; 3] = core::array::from_fn(|_| ((rng.next() as i64) >> 45) as i32);
+                let fast = map.snap(&p);
+                let v = tf.project(p.map(fixed::types::I16F16::from_bits)).unwrap();
+                let mut wide = Corner::EMPTY;
+                wide.set(&v, &guard, w, h, s);
+                let clipped = |o: u16| o & CLIP_MASK != 0;
+                if !clipped(fast.out) {
+                    assert!(!clipped(wide.out()), "{p:?}: {fast:?} against {wide:?}");
+                    let q = wide.position(w, h, s);
+                    let rel = |v: fixed::types::I16F16, side: u16| {
+                        (v.to_bits() >> (16 - s)) - (i32::from(side / 2) << s)
+                    };
+                    let (dx, dy) = (
+                        i32::from(fast.x) - rel(q.x, w),
+                        i32::from(fast.y) - rel(q.y, h),
+                    );
+                    let dz = i32::from(fast.z) - i32::from(q.z);
+                    assert!(dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1, "{p:?}");
+                    both += 1;
+                    equal += usize::from((dx, dy, dz) == (0, 0, 0));
+                } else if !clipped(wide.out()) {
+                    // Only within the margins: a unit of the band's edge
+                    // or just in front of the near plane.
+                    let q = wide.position(w, h, s);
+                    let rel = |v: fixed::types::I16F16, side: u16| {
+                        (v.to_bits() >> (16 - s)) - (i32::from(side / 2) << s)
+                    };
+                    let edge = |c: i32| c <= -(1 << 14) + 1 || c >= (1 << 14) - 2;
+                    assert!(
+                        edge(rel(q.x, w)) || edge(rel(q.y, h)) || q.z <= 1,
+                        "{p:?}: {fast:?} against {wide:?}"
+                    );
+                }
+                if fast.out & NEAR_BIT == 0 && wide.out() & NEAR_BIT == 0 {
+                    let diff = (fast.out ^ wide.out()) & VIEW_MASK & 0xf;
+                    if diff != 0 && !clipped(fast.out) {
+                        // A side within a unit of the vertex.
+                        let near_side = [fast.x as i32 - map.x_lo, map.x_hi - fast.x as i32]
+                            .iter()
+                            .chain(&[fast.y as i32 - map.y_lo, map.y_hi - fast.y as i32])
+                            .any(|d| d.abs() <= 1);
+                        assert!(near_side, "{p:?}: {fast:?} against {wide:?}");
+                    }
+                }
+            }
+        }
+        // Most vertices land inside, and nearly all snap to the same point.
+        assert!(both > 5_000, "{both}");
+        assert!(equal * 100 >= both * 99, "{equal} of {both}");
+    }
+
+    /// An orthographic projection and a transform beyond the ranges take
+    /// the 64-bit path.
+    #[test]
+    fn out_of_range_transforms_have_no_map() {
+        let ortho = Projection::Orthographic {
+            height: I32F32::from_num(2),
+            near: I32F32::ZERO,
+            far: I32F32::from_num(4),
+        }
+        .clip_map(32, 32)
+        .unwrap();
+        assert_eq!(ScreenMap::new(&Affine::IDENTITY, &ortho, 32, 32, 4), None);
+        let persp = Projection::Perspective {
+            focal: I32F32::ONE,
+            near: I32F32::ONE,
+            far: I32F32::from_num(10),
+        }
+        .clip_map(32, 32)
+        .unwrap();
+        assert!(ScreenMap::new(&Affine::IDENTITY, &persp, 32, 32, 4).is_some());
+        let s = I32F32::from_num(1 << 16);
+        let big = Affine::scale([s; 3]);
+        assert_eq!(ScreenMap::new(&big, &persp, 32, 32, 4), None);
+    }
+}
