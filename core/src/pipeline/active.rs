@@ -82,7 +82,7 @@ use super::shade::start_primitive;
 use super::strip::{sample_rows, BandStats};
 use super::VertexSlot;
 use super::{Corners, DrawError, DrawStats, MeshPass, Primitive};
-use crate::raster::{Interpolation, Paused, Rasterizer, Started};
+use crate::raster::{Interpolation, Paused, Rasterizer, Start};
 use crate::target::band::{Band, RowWindow};
 
 /// No slot: the end of a chain.
@@ -97,26 +97,23 @@ const BLOCKS: usize = 32;
 /// bytes): most triangles find their other corners there.
 pub const BAND_CACHE: usize = 4;
 
-/// A paused primitive and the mesh triangle it belongs to.
-#[derive(Clone, Copy, Debug)]
-struct Entry<M: Interpolation> {
-    triangle: usize,
-    paused: Paused<M>,
-}
-
 /// One entry of an [`ActiveList`]'s storage: a paused primitive or none,
-/// and the next slot of its chain (the held entries in mesh order, or the
-/// free slots).
+/// the mesh triangle it belongs to, and the next slot of its chain (the
+/// held entries in mesh order, or the free slots). A primitive is set up
+/// straight into the first free slot, and the slot is linked in when it
+/// pauses.
 #[derive(Clone, Copy, Debug)]
 pub struct ActiveSlot<M: Interpolation> {
-    entry: Option<Entry<M>>,
+    paused: Option<Paused<M>>,
+    triangle: usize,
     next: u16,
 }
 
 impl<M: Interpolation> ActiveSlot<M> {
     /// A slot holding nothing, to fill the storage with.
     pub const EMPTY: Self = Self {
-        entry: None,
+        paused: None,
+        triangle: 0,
         next: NIL,
     };
 }
@@ -171,7 +168,7 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
         // Slots past u16::MAX - 1 are left out of the free chain.
         let n = self.slots.len().min(usize::from(NIL));
         for (i, slot) in self.slots.iter_mut().enumerate().take(n) {
-            slot.entry = None;
+            slot.paused = None;
             // i + 1 <= n <= NIL: the last one ends the chain.
             slot.next = if i + 1 < n { (i + 1) as u16 } else { NIL };
         }
@@ -218,22 +215,29 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
         }
     }
 
-    /// Holds `paused` of `triangle` after the slot `at` (first for `NIL`);
-    /// returns its slot, `None` (nothing kept) when every slot is taken.
-    /// Copied from where it lies, once, straight into the slot.
-    fn insert_after(&mut self, at: u16, triangle: usize, paused: &Paused<M>) -> Option<u16> {
+    /// Where the next primitive is set up: the first free slot's, `None`
+    /// when every slot is taken.
+    fn vacant(&mut self) -> Option<&mut Option<Paused<M>>> {
+        self.slots
+            .get_mut(usize::from(self.free))
+            .map(|s| &mut s.paused)
+    }
+
+    /// Holds the primitive of `triangle` set up in the slot of
+    /// [`ActiveList::vacant`] after the slot `at` (first for `NIL`), and
+    /// returns that slot (`NIL` when there is none, which `vacant` said).
+    fn hold_after(&mut self, at: u16, triangle: usize) -> u16 {
         let (free, next) = (self.free, self.next_of(at));
-        let slot = self.slots.get_mut(usize::from(free))?;
+        let Some(slot) = self.slots.get_mut(usize::from(free)) else {
+            return NIL;
+        };
         self.free = slot.next;
-        slot.entry = Some(Entry {
-            triangle,
-            paused: *paused,
-        });
+        slot.triangle = triangle;
         slot.next = next;
         self.link(at, free);
         self.len += 1;
         self.peak = self.peak.max(self.len);
-        Some(free)
+        free
     }
 
     /// Frees the slot after `at` (the head for `NIL`), which must be held.
@@ -243,7 +247,7 @@ impl<'s, M: Interpolation> ActiveList<'s, M> {
             return;
         };
         let next = slot.next;
-        slot.entry = None;
+        slot.paused = None;
         slot.next = self.free;
         self.free = gone;
         self.link(at, next);
@@ -265,13 +269,13 @@ impl<M: Interpolation> ActiveList<'_, M> {
     /// come before `triangle` in the mesh; those done are freed.
     fn resume_before(&mut self, triangle: usize, band: &mut Band<'_>, at: &mut Cursor) {
         while let Some(slot) = self.slots.get_mut(usize::from(at.cur)) {
-            let Some(entry) = slot.entry.as_mut() else {
-                return;
-            };
-            if entry.triangle >= triangle {
+            if slot.triangle >= triangle {
                 return;
             }
-            let done = entry.paused.resume(band);
+            let Some(paused) = slot.paused.as_mut() else {
+                return;
+            };
+            let done = paused.resume(band);
             let next = slot.next;
             if done {
                 self.remove_after(at.prev);
@@ -374,6 +378,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     again = true;
                     return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
                 }
+                // Set up in the first free slot, where it stays if it
+                // pauses; with every slot taken, drawn in this band alone.
+                let Some(vacant) = active.vacant() else {
+                    again = true;
+                    return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
+                };
                 let started = start_primitive(
                     raster,
                     &mut *band,
@@ -381,21 +391,17 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                     self.draw,
                     &self.shader,
                     &self.options,
+                    vacant,
                 )?;
-                // By reference: the paused walk is copied once, into its
-                // slot.
-                let kept = match &started {
-                    Started::Wide => {
+                let kept = match started {
+                    Start::Wide => {
                         again = true;
                         return self.draw_in_band(raster, &mut *band, prim, &mut set_up);
                     }
-                    Started::Culled => false,
-                    Started::Done => true,
-                    Started::Paused(paused) => {
-                        match active.insert_after(at.prev, k, paused) {
-                            Some(slot) => at.prev = slot,
-                            None => again = true,
-                        }
+                    Start::Culled => false,
+                    Start::Done => true,
+                    Start::Paused => {
+                        at.prev = active.hold_after(at.prev, k);
                         true
                     }
                 };

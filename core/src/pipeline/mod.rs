@@ -523,13 +523,14 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// M0).
     #[inline(never)]
     fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
-        if let Some(map) = &self.map {
-            let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-            slot.corner.set_snapped(&map.snap(&p));
-        } else {
-            let v = self.project(i);
-            let (w, h, s) = (self.width, self.height, self.subpixel_bits);
-            slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
+        let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
+        match self.map.as_ref().and_then(|map| map.snap(&p)) {
+            Some(c) => slot.corner.set_snapped(&c),
+            None => {
+                let v = self.project(i);
+                let (w, h, s) = (self.width, self.height, self.subpixel_bits);
+                slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
+            }
         }
         // Mesh indices are `u16`: so is every vertex used.
         slot.vertex = u16::try_from(i).ok()?;
@@ -541,11 +542,10 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// where the pass has one, as [`MeshPass::fill`] makes it.
     fn corner(&self, i: usize, v: &ClipVertex) -> Option<Corner> {
         let mut c = Corner::EMPTY;
-        if let Some(map) = &self.map {
-            let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-            c.set_snapped(&map.snap(&p));
-        } else {
-            c.set(v, &self.planes, self.width, self.height, self.subpixel_bits);
+        let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
+        match self.map.as_ref().and_then(|map| map.snap(&p)) {
+            Some(s) => c.set_snapped(&s),
+            None => c.set(v, &self.planes, self.width, self.height, self.subpixel_bits),
         }
         Some(c)
     }

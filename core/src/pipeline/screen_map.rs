@@ -52,7 +52,7 @@
 //! error), and every orthographic projection, goes through the 64-bit path
 //! instead ([`ScreenMap::new`] is `None`).
 
-use super::corner::{GUARD_SHIFT, NEAR_BIT, UNSNAPPED};
+use super::corner::GUARD_SHIFT;
 use crate::camera::ClipMap;
 use crate::geom::{round_raw, Affine};
 use crate::num::{bit_length_i64, mul_i32, mul_i64, mul_u32, recip_u64};
@@ -60,7 +60,9 @@ use crate::num::{bit_length_i64, mul_i32, mul_i64, mul_u32, recip_u64};
 /// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
 /// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
 /// top 62 bits and sums of two stay inside `i128`, each within `2^-118` of
-/// its exact value relative to the larger operand.
+/// its exact value relative to the larger operand. Its operations are
+/// never inlined: once a mesh, they are `i128` code the M0's flash holds
+/// once.
 #[derive(Clone, Copy, Debug)]
 struct Real {
     m: i128,
@@ -71,6 +73,7 @@ impl Real {
     const ZERO: Self = Self { m: 0, e: 0 };
 
     /// `x 2^e`, normalized (the shift right rounds towards -infinity).
+    #[inline(never)]
     fn new(x: i128, e: i32) -> Self {
         if x == 0 {
             return Self::ZERO;
@@ -94,12 +97,14 @@ impl Real {
         Self::new(raw.into(), -32)
     }
 
+    #[inline(never)]
     fn mul(self, o: Self) -> Self {
         // Top 62 bits of each (below 2^62 in magnitude): the product is
         // below 2^124.
         Self::new((self.m >> 58) * (o.m >> 58), self.e + o.e + 116)
     }
 
+    #[inline(never)]
     fn add(self, o: Self) -> Self {
         if self.m == 0 {
             return o;
@@ -144,6 +149,7 @@ impl Real {
     }
 
     /// `round(x 2^-e)` (ties towards +infinity), or `None` beyond `i64`.
+    #[inline(never)]
     fn at(self, e: i32) -> Option<i64> {
         let shift = self.e - e;
         if shift >= 0 {
@@ -249,7 +255,7 @@ pub(crate) struct Snapped {
 }
 
 /// The margin, in units of `2^-16` of `Z`, within which a vertex in front
-/// of the near plane is left to the clipper: `2^-8`.
+/// of the near plane is left to the 64-bit path: `2^-8`.
 const NEAR_MARGIN: i64 = 1 << 8;
 
 /// A mesh's model-view, perspective and viewport composed (module docs).
@@ -277,6 +283,7 @@ impl ScreenMap {
     /// The map of `model_view` and `clip` for a `width x height` target
     /// with `s` subpixel bits, or `None` for an orthographic projection or
     /// a transform outside the ranges of the module docs.
+    #[inline(never)]
     pub fn new(
         model_view: &Affine,
         clip: &ClipMap,
@@ -362,14 +369,14 @@ impl ScreenMap {
         })
     }
 
-    /// The outcode, position and depth of raw mesh position `p`.
-    pub fn snap(&self, p: &[i32; 3]) -> Snapped {
-        let mut c = Snapped {
-            out: NEAR_BIT | UNSNAPPED,
-            x: 0,
-            y: 0,
-            z: 0,
-        };
+    /// The outcode, position and depth of raw mesh position `p`; `None`
+    /// for a vertex behind the eye or within `2^-8` of `Z` in front of the
+    /// near plane, which the 64-bit path classifies instead (module docs).
+    ///
+    /// Never inlined: one copy for every pass, however many shading
+    /// setups monomorphize the caller.
+    #[inline(never)]
+    pub fn snap(&self, p: &[i32; 3]) -> Option<Snapped> {
         // view_z exactly as Affine::point16_raw forms it (the bounds of
         // ScreenMap::new keep it inside I32F32), and w = -view_z.
         let d = &self.depth;
@@ -377,56 +384,58 @@ impl ScreenMap {
         for (j, &pj) in p.iter().enumerate() {
             s += mul_i64(d[j], pj.into());
         }
-        let Some(view_z) = round_raw(s << 16) else {
-            return c;
-        };
-        let w = -view_z;
-        let Some(r) = (w > 0).then(|| recip_u64(w as u64)).flatten() else {
-            return c;
-        };
+        let w = -round_raw(s << 16)?;
+        let r = (w > 0).then(|| recip_u64(w as u64))??;
         // 1 / w_raw = m 2^(exp - 31); H 2^E / w = H m 2^(E + 32 + exp - 31)
-        // with w = w_raw 2^-32 (the rows' units are real ones).
+        // with w = w_raw 2^-32 (the rows' units are real ones); X and Y in
+        // units of 2^-16, saturated at 2^20 units (beyond the guard band).
         let m = r.mantissa().to_bits();
-        // Saturated at 2^20 units, beyond the guard band; both below 2^31.
-        let x = scaled::<20>(self.x.at(p), m, self.x.e + 1 + r.exp()) as i32;
-        let y = scaled::<20>(self.y.at(p), m, self.y.e + 1 + r.exp()) as i32;
+        let x = scaled::<36>(self.x.at(p), m, self.x.e + 17 + r.exp());
+        let y = scaled::<36>(self.y.at(p), m, self.y.e + 17 + r.exp());
         // Z 2^16 = z0 + zb 2^zb_e m 2^(exp - 31) 2^16, the second term
         // saturated at 2^40 (far in front of the near plane's 0 for w
         // towards 0): below 2^61 in all.
         let z = self.z0 + scaled::<40>(i64::from(self.zb), m, self.zb_e + r.exp() - 15);
+        if z < NEAR_MARGIN {
+            return None;
+        }
+        let unit = |v: i32| i64::from(v) << 16;
         let mut out = 0;
+        // The view volume's sides and the far plane, on the unrounded
+        // values (as exact as the 64-bit path's tests, to `2^-16` units).
         let view = [
-            x < self.x_lo,
-            x > self.x_hi,
-            y > self.y_hi,
-            y < self.y_lo,
-            z < 0,
+            x < unit(self.x_lo),
+            x > unit(self.x_hi),
+            y > unit(self.y_hi),
+            y < unit(self.y_lo),
+            false,
             z > 65535 << 16,
         ];
         for (k, outside) in view.into_iter().enumerate() {
             out |= u16::from(outside) << k;
         }
         // The guard band's planes, a unit inside its edges: -2^14 + 1
-        // ..= 2^14 - 2 relative to the centre.
+        // ..= 2^14 - 2 relative to the centre, rounded.
+        let (x, y) = ((x + (1 << 15)) >> 16, (y + (1 << 15)) >> 16);
         let g = 1 << 14;
         let guard = [x <= -g, x >= g - 1, y <= -g, y >= g - 1];
         for (k, outside) in guard.into_iter().enumerate() {
             out |= u16::from(outside) << (GUARD_SHIFT + k as u32);
         }
-        // Just in front of the near plane: clipped, not rejected (the near
-        // bit is one of the view volume's).
-        if (0..NEAR_MARGIN).contains(&z) {
-            out |= UNSNAPPED;
-        }
-        c.out = out;
-        if out & (NEAR_BIT | UNSNAPPED | (0xf << GUARD_SHIFT)) == 0 {
-            // Inside the band: |x|, |y| < 2^14, an i16; z rounded to the
-            // grid of 1 and clamped.
-            c.x = x as i16;
-            c.y = y as i16;
-            c.z = ((z + (1 << 15)) >> 16).clamp(0, 65535) as u16;
-        }
-        c
+        let inside = out & (0xf << GUARD_SHIFT) == 0;
+        // Inside the band: |x|, |y| < 2^14, an i16; Z rounded to the grid of
+        // 1 and clamped at the far plane (the near one is at least 2^-8
+        // away).
+        Some(Snapped {
+            out,
+            x: if inside { x as i16 } else { 0 },
+            y: if inside { y as i16 } else { 0 },
+            z: if inside {
+                ((z + (1 << 15)) >> 16).min(65535) as u16
+            } else {
+                0
+            },
+        })
     }
 }
 
@@ -435,7 +444,7 @@ mod tests {
     use fixed::types::I32F32;
 
     use super::super::clip::guard_band_planes;
-    use super::super::corner::{Corner, CLIP_MASK, VIEW_MASK};
+    use super::super::corner::{Corner, CLIP_MASK, NEAR_BIT, VIEW_MASK};
     use super::super::vertex::Transforms;
     use super::*;
     use crate::camera::{look_at, Projection};
@@ -457,16 +466,16 @@ mod tests {
     }
 
     /// Cameras, models, targets and positions of many sizes: the 32-bit
-    /// corner against the 64-bit one. Where the 32-bit path snaps, the
-    /// 64-bit one snaps too, to within one unit (the same point but where
-    /// the exact value lies near a tie), and the depth likewise; where
-    /// only the 64-bit path snaps, the vertex lies at the margins of the
-    /// module docs. The view volume's bits agree but within a unit of a
-    /// side.
+    /// corner against the 64-bit one. The view volume's bits agree; where
+    /// the 32-bit path snaps, the 64-bit one snaps too, to within one unit
+    /// (the same point but where the exact value lies near a tie), and the
+    /// depth likewise; where only the 64-bit path snaps, the vertex lies at
+    /// the guard band's margin; the vertices the 32-bit path leaves to the
+    /// 64-bit one lie behind or at the near plane.
     #[test]
     fn corners_match_the_64_bit_path() {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-        let (mut both, mut equal) = (0, 0);
+        let (mut both, mut equal, mut left) = (0, 0, 0);
         for case in 0..400 {
             let (w, h, s) = [(320, 240, 4), (128, 64, 8), (2047, 1, 4), (96, 96, 6)][case % 4];
             let eye = [rng.unit(8), rng.unit(8), rng.unit(8) + I32F32::from_num(9)];
@@ -499,17 +508,30 @@ mod tests {
             let guard = guard_band_planes(w, h, s);
             for _ in 0..50 {
                 let p: [i32; 3] = core::array::from_fn(|_| ((rng.next() as i64) >> 45) as i32);
-                let fast = map.snap(&p);
                 let v = tf.project(p.map(fixed::types::I16F16::from_bits)).unwrap();
                 let mut wide = Corner::EMPTY;
                 wide.set(&v, &guard, w, h, s);
                 let clipped = |o: u16| o & CLIP_MASK != 0;
+                let Some(fast) = map.snap(&p) else {
+                    // Left to the 64-bit path: behind the eye or at the
+                    // near plane.
+                    let z = wide.position(w, h, s).z;
+                    assert!(wide.out() & NEAR_BIT != 0 || z <= 1, "{p:?}: {wide:?}");
+                    left += 1;
+                    continue;
+                };
+                // The view volume's bits are the 64-bit path's.
+                assert_eq!(
+                    fast.out & VIEW_MASK,
+                    wide.out() & VIEW_MASK,
+                    "{p:?}: {fast:?}"
+                );
+                let rel = |v: fixed::types::I16F16, side: u16| {
+                    (v.to_bits() >> (16 - s)) - (i32::from(side / 2) << s)
+                };
+                let q = wide.position(w, h, s);
                 if !clipped(fast.out) {
                     assert!(!clipped(wide.out()), "{p:?}: {fast:?} against {wide:?}");
-                    let q = wide.position(w, h, s);
-                    let rel = |v: fixed::types::I16F16, side: u16| {
-                        (v.to_bits() >> (16 - s)) - (i32::from(side / 2) << s)
-                    };
                     let (dx, dy) = (
                         i32::from(fast.x) - rel(q.x, w),
                         i32::from(fast.y) - rel(q.y, h),
@@ -519,33 +541,18 @@ mod tests {
                     both += 1;
                     equal += usize::from((dx, dy, dz) == (0, 0, 0));
                 } else if !clipped(wide.out()) {
-                    // Only within the margins: a unit of the band's edge
-                    // or just in front of the near plane.
-                    let q = wide.position(w, h, s);
-                    let rel = |v: fixed::types::I16F16, side: u16| {
-                        (v.to_bits() >> (16 - s)) - (i32::from(side / 2) << s)
-                    };
+                    // Only within the margin: a unit of the band's edge.
                     let edge = |c: i32| c <= -(1 << 14) + 1 || c >= (1 << 14) - 2;
                     assert!(
-                        edge(rel(q.x, w)) || edge(rel(q.y, h)) || q.z <= 1,
+                        edge(rel(q.x, w)) || edge(rel(q.y, h)),
                         "{p:?}: {fast:?} against {wide:?}"
                     );
-                }
-                if fast.out & NEAR_BIT == 0 && wide.out() & NEAR_BIT == 0 {
-                    let diff = (fast.out ^ wide.out()) & VIEW_MASK & 0xf;
-                    if diff != 0 && !clipped(fast.out) {
-                        // A side within a unit of the vertex.
-                        let near_side = [fast.x as i32 - map.x_lo, map.x_hi - fast.x as i32]
-                            .iter()
-                            .chain(&[fast.y as i32 - map.y_lo, map.y_hi - fast.y as i32])
-                            .any(|d| d.abs() <= 1);
-                        assert!(near_side, "{p:?}: {fast:?} against {wide:?}");
-                    }
                 }
             }
         }
         // Most vertices land inside, and nearly all snap to the same point.
         assert!(both > 5_000, "{both}");
+        assert!(left > 0, "{left}");
         assert!(equal * 100 >= both * 99, "{equal} of {both}");
     }
 

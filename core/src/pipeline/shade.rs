@@ -10,7 +10,9 @@ use super::{DrawOptions, MeshDraw, Primitive};
 #[cfg(any(feature = "flat", feature = "phong"))]
 use crate::color::Rgba;
 use crate::light::Shader;
-use crate::raster::{Cull, Interpolation, PixelOps, Position, RasterError, Rasterizer, Started};
+use crate::raster::{
+    Cull, Interpolation, Paused, PixelOps, Position, RasterError, Rasterizer, Start,
+};
 use crate::target::band::RowWindow;
 
 #[cfg(any(feature = "flat", feature = "phong"))]
@@ -126,9 +128,9 @@ where
 }
 
 /// [`shade_primitive`] started for the rows of `band` and those below it,
-/// to be resumed band after band ([`crate::raster::Paused`]): flat and
-/// Gouraud primitives; [`Started::Wide`] (nothing drawn) for Phong's, which
-/// are drawn band by band.
+/// to be resumed band after band ([`crate::raster::Paused`], made in
+/// `place`): flat and Gouraud primitives; [`Start::Wide`] (nothing drawn)
+/// for Phong's, which are drawn band by band.
 pub(super) fn start_primitive<
     T,
     M,
@@ -143,21 +145,22 @@ pub(super) fn start_primitive<
     draw: &MeshDraw<'_>,
     shader: &Shader<'_, L, STEPS, TABLE>,
     options: &DrawOptions,
-) -> Result<Started<M>, RasterError>
+    place: &mut Option<Paused<M>>,
+) -> Result<Start, RasterError>
 where
     T: RowWindow + ?Sized,
     M: Interpolation,
 {
     let (pos, cull, alpha, ops) = pixel_state(prim, draw, shader, options);
     // A build without some methods leaves some of these unread.
-    let _ = (&raster, &band, pos, cull, ops, alpha);
+    let _ = (&raster, &band, pos, cull, ops, alpha, &place);
     match &prim.shading {
         #[cfg(feature = "flat")]
-        Shading::Flat(i) => raster.start_flat(band, pos, cull, color(*i, alpha), ops),
+        Shading::Flat(i) => raster.start_flat_in(band, pos, cull, color(*i, alpha), ops, place),
         #[cfg(feature = "gouraud")]
-        Shading::Gouraud(i) => raster.start_intensity(band, pos, cull, *i, alpha, ops),
+        Shading::Gouraud(i) => raster.start_intensity_in(band, pos, cull, *i, alpha, ops, place),
         #[allow(unreachable_patterns)]
-        _ => Ok(Started::Wide),
+        _ => Ok(Start::Wide),
     }
 }
 

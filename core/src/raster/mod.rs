@@ -82,6 +82,7 @@ use fixed::types::I16F16;
 pub use interp::{Exact, Fast, Interpolation};
 pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 pub use ops::{DepthMode, PixelOps};
+pub(crate) use resume::Start;
 pub use resume::{Paused, Started};
 
 use crate::color::Rgba;

@@ -70,6 +70,29 @@ pub enum Started<M: Interpolation> {
     Wide,
 }
 
+/// What starting a triangle in place did ([`Started`], its paused walk
+/// left where the caller asked).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Start {
+    Culled,
+    Done,
+    /// The paused walk is in the caller's place.
+    Paused,
+    Wide,
+}
+
+impl Start {
+    /// The [`Started`] of this start, the paused walk taken from `place`.
+    fn started<M: Interpolation>(self, place: Option<Paused<M>>) -> Started<M> {
+        match (self, place) {
+            (Start::Culled, _) => Started::Culled,
+            (Start::Wide, _) => Started::Wide,
+            (Start::Paused, Some(p)) => Started::Paused(p),
+            (Start::Done | Start::Paused, _) => Started::Done,
+        }
+    }
+}
+
 impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     /// [`Rasterizer::draw_flat_ops`] set up for the rows of `band` and every
     /// row of its frame below them, drawn in `band`'s rows.
@@ -85,7 +108,24 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         color: Rgba,
         ops: PixelOps,
     ) -> Result<Started<M>, RasterError> {
-        Self::start_with(band, pos, cull, Paint::Flat(color), ops, |setup| {
+        let mut place = None;
+        let start = self.start_flat_in(band, pos, cull, color, ops, &mut place)?;
+        Ok(start.started(place))
+    }
+
+    /// [`Rasterizer::start_flat`] with the paused walk made in `place`
+    /// (`Some` exactly when it pauses), not returned: the band loop sets a
+    /// triangle up straight into its slot of the active list.
+    pub(crate) fn start_flat_in<T: RowWindow + ?Sized>(
+        &self,
+        band: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        color: Rgba,
+        ops: PixelOps,
+        place: &mut Option<Paused<M>>,
+    ) -> Result<Start, RasterError> {
+        Self::start_with(band, pos, cull, Paint::Flat(color), ops, place, |setup| {
             let z = setup.plane(pos.map(|p| p.z));
             let (cols, rows) = setup.cols_rows();
             M::fits::<i32, 16>(&z, cols, rows).then(|| {
@@ -110,56 +150,85 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         alpha: u8,
         ops: PixelOps,
     ) -> Result<Started<M>, RasterError> {
-        Self::start_with(band, pos, cull, Paint::Intensity(alpha), ops, |setup| {
-            let z = setup.plane(pos.map(|p| p.z));
-            let planes = intensity_planes(setup, &intensity);
-            let (cols, rows) = setup.cols_rows();
-            let narrow = M::fits::<i32, 16>(&z, cols, rows)
-                && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
-            narrow.then(|| {
-                let z = M::stepper_down::<i32, 16>(&z, setup.skip);
-                (
-                    z,
-                    planes.map(|c| M::stepper_down::<i32, 16>(&c, setup.skip)),
-                )
-            })
-        })
+        let mut place = None;
+        let start = self.start_intensity_in(band, pos, cull, intensity, alpha, ops, &mut place)?;
+        Ok(start.started(place))
+    }
+
+    /// [`Rasterizer::start_intensity`] with the paused walk made in `place`,
+    /// as [`Rasterizer::start_flat_in`].
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn start_intensity_in<T: RowWindow + ?Sized>(
+        &self,
+        band: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        intensity: [[u16; 3]; 3],
+        alpha: u8,
+        ops: PixelOps,
+        place: &mut Option<Paused<M>>,
+    ) -> Result<Start, RasterError> {
+        Self::start_with(
+            band,
+            pos,
+            cull,
+            Paint::Intensity(alpha),
+            ops,
+            place,
+            |setup| {
+                let z = setup.plane(pos.map(|p| p.z));
+                let planes = intensity_planes(setup, &intensity);
+                let (cols, rows) = setup.cols_rows();
+                let narrow = M::fits::<i32, 16>(&z, cols, rows)
+                    && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
+                narrow.then(|| {
+                    let z = M::stepper_down::<i32, 16>(&z, setup.skip);
+                    (
+                        z,
+                        planes.map(|c| M::stepper_down::<i32, 16>(&c, setup.skip)),
+                    )
+                })
+            },
+        )
     }
 
     /// Sets the triangle `pos` up for `band`'s rows and those below, its
-    /// steppers from `steppers` (`None` when they need 64-bit words), and
-    /// draws it in `band`'s rows.
+    /// steppers from `steppers` (`None` when they need 64-bit words), in
+    /// `place`, and draws it in `band`'s rows; `place` is left `Some` only
+    /// when the walk pauses.
+    #[allow(clippy::too_many_arguments)]
     fn start_with<T: RowWindow + ?Sized>(
         band: &mut T,
         pos: &[Position; 3],
         cull: Cull,
         paint: Paint,
         ops: PixelOps,
+        place: &mut Option<Paused<M>>,
         steppers: impl FnOnce(&Setup) -> Option<(Step<M>, [Step<M>; 3])>,
-    ) -> Result<Started<M>, RasterError> {
+    ) -> Result<Start, RasterError> {
+        *place = None;
         let frame = band.frame_size();
         let rows = (band.row_range().0, frame.1);
         let setup = match Self::setup(frame, rows, pos.map(|p| (p.x, p.y)), cull)? {
-            Prepared::Culled => return Ok(Started::Culled),
-            Prepared::Empty => return Ok(Started::Done),
+            Prepared::Culled => return Ok(Start::Culled),
+            Prepared::Empty => return Ok(Start::Done),
             Prepared::Ready(setup) => setup,
         };
         let Some(cursor) = steppers(&setup) else {
-            return Ok(Started::Wide);
+            return Ok(Start::Wide);
         };
-        // Made where it is returned, and resumed there.
-        let mut started = Started::Paused(Paused {
+        // Made where it stays, and resumed there.
+        let paused = place.insert(Paused {
             walk: Traversal::new(setup.rect, setup.edges),
             cursor,
             paint,
             ops,
         });
-        if let Started::Paused(paused) = &mut started {
-            if paused.resume(band) {
-                return Ok(Started::Done);
-            }
+        if paused.resume(band) {
+            *place = None;
+            return Ok(Start::Done);
         }
-        Ok(started)
+        Ok(Start::Paused)
     }
 }
 
