@@ -149,15 +149,20 @@ fn mul_i128_i32_split(a: i128, b: i32) -> i128 {
     signed(p as i128, a < 0, b < 0)
 }
 
-/// [`mul_i32`] from the magnitudes' [`mul_u32`] and the sign: `|a| |b| <=
-/// 2^62`, so the magnitude and its negation are `i64`s.
+/// [`mul_i32`] from the [`mul_u32`] of the two's-complement words, its
+/// high word corrected: with `a = u_a - 2^32 s_a` (`s_a` 1 for a negative
+/// `a`, else 0) and `b` alike, `a b = u_a u_b - 2^32 (s_a u_b + s_b u_a) +
+/// 2^64 s_a s_b`, which modulo `2^64` drops the last term and needs the
+/// correction modulo `2^32` only. The exact product lies in `i64` (`|a b|
+/// <= 2^62`), so the residue read as an `i64` is the product itself: no
+/// absolute values, no negation of the 64-bit result.
 #[inline(always)]
 fn mul_i32_split(a: i32, b: i32) -> i64 {
-    signed(
-        mul_u32(a.unsigned_abs(), b.unsigned_abs()) as i64,
-        a < 0,
-        b < 0,
-    )
+    let (ua, ub) = (a as u32, b as u32);
+    // All ones for a negative factor, else zero.
+    let (sa, sb) = ((a >> 31) as u32, (b >> 31) as u32);
+    let fix = (sa & ub).wrapping_add(sb & ua);
+    mul_u32(ua, ub).wrapping_sub(u64::from(fix) << 32) as i64
 }
 
 /// [`mul_i64`] from the magnitudes' [`mul_u64`] and the sign: `|a| |b| <=

@@ -32,20 +32,26 @@
 //! Depth takes the 64-bit path's `w` (the model-view's third row, exact in
 //! `i128` and rounded to `I32F32`, [`Affine::point16_raw`]'s third
 //! coordinate) and `Z = 32767.5 (1 - a + b / w)`, its constant and the
-//! factor of `1 / w` computed once: within `2^-13` units at `w = n / 16`.
+//! factor of `1 / w` computed once. Between the planes the two terms
+//! cancel to `0..=65535`, so each is kept below `2^17` units, a far plane
+//! at least twice as far as the near one (`32767.5 (1 - a) = 65535 f / (f
+//! - n)`; nearer far planes take the 64-bit path): with the reciprocal's
+//! `2^-30`, `Z` is within `2^-13` units of its exact value.
 //!
 //! # Outcodes
 //!
-//! The planes are tested on the rounded values: `X < 0`, `X > 2 K_x`, ...
-//! for the view volume's sides (trivial rejection only: a triangle wholly
-//! past one lights no sample), and with a margin for the planes the
-//! clipper uses: a vertex within one unit of the guard band's edge, or
-//! within `2^-8` of the near plane in `Z`, is marked outside. Those
-//! vertices are clipped by the 64-bit path, which decides on its own
-//! arithmetic; a vertex marked inside here lies inside by the 64-bit
-//! path's tests too (the errors are far below the margins), so a triangle
+//! The view volume's sides and the far plane are tested on the unrounded
+//! values (to `2^-16` units, as exactly as the 64-bit path's tests), so
+//! trivial rejection is the 64-bit path's. The guard band's planes, which
+//! decide clipping, are tested on the rounded position with a margin: a
+//! vertex within one unit of the band's edge is marked outside, and its
+//! triangles are clipped by the 64-bit path, which decides on its own
+//! arithmetic. A vertex marked inside here lies inside by the 64-bit
+//! path's tests too (the errors are far below the margin), so a triangle
 //! clipped for another of its vertices keeps it, at the position this map
-//! snapped, as its unclipped neighbours do.
+//! snapped, as its unclipped neighbours do. A vertex behind the eye, or
+//! within `2^-8` of `Z` in front of the near plane, is left to the 64-bit
+//! path altogether (`None`).
 //!
 //! A mesh whose transform could take a vertex out of the ranges these
 //! bounds need (or out of `I32F32`, which the 64-bit path reports as an
@@ -342,9 +348,10 @@ impl ScreenMap {
         // shift; the factor 32767.5 b_raw 2^-32 per unit of 1 / w (real),
         // i.e. 65535 b_raw 2^-33 2^32 per unit of 1 / w_raw.
         let z0 = (65535 * ((1i128 << 32) - i128::from(clip.a)) + (1 << 16)) >> 17;
+        // Below 2^17 units, in units of 2^-16 (module docs).
         let z0 = i64::try_from(z0)
             .ok()
-            .filter(|z| z.unsigned_abs() < 1 << 60)?;
+            .filter(|z| z.unsigned_abs() < 1 << 33)?;
         let zb = Real::new(65535 * i128::from(clip.b), -1);
         // The mantissa's top 31 bits: |zb.m| >> 89 in [2^30, 2^31).
         let (zb_m, zb_e) = if zb.m == 0 {
@@ -579,5 +586,20 @@ mod tests {
         let s = I32F32::from_num(1 << 16);
         let big = Affine::scale([s; 3]);
         assert_eq!(ScreenMap::new(&big, &persp, 32, 32, 4), None);
+        // A far plane nearer than twice the near one: Z's terms too large.
+        let shallow = |far: f32| {
+            Projection::Perspective {
+                focal: I32F32::ONE,
+                near: I32F32::ONE,
+                far: I32F32::from_num(far),
+            }
+            .clip_map(32, 32)
+            .unwrap()
+        };
+        assert_eq!(
+            ScreenMap::new(&Affine::IDENTITY, &shallow(1.5), 32, 32, 4),
+            None
+        );
+        assert!(ScreenMap::new(&Affine::IDENTITY, &shallow(2.5), 32, 32, 4).is_some());
     }
 }
