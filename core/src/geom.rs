@@ -15,7 +15,7 @@
 
 use fixed::types::I32F32;
 
-use crate::num::{bit_length_i128, mul_i64};
+use crate::num::{bit_length_i128, mul_i64, mul_i64_i32};
 
 /// A point or vector: `[x, y, z]`.
 pub type Vec3 = [I32F32; 3];
@@ -160,7 +160,7 @@ impl Affine {
         for (i, o) in out.iter_mut().enumerate() {
             let mut s = i128::from(self.at(i, 3)) << 16;
             for (j, &c) in p.iter().enumerate() {
-                s += mul_i64(self.at(i, j), c.into());
+                s += mul_i64_i32(self.at(i, j), c);
             }
             *o = round_raw(s << 16)?;
         }

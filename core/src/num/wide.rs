@@ -122,6 +122,35 @@ pub(crate) fn mul_i64(a: i64, b: i64) -> i128 {
     }
 }
 
+/// `a b` exactly, as an `i128`, for an `i64` `a` and an `i32` `b` (`|a b|
+/// <= 2^94`): on a Cortex-M0 from two `i32 x i32 -> i64`-sized products
+/// of `a`'s halves, elsewhere natively.
+#[inline(always)]
+pub(crate) fn mul_i64_i32(a: i64, b: i32) -> i128 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i64_i32_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        i128::from(a) * i128::from(b)
+    }
+}
+
+/// [`mul_i64_i32`] by halves: with `a = h 2^32 + l` (`h = a >> 32` signed,
+/// `l` the low word, unsigned), `a b = (h b) 2^32 + l b`; `h b` is an
+/// [`mul_i32`], and `l b` the [`mul_u32`] of `l` and `b`'s word less `l
+/// 2^32` for a negative `b` (`b = u_b - 2^32`), `|l b| < 2^63`: two
+/// products and no sign of the 128-bit result to apply.
+#[inline(always)]
+fn mul_i64_i32_split(a: i64, b: i32) -> i128 {
+    let (h, l) = ((a >> 32) as i32, a as u32);
+    let high = mul_i32(h, b);
+    // l u_b < 2^64; less l 2^32 when b < 0: the exact l b, in -2^63..2^63.
+    let low = (mul_u32(l, b as u32) as i128) - if b < 0 { i128::from(l) << 32 } else { 0 };
+    (i128::from(high) << 32) + low
+}
+
 /// `a b` exactly for `|a| < 2^95`, `b` any `i32` (`|a b| < 2^126`): on a
 /// Cortex-M0 from [`mul_u64`] of the halves of `|a|` and `|b|` (four
 /// 32 x 32 products at most, where an `i128` product is about six calls
@@ -288,6 +317,37 @@ mod tests {
                     assert_eq!(i128::from(mul_i64_u32(v, b)), want, "{v} {b}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn i64_by_i32_products_are_exact() {
+        let a_ends = [
+            i64::MIN,
+            i64::MIN + 1,
+            -(1 << 32),
+            -1,
+            0,
+            1,
+            (1 << 32) - 1,
+            1 << 32,
+            i64::MAX,
+        ];
+        let b_ends = [i32::MIN, i32::MIN + 1, -65536, -1, 0, 1, 65535, i32::MAX];
+        for &a in &a_ends {
+            for &b in &b_ends {
+                let want = i128::from(a) * i128::from(b);
+                assert_eq!(mul_i64_i32_split(a, b), want, "{a} {b}");
+                assert_eq!(mul_i64_i32(a, b), want, "{a} {b}");
+            }
+        }
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..10_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let (a, b) = (x as i64, (x >> 17) as i32);
+            assert_eq!(mul_i64_i32_split(a, b), i128::from(a) * i128::from(b));
         }
     }
 

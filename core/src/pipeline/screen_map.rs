@@ -61,7 +61,7 @@
 use super::corner::GUARD_SHIFT;
 use crate::camera::ClipMap;
 use crate::geom::{round_raw, Affine};
-use crate::num::{bit_length_i64, mul_i32, mul_i64, mul_u32, recip_u64};
+use crate::num::{bit_length_i64, mul_i32, mul_i64_i32, mul_u32, recip_u64};
 
 /// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
 /// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
@@ -389,7 +389,7 @@ impl ScreenMap {
         let d = &self.depth;
         let mut s = i128::from(d[3]) << 16;
         for (j, &pj) in p.iter().enumerate() {
-            s += mul_i64(d[j], pj.into());
+            s += mul_i64_i32(d[j], pj);
         }
         let w = -round_raw(s << 16)?;
         let r = (w > 0).then(|| recip_u64(w as u64))??;
