@@ -211,13 +211,13 @@ impl Row {
 }
 
 /// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
-/// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^sat_bits`: `h`
+/// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
 /// narrowed to its top 31 bits first (rounded, a relative change below
-/// `2^-30`), so the product is one `u32 x u32 -> u64`. `sat` is at most
-/// 62. Never inlined: three calls a vertex, one copy in flash.
+/// `2^-30`), so the product is one `u32 x u32 -> u64`. `SAT` is at most
+/// 62. Never inlined: three calls a vertex, a copy a `SAT` in flash.
 #[inline(never)]
-fn scaled(h: i64, m: u32, e: i32, sat_bits: u32) -> i64 {
-    let sat: i64 = 1 << sat_bits;
+fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
+    let sat: i64 = 1 << SAT;
     if h == 0 {
         return 0;
     }
@@ -235,7 +235,7 @@ fn scaled(h: i64, m: u32, e: i32, sat_bits: u32) -> i64 {
     let p = if h < 0 { -p } else { p };
     let shift = e + k as i32;
     let v = if shift >= 0 {
-        if shift > sat_bits as i32 || p.unsigned_abs() >= (sat as u64) >> shift {
+        if shift > SAT as i32 || p.unsigned_abs() >= (sat as u64) >> shift {
             return if p < 0 { -sat } else { sat };
         }
         p << shift
@@ -398,12 +398,12 @@ impl ScreenMap {
         // with w = w_raw 2^-32 (the rows' units are real ones); X and Y in
         // units of 2^-16, saturated at 2^20 units (beyond the guard band).
         let m = r.mantissa().to_bits();
-        let x = scaled(self.x.at(p), m, self.x.e + 17 + r.exp(), 36);
-        let y = scaled(self.y.at(p), m, self.y.e + 17 + r.exp(), 36);
+        let x = scaled::<36>(self.x.at(p), m, self.x.e + 17 + r.exp());
+        let y = scaled::<36>(self.y.at(p), m, self.y.e + 17 + r.exp());
         // Z 2^16 = z0 + zb 2^zb_e m 2^(exp - 31) 2^16, the second term
         // saturated at 2^40 (far in front of the near plane's 0 for w
         // towards 0): below 2^61 in all.
-        let z = self.z0 + scaled(i64::from(self.zb), m, self.zb_e + r.exp() - 15, 40);
+        let z = self.z0 + scaled::<40>(i64::from(self.zb), m, self.zb_e + r.exp() - 15);
         if z < NEAR_MARGIN {
             return None;
         }
