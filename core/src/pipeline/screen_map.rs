@@ -19,15 +19,17 @@
 //! and `H_x`, `H_y` are affine in `p`. Each is kept as three `i32`
 //! coefficients `a_j` and an `i64` constant `T` in units of `2^E` (one `E` a
 //! row), rounded once from the exact composition of the `I32F32` entries:
-//! `E` makes `sum_j |a_j| < 2^30`, so `|sum_j a_j p_j| < 2^61` for any
-//! `p`, and the constant is kept only when `|T| < 2^62` (the sum then stays
-//! below `2^63`). The rounding of the coefficients moves `H` by at most
-//! `(sum_j |p_j| + 1) 2^(E-1)`, about `2^-31` of the row's size: with the
-//! reciprocal of `w` (good to `2^-30`) and the narrowing of `H` to 32 bits
-//! before the product (`2^-31`), `X` is within `|X - C_x| 2^-29` units (at
-//! most `2^-14` in the guard band, `2^-18` on a target's own pixels) of the
-//! exact value before its rounding, a few times the error of the 64-bit
-//! path (`screen::snap`).
+//! `E` makes `sum_j |a_j| <= 2^30 + 1`, so `|sum_j a_j p_j| <= 2^61 +
+//! 2^31` for any `p`, and the constant is kept only when `|T| < 2^62` (the
+//! sum then stays below `2^63`). The rounding of the coefficients moves
+//! `H` by at most `(sum_j |p_j| + 1) 2^(E-1)`, below `2^-30` of the row's
+//! bound `(sum_j |c_j|) max_j |p_j|` (the `I32F32` entries' own rounding is
+//! `2^-33` of theirs); the reciprocal of `w` (good to `2^-30`) and the
+//! narrowing of `H` to 31 bits before the product (`2^-31`) add relative
+//! errors of `X - C_x` (at most `2^-14` units in the guard band). That is a
+//! few times the error of the 64-bit path (`screen::snap`), far inside the
+//! `2^-10` units the oracle tests allow; on the reference scenes and the
+//! unit tests' random transforms both paths snap to the same points.
 //!
 //! Depth takes the 64-bit path's `w` (the model-view's third row, exact in
 //! `i128` and rounded to `I32F32`, [`Affine::point16_raw`]'s third
