@@ -524,7 +524,11 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     #[inline(never)]
     fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
         let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-        match self.map.as_ref().and_then(|map| map.snap(&p)) {
+        match self
+            .map
+            .as_ref()
+            .and_then(|map| map.snap(&self.tf.model_view, &p))
+        {
             Some(c) => slot.corner.set_snapped(&c),
             None => {
                 let v = self.project(i);
@@ -543,7 +547,11 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     fn corner(&self, i: usize, v: &ClipVertex) -> Option<Corner> {
         let mut c = Corner::EMPTY;
         let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-        match self.map.as_ref().and_then(|map| map.snap(&p)) {
+        match self
+            .map
+            .as_ref()
+            .and_then(|map| map.snap(&self.tf.model_view, &p))
+        {
             Some(s) => c.set_snapped(&s),
             None => c.set(v, &self.planes, self.width, self.height, self.subpixel_bits),
         }

@@ -272,8 +272,6 @@ const NEAR_MARGIN: i64 = 1 << 8;
 pub(crate) struct ScreenMap {
     x: Row,
     y: Row,
-    /// The model-view's third row, raw `I32F32` (`point16_raw`'s).
-    depth: [i64; 4],
     /// `Z = z0 + zb / w`: `z0` in units of `2^-16`, `zb` a mantissa in
     /// `2^30 <= |zb| < 2^31` (or zero) times `2^zb_e` per unit of `1 / w`
     /// in `I32F32` raw units of `w`.
@@ -282,10 +280,11 @@ pub(crate) struct ScreenMap {
     zb_e: i32,
     /// The view volume's sides on the grid: `2 K_x - C_x` and `-C_x` (the
     /// same in y), relative to the centre.
-    x_hi: i32,
-    x_lo: i32,
-    y_hi: i32,
-    y_lo: i32,
+    /// (Below `2^15` in magnitude: the target lies in the guard band.)
+    x_hi: i16,
+    x_lo: i16,
+    y_hi: i16,
+    y_lo: i16,
 }
 
 impl ScreenMap {
@@ -362,13 +361,14 @@ impl ScreenMap {
         } else {
             ((zb.m >> 89) as i32, zb.e + 89)
         };
-        let side = |k: i64, c: i64| ((2 * k - c) as i32, -c as i32);
+        // W 2^s <= 2^15 for a target in the guard band (MeshPass::new
+        // refuses larger ones): 2 K - C <= 2^15 - 2^14 and C <= 2^14.
+        let side = |k: i64, c: i64| ((2 * k - c) as i16, -c as i16);
         let (x_hi, x_lo) = side(kx, cx);
         let (y_hi, y_lo) = side(ky, cy);
         Some(Self {
             x,
             y,
-            depth: rows[2],
             z0,
             zb: zb_m,
             zb_e,
@@ -379,17 +379,19 @@ impl ScreenMap {
         })
     }
 
-    /// The outcode, position and depth of raw mesh position `p`; `None`
+    /// The outcode, position and depth of raw mesh position `p`, for the
+    /// `model_view` this map was made of; `None`
     /// for a vertex behind the eye or within `2^-8` of `Z` in front of the
     /// near plane, which the 64-bit path classifies instead (module docs).
     ///
     /// Never inlined: one copy for every pass, however many shading
     /// setups monomorphize the caller.
     #[inline(never)]
-    pub fn snap(&self, p: &[i32; 3]) -> Option<Snapped> {
-        // view_z exactly as Affine::point16_raw forms it (the bounds of
-        // ScreenMap::new keep it inside I32F32), and w = -view_z.
-        let d = &self.depth;
+    pub fn snap(&self, model_view: &Affine, p: &[i32; 3]) -> Option<Snapped> {
+        // view_z exactly as Affine::point16_raw forms it from the
+        // model-view the map was made of (the bounds of ScreenMap::new keep
+        // it inside I32F32), and w = -view_z.
+        let d = model_view.rows()[2].map(|e| e.to_bits());
         let mut s = i128::from(d[3]) << 16;
         for (j, &pj) in p.iter().enumerate() {
             s += mul_i64_i32(d[j], pj);
@@ -409,7 +411,7 @@ impl ScreenMap {
         if z < NEAR_MARGIN {
             return None;
         }
-        let unit = |v: i32| i64::from(v) << 16;
+        let unit = |v: i16| i64::from(v) << 16;
         let mut out = 0;
         // The view volume's sides and the far plane, on the unrounded
         // values (as exact as the 64-bit path's tests, to `2^-16` units).
@@ -522,7 +524,7 @@ mod tests {
                 let mut wide = Corner::EMPTY;
                 wide.set(&v, &guard, w, h, s);
                 let clipped = |o: u16| o & CLIP_MASK != 0;
-                let Some(fast) = map.snap(&p) else {
+                let Some(fast) = map.snap(&mv, &p) else {
                     // Left to the 64-bit path: behind the eye or at the
                     // near plane.
                     let z = wide.position(w, h, s).z;

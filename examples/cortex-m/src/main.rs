@@ -202,9 +202,15 @@ const REFERENCE_ROWS: u16 = 16;
 /// RAM holds beside the band, the first rows, the vertex cache and the
 /// pipeline's stack, with about 700 bytes to spare (30 would hold every
 /// primitive a row crosses; one the list has no room for is set up again
-/// band after band: 1.012 setups a primitive with 28).
-#[cfg(feature = "microbit")]
+/// band after band: 1.012 setups a primitive with 28). The probes' build
+/// (opt-level `s`, every scene: deeper frames) keeps 26; the frame is the
+/// same with any number.
+#[cfg(all(feature = "microbit", not(feature = "probes")))]
 const REFERENCE_SLOTS: usize = 28;
+/// Slots of the reference scene's active list on the micro:bit in the
+/// probes' build (see above).
+#[cfg(all(feature = "microbit", feature = "probes"))]
+const REFERENCE_SLOTS: usize = 26;
 /// Slots of the reference scene's vertex cache on the micro:bit: 64 of its
 /// 482 vertices (two rings of the sphere's 32), 1,024 bytes, shared by the
 /// first rows and the bands: 675 projections a frame instead of 4,248
