@@ -82,7 +82,13 @@ for board in "${boards[@]}"; do
   m=${machine[$board]}
   echo
   echo "== $board ($t on QEMU's $m)"
-  (cd examples/cortex-m && thumb_cargo build --release --locked --target "$t" --features "$m")
+  # The LM3S6965's 256 KiB of flash hold every scene of the exact mode at
+  # opt-level "s" (as a flash-starved product would build it), not at the
+  # release profile's 3: the same bits, its own build directory's objects.
+  opt=3
+  [ "$board" != lm3s6965evb ] || opt=s
+  (cd examples/cortex-m && CARGO_PROFILE_RELEASE_OPT_LEVEL=$opt \
+    thumb_cargo build --release --locked --target "$t" --features "$m")
   elf=$thumb_target/$t/release/fixel-cortex-m
   arm-none-eabi-size "$elf"
   .ci/check-no-float.sh "$elf"

@@ -191,7 +191,10 @@ impl Affine {
     /// what normals need (they are renormalized after the transform). Raw
     /// entries with 64 fraction bits, exact (each a difference of two
     /// products below `2^126`). All zero for a singular linear part.
-    pub(crate) fn normal_matrix(&self) -> [[i128; 3]; 3] {
+    /// Beside it, whether the determinant is negative (a mirror): the
+    /// cross product of two transformed edges is the cofactor matrix
+    /// itself times theirs, the normal matrix negated for a mirror.
+    pub(crate) fn normal_matrix(&self) -> ([[i128; 3]; 3], bool) {
         let a = |i: usize, j: usize| i128::from(self.at(i, j));
         let mut c = [[0i128; 3]; 3];
         for (i, row) in c.iter_mut().enumerate() {
@@ -211,7 +214,7 @@ impl Affine {
         let (sa, sc) = (width(&row0), width(&c[0]));
         let det: i128 = (0..3).map(|j| (row0[j] >> sa) * (c[0][j] >> sc)).sum();
         let det_sign = if det < 0 { -1 } else { 1 };
-        c.map(|row| row.map(|e| e * det_sign))
+        (c.map(|row| row.map(|e| e * det_sign)), det < 0)
     }
 }
 
@@ -239,13 +242,8 @@ mod tests {
     /// every magnitude, results inside and outside `I32F32`.
     #[test]
     fn sixteen_bit_points_transform_as_wide_ones() {
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || rng.next();
         for _ in 0..20_000 {
             let mut rows = [[I32F32::ZERO; 4]; 3];
             for e in rows.iter_mut().flatten() {
@@ -287,13 +285,16 @@ mod tests {
         let one = 1i128 << 64;
         // diag(2, 3, 4): cofactors diag(12, 8, 6), det 24 > 0.
         let c = Affine::scale(v(2, 3, 4)).normal_matrix();
-        assert_eq!(c, [[12 * one, 0, 0], [0, 8 * one, 0], [0, 0, 6 * one]]);
+        assert_eq!(
+            c,
+            ([[12 * one, 0, 0], [0, 8 * one, 0], [0, 0, 6 * one]], false)
+        );
         // A mirror: diag(-1, 1, 1) is its own inverse transpose; the
         // cofactors are diag(1, -1, -1) and det = -1 flips them back.
         let c = Affine::scale(v(-1, 1, 1)).normal_matrix();
-        assert_eq!(c, [[-one, 0, 0], [0, one, 0], [0, 0, one]]);
+        assert_eq!(c, ([[-one, 0, 0], [0, one, 0], [0, 0, one]], true));
         // A translation does not move normals.
         let c = Affine::translation(v(5, -7, 9)).normal_matrix();
-        assert_eq!(c, [[one, 0, 0], [0, one, 0], [0, 0, one]]);
+        assert_eq!(c, ([[one, 0, 0], [0, one, 0], [0, 0, one]], false));
     }
 }

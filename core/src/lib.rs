@@ -82,6 +82,8 @@ pub mod pipeline;
 pub mod raster;
 pub mod surface;
 pub mod target;
+#[cfg(test)]
+mod test_rng;
 
 pub use fixed;
 

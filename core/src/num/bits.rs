@@ -106,11 +106,9 @@ mod tests {
             }
         }
         assert_eq!(lz32_split(0), 32);
-        let mut r = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
         for _ in 0..100_000 {
-            r ^= r << 13;
-            r ^= r >> 7;
-            r ^= r << 17;
+            let r = rng.next();
             let s = (r % 128) as u32;
             let x = u128::from(r) << 64 | u128::from(r.rotate_left(17));
             let x = x >> s;

@@ -151,33 +151,6 @@ fn mul_i64_i32_split(a: i64, b: i32) -> i128 {
     (i128::from(high) << 32) + low
 }
 
-/// `a b` exactly for `|a| < 2^95`, `b` any `i32` (`|a b| < 2^126`): on a
-/// Cortex-M0 from [`mul_u64`] of the halves of `|a|` and `|b|` (four
-/// 32 x 32 products at most, where an `i128` product is about six calls
-/// of `__aeabi_lmul`), elsewhere natively.
-#[inline(always)]
-pub(crate) fn mul_i128_i32(a: i128, b: i32) -> i128 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
-        mul_i128_i32_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
-        a * i128::from(b)
-    }
-}
-
-/// [`mul_i128_i32`] by halves: `|a| = h 2^64 + l` with `h < 2^31`, so
-/// `|a| |b| = h |b| 2^64 + l |b|`, each part below `2^126`.
-#[inline(always)]
-fn mul_i128_i32_split(a: i128, b: i32) -> i128 {
-    let m = a.unsigned_abs();
-    let (h, l) = ((m >> 64) as u64, m as u64);
-    let b_abs = u64::from(b.unsigned_abs());
-    let p = (mul_u64(h, b_abs) << 64) + mul_u64(l, b_abs);
-    signed(p as i128, a < 0, b < 0)
-}
-
 /// [`mul_i32`] from the [`mul_u32`] of the two's-complement words, its
 /// high word corrected: with `a = u_a - 2^32 s_a` (`s_a` 1 for a negative
 /// `a`, else 0) and `b` alike, `a b = u_a u_b - 2^32 (s_a u_b + s_b u_a) +
@@ -341,11 +314,9 @@ mod tests {
                 assert_eq!(mul_i64_i32(a, b), want, "{a} {b}");
             }
         }
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
         for _ in 0..10_000 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = rng.next();
             let (a, b) = (x as i64, (x >> 17) as i32);
             assert_eq!(mul_i64_i32_split(a, b), i128::from(a) * i128::from(b));
         }
@@ -398,22 +369,6 @@ mod tests {
                         for (p, q) in [(sx, sy), (nx, sy), (sy, nx)] {
                             let want = i128::from(p) * i128::from(q);
                             assert_eq!((mul_i64(p, q), mul_i64_split(p, q)), (want, want));
-                        }
-                    }
-                }
-            }
-        }
-        // i128 x i32 over |a| < 2^95: every sign, the halves' edges.
-        for &x in &values {
-            for &y in &values[..24] {
-                for shift in [0, 31, 32, 63, 64, 65, 94 - 32] {
-                    let a = ((i128::from(x) << 32) | i128::from(y.rotate_left(3))) << shift >> 1;
-                    let a = a.clamp(-(1 << 95) + 1, (1 << 95) - 1);
-                    for b in [x as i32, y as i32, i32::MIN, i32::MAX, 0, -1] {
-                        for a in [a, -a] {
-                            let want = a * i128::from(b);
-                            assert_eq!(mul_i128_i32(a, b), want, "{a} * {b}");
-                            assert_eq!(mul_i128_i32_split(a, b), want, "{a} * {b}");
                         }
                     }
                 }

@@ -59,6 +59,7 @@ mod corner;
 mod options;
 #[cfg(feature = "phong")]
 mod phong;
+mod row;
 mod screen;
 mod screen_map;
 mod shade;
@@ -70,10 +71,9 @@ mod vertex;
 use fixed::types::I16F16;
 
 use crate::camera::{CameraError, Projection};
-use crate::geom::{cross_raw, Affine};
+use crate::geom::Affine;
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
-use crate::num::normalize_wide;
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
@@ -230,23 +230,6 @@ pub struct DrawStats {
     pub culled: usize,
     /// Primitives handed to the rasterizer's pixel loop.
     pub drawn: usize,
-}
-
-/// The flat intensity of the triangle with view-space vertices `p`: the
-/// normal `normalize((p1 - p0) x (p2 - p0))` lit at the centroid. A
-/// degenerate triangle gets a zero normal (ambient only).
-fn flat_intensity(
-    p: [[i64; 3]; 3],
-    model: impl Fn([i32; 3], [i64; 3]) -> [u16; 3],
-) -> Option<[u16; 3]> {
-    let mut e = [[0i64; 3]; 2];
-    for k in 0..3 {
-        e[0][k] = p[1][k].checked_sub(p[0][k])?;
-        e[1][k] = p[2][k].checked_sub(p[0][k])?;
-    }
-    let n = normalize_wide(cross_raw(e[0], e[1])).unwrap_or([0; 3]);
-    let c = core::array::from_fn(|k| centroid([p[0][k], p[1][k], p[2][k]]));
-    Some(model(n, c))
 }
 
 /// `floor((2 (a + b + c) + 3) / 6)`, the mean of three `i64` rounded to
@@ -559,19 +542,60 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     }
 
     /// Projected vertex `v` of mesh vertex `i` lit as the method needs
-    /// (its normal, and its intensity for Gouraud).
-    fn light(&self, v: &mut ClipVertex, i: usize) {
-        let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
-        self.tf.light(v, n, self.needs, |n, p| {
-            shade::intensity(&self.shader, self.kernel, n, p)
-        });
+    /// (its normal, and its intensity for Gouraud); `None` when its
+    /// lighting point leaves `I32F32`.
+    fn light(&self, v: &mut ClipVertex, i: usize) -> Option<()> {
+        if self.needs == Needs::Position {
+            return Some(());
+        }
+        v.normal = self.unit_normal(i);
+        if self.needs == Needs::Intensity {
+            v.intensity = self.intensity_at(i, v.normal)?;
+        }
+        Some(())
     }
 
-    /// The Gouraud intensity of mesh vertex `i` at view-space position
-    /// `view`, as [`MeshPass::light`] computes it.
-    fn intensity(&self, i: usize, view: [i64; 3]) -> [u16; 3] {
+    /// The view-space unit normal of mesh vertex `i`.
+    fn unit_normal(&self, i: usize) -> [i32; 3] {
         let n = self.draw.mesh.normals().and_then(|n| n.get(i).copied());
-        shade::intensity(&self.shader, self.kernel, self.tf.unit_normal(n), view)
+        self.tf.unit_normal(n)
+    }
+
+    /// Mesh vertex `i`'s raw position.
+    fn position(&self, i: usize) -> Option<[i32; 3]> {
+        Some(self.draw.mesh.positions().get(i)?.map(I16F16::to_bits))
+    }
+
+    /// The Gouraud intensity of mesh vertex `i` with view-space unit normal
+    /// `n`, at its lighting point ([`Transforms::light_point`]); `None`
+    /// when that leaves `I32F32`.
+    fn intensity_at(&self, i: usize, n: [i32; 3]) -> Option<[u16; 3]> {
+        let p = self.tf.light_point(&self.position(i)?)?;
+        Some(shade::intensity(&self.shader, self.kernel, n, p))
+    }
+
+    /// The Gouraud intensity of mesh vertex `i`, as [`MeshPass::light`]
+    /// computes it.
+    fn intensity(&self, i: usize) -> Option<[u16; 3]> {
+        self.intensity_at(i, self.unit_normal(i))
+    }
+
+    /// The flat intensity of the triangle of mesh vertices `idx`: its face
+    /// normal ([`Transforms::face_normal`]) lit at its centroid (the mesh
+    /// positions' mean, rounded to `I16F16`, at its lighting point); `None`
+    /// when that leaves `I32F32`.
+    fn flat(&self, idx: [usize; 3]) -> Option<[u16; 3]> {
+        let p = [
+            self.position(idx[0])?,
+            self.position(idx[1])?,
+            self.position(idx[2])?,
+        ];
+        let n = self.tf.face_normal(&p);
+        // The mean of three i32 lies among them: an i32.
+        let c =
+            core::array::from_fn(|k| centroid([p[0][k], p[1][k], p[2][k]].map(i64::from)) as i32);
+        let c = self.tf.light_point(&c)?;
+        Some(shade::intensity(&self.shader, self.kernel, n, c))
     }
 
     /// The per-vertex shading of a primitive with vertices `v`, lit.
@@ -589,12 +613,10 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// edge leaves `I32F32`.
     fn light_triangle(&self, v: &mut [ClipVertex; 3], idx: [usize; 3]) -> Option<[u16; 3]> {
         for (v, i) in v.iter_mut().zip(idx) {
-            self.light(v, i);
+            self.light(v, i)?;
         }
         match self.draw.method {
-            Method::Flat => flat_intensity(v.map(|v| v.view), |n, p| {
-                shade::intensity(&self.shader, self.kernel, n, p)
-            }),
+            Method::Flat => self.flat(idx),
             _ => Some([0; 3]),
         }
     }
@@ -673,15 +695,9 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     Method::Gouraud => {
                         Shading::Gouraud(corners.intensities(self, idx).ok_or(out_of_range)?)
                     }
-                    // The face from the view-space positions alone, as
+                    // The face from the mesh positions alone, as
                     // light_triangle finds it (flat lights no vertex).
-                    Method::Flat => {
-                        let views = corners.views(self, idx).ok_or(out_of_range)?;
-                        let flat = flat_intensity(views, |n, p| {
-                            shade::intensity(&self.shader, self.kernel, n, p)
-                        });
-                        Shading::Flat(flat.ok_or(out_of_range)?)
-                    }
+                    Method::Flat => Shading::Flat(self.flat(idx).ok_or(out_of_range)?),
                     Method::Phong => {
                         let mut v = corners.unclipped(self, idx).ok_or(out_of_range)?;
                         let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
@@ -826,13 +842,6 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
     ) -> Option<[ClipVertex; 3]> {
         self.vertices(pass, idx)
     }
-    /// The view-space positions of [`Corners::unclipped`], without the
-    /// rest of three whole vertices (what a flat face reads).
-    fn views(
-        &mut self,
-        pass: &MeshPass<'_, L, STEPS, TABLE>,
-        idx: [usize; 3],
-    ) -> Option<[[i64; 3]; 3]>;
 }
 
 /// Every triangle's vertices computed afresh (no storage): the view-space
@@ -867,8 +876,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[[u16; 3]; 3]> {
-        let v = self.0.as_ref()?;
-        Some(core::array::from_fn(|k| pass.intensity(idx[k], v[k])))
+        Some([
+            pass.intensity(idx[0])?,
+            pass.intensity(idx[1])?,
+            pass.intensity(idx[2])?,
+        ])
     }
 
     fn unclipped(
@@ -877,14 +889,6 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         _idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
         Some(self.0?.map(ClipVertex::at_view))
-    }
-
-    fn views(
-        &mut self,
-        _pass: &MeshPass<'_, L, STEPS, TABLE>,
-        _idx: [usize; 3],
-    ) -> Option<[[i64; 3]; 3]> {
-        self.0
     }
 }
 
@@ -938,9 +942,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
             rgb[k] = match slot.corner.rgb() {
                 Some(c) if held => c,
                 _ => {
-                    // The view-space position, recomputed: the projection's.
-                    let view = pass.tf.view(*pass.draw.mesh.positions().get(i)?)?;
-                    let c = pass.intensity(i, view);
+                    let c = pass.intensity(i)?;
                     // Kept unless another vertex of the triangle took the
                     // slot.
                     if held {
@@ -958,16 +960,9 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<[ClipVertex; 3]> {
-        Some(self.views(pass, idx)?.map(ClipVertex::at_view))
-    }
-
-    fn views(
-        &mut self,
-        pass: &MeshPass<'_, L, STEPS, TABLE>,
-        idx: [usize; 3],
-    ) -> Option<[[i64; 3]; 3]> {
         // The view-space positions alone, by the projection's transform.
-        all3(idx.map(|i| pass.tf.view(*pass.draw.mesh.positions().get(i)?)))
+        let views = all3(idx.map(|i| pass.tf.view(*pass.draw.mesh.positions().get(i)?)))?;
+        Some(views.map(ClipVertex::at_view))
     }
 }
 
@@ -1072,12 +1067,10 @@ mod tests {
             i64::MAX - 1,
             i64::MAX,
         ];
-        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = crate::test_rng::Rng(0x2545_f491_4f6c_dd1d);
         let mut values: heapless::Vec<i64, 64> = ends.iter().copied().collect();
         while !values.is_full() {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = rng.next();
             let _ = values.push((x as i64) >> (x % 63));
         }
         for &a in &values {

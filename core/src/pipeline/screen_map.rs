@@ -61,156 +61,10 @@
 //! instead ([`ScreenMap::new`] is `None`).
 
 use super::corner::GUARD_SHIFT;
+use super::row::{Real, Row};
 use crate::camera::ClipMap;
 use crate::geom::{round_raw, Affine};
-use crate::num::{bit_length_i64, mul_i32, mul_i64_i32, mul_u32, recip_u64};
-
-/// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
-/// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
-/// top 62 bits and sums of two stay inside `i128`, each within `2^-118` of
-/// its exact value relative to the larger operand. Its operations are
-/// never inlined: once a mesh, they are `i128` code the M0's flash holds
-/// once.
-#[derive(Clone, Copy, Debug)]
-struct Real {
-    m: i128,
-    e: i32,
-}
-
-impl Real {
-    const ZERO: Self = Self { m: 0, e: 0 };
-
-    /// `x 2^e`, normalized (the shift right rounds towards -infinity).
-    #[inline(never)]
-    fn new(x: i128, e: i32) -> Self {
-        if x == 0 {
-            return Self::ZERO;
-        }
-        let bits = 128 - x.unsigned_abs().leading_zeros() as i32;
-        if bits > 120 {
-            Self {
-                m: x >> (bits - 120),
-                e: e + bits - 120,
-            }
-        } else {
-            Self {
-                m: x << (120 - bits),
-                e: e - (120 - bits),
-            }
-        }
-    }
-
-    /// A raw `I32F32` value.
-    fn fixed(raw: i64) -> Self {
-        Self::new(raw.into(), -32)
-    }
-
-    #[inline(never)]
-    fn mul(self, o: Self) -> Self {
-        // Top 62 bits of each (below 2^62 in magnitude): the product is
-        // below 2^124.
-        Self::new((self.m >> 58) * (o.m >> 58), self.e + o.e + 116)
-    }
-
-    #[inline(never)]
-    fn add(self, o: Self) -> Self {
-        if self.m == 0 {
-            return o;
-        }
-        if o.m == 0 {
-            return self;
-        }
-        let e = self.e.max(o.e);
-        let down = |r: Self| {
-            let d = e - r.e;
-            if d >= 127 {
-                0
-            } else {
-                r.m >> d
-            }
-        };
-        // Both below 2^120 in magnitude: the sum is below 2^121.
-        Self::new(down(self) + down(o), e)
-    }
-
-    fn neg(self) -> Self {
-        Self {
-            m: -self.m,
-            e: self.e,
-        }
-    }
-
-    fn abs(self) -> Self {
-        Self {
-            m: self.m.abs(),
-            e: self.e,
-        }
-    }
-
-    /// `floor(log2 |x|) + 1`: `|x| < 2^bits`; 0 for zero (any `E` fits it).
-    fn bits(self) -> i32 {
-        if self.m == 0 {
-            i32::MIN / 2
-        } else {
-            self.e + 120
-        }
-    }
-
-    /// `round(x 2^-e)` (ties towards +infinity), or `None` beyond `i64`.
-    #[inline(never)]
-    fn at(self, e: i32) -> Option<i64> {
-        let shift = self.e - e;
-        if shift >= 0 {
-            // |m| < 2^120: exact when the result fits.
-            if shift > 6 {
-                return (self.m == 0).then_some(0);
-            }
-            i64::try_from(self.m << shift).ok()
-        } else if -shift >= 122 {
-            Some(0)
-        } else {
-            let s = -shift;
-            i64::try_from((self.m + (1 << (s - 1))) >> s).ok()
-        }
-    }
-}
-
-/// One affine row `sum_j a_j p_j + t`, in units of `2^e`: `sum_j |a_j| <=
-/// 2^30 + 1`, `|t| < 2^62`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Row {
-    a: [i32; 3],
-    t: i64,
-    e: i32,
-}
-
-impl Row {
-    /// The row of the coefficients `c` (per raw unit of `p`) and the
-    /// constant `c3`, or `None` when the constant does not fit beside them.
-    fn new(c: [Real; 3], c3: Real) -> Option<Self> {
-        let l1 = c[0].abs().add(c[1].abs()).add(c[2].abs());
-        // The sum of the |c_j| 2^-e is below 2^30 (l1 within 2^-118 of it,
-        // relative), each rounded a_j within 1/2 of its c_j 2^-e: the sum
-        // of the |a_j| is at most 2^30 + 1, and each fits an i32.
-        let e = if l1.m != 0 {
-            l1.bits() - 30
-        } else if c3.m != 0 {
-            c3.bits() - 61
-        } else {
-            0
-        };
-        let a = [c[0].at(e)?, c[1].at(e)?, c[2].at(e)?].map(|v| v as i32);
-        let t = c3.at(e)?;
-        (t.unsigned_abs() < 1 << 62).then_some(Self { a, t, e })
-    }
-
-    /// The row at raw `p`: below `2^63` in magnitude (the bounds above).
-    #[inline(always)]
-    fn at(&self, p: &[i32; 3]) -> i64 {
-        // Each |a_j p_j| <= |a_j| 2^31, their sum at most 2^61 + 2^31.
-        mul_i32(self.a[0], p[0]) + mul_i32(self.a[1], p[1]) + mul_i32(self.a[2], p[2]) + self.t
-    }
-}
+use crate::num::{bit_length_i64, mul_i64_i32, mul_u32, recip_u64};
 
 /// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
 /// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
@@ -460,22 +314,7 @@ mod tests {
     use super::super::vertex::Transforms;
     use super::*;
     use crate::camera::{look_at, Projection};
-
-    /// A small xorshift generator.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        /// A value in `-1..1` as `I32F32`, times `scale`.
-        fn unit(&mut self, scale: i64) -> I32F32 {
-            I32F32::from_bits(((self.next() as i64) >> 31) * scale)
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// Cameras, models, targets and positions of many sizes: the 32-bit
     /// corner against the 64-bit one. The view volume's bits agree; where

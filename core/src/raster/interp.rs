@@ -487,25 +487,20 @@ mod tests {
 
     /// Planes of assorted signs and sizes, from a small integer generator.
     fn planes() -> impl Iterator<Item = Plane> {
-        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
-        core::iter::repeat_with(move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        })
-        .take(200)
-        .map(|r| {
-            let d = (r % (1 << 20)) as u32 + 1;
-            let ny = ((r >> 20) % (1 << 16)) as i64 - (1 << 15);
-            let n0 = ((r >> 36) % (1 << 24)) as i64 * 3;
-            Plane {
-                n0,
-                nx: ny / 3,
-                ny: ny * 5,
-                div: Divisor::new(d).unwrap(),
-            }
-        })
+        let mut rng = crate::test_rng::Rng(0x2545_f491_4f6c_dd1d);
+        core::iter::repeat_with(move || rng.next())
+            .take(200)
+            .map(|r| {
+                let d = (r % (1 << 20)) as u32 + 1;
+                let ny = ((r >> 20) % (1 << 16)) as i64 - (1 << 15);
+                let n0 = ((r >> 36) % (1 << 24)) as i64 * 3;
+                Plane {
+                    n0,
+                    nx: ny / 3,
+                    ny: ny * 5,
+                    div: Divisor::new(d).unwrap(),
+                }
+            })
     }
 
     /// A stepper set up `k` rows down is the one `k` row steps reach: the
