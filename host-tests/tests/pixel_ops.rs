@@ -121,7 +121,7 @@ fn draw_default<M: Interpolation, const S: u32>(frame: &mut FrameBuf<'_>, t: &Tr
             r.draw_flat(frame, &pos, t.cull, t.v[0].color).unwrap();
         }
         Entry::Intensity => {
-            r.draw_intensity(frame, &pos, t.cull, t.intensity, t.alpha)
+            r.draw_intensity(frame, &pos, t.cull, &t.intensity, t.alpha)
                 .unwrap();
         }
         Entry::Linear => {
@@ -171,7 +171,7 @@ fn draw_ops<M: Interpolation, const S: u32>(
                 .unwrap();
         }
         Entry::Intensity => {
-            r.draw_intensity_ops(frame, &pos, t.cull, t.intensity, t.alpha, ops)
+            r.draw_intensity_ops(frame, &pos, t.cull, &t.intensity, t.alpha, ops)
                 .unwrap();
         }
         Entry::Linear => {

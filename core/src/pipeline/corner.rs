@@ -8,6 +8,7 @@ use super::clip::{distance, Plane};
 use super::screen::snap;
 use super::screen_map::Snapped;
 use super::vertex::ClipVertex;
+use crate::num::mul_i32;
 use crate::raster::Position;
 
 /// Outcode bits 0..=5: outside `x >= -w`, `x <= w`, `y >= -w`, `y <= w`,
@@ -197,11 +198,12 @@ impl Corner {
 /// the rasterizer's sign.
 pub(crate) fn area2(p: &[Position; 3], s: u32) -> i64 {
     // Positions inside the guard band are below 2^15 subpixel units from
-    // the target's centre (and below 2^16 from its corner): each product
-    // is below 2^34.
-    let g = |v: I16F16| i64::from(v.to_bits() >> (16 - s));
+    // the target's centre (and below 2^16 from its corner): each difference
+    // is below 2^17, each product below 2^34 (`i32 x i32 -> i64`, a third
+    // of an `i64` product on the M0).
+    let g = |v: I16F16| v.to_bits() >> (16 - s);
     let (ax, ay) = (g(p[0].x), g(p[0].y));
-    (g(p[1].x) - ax) * (g(p[2].y) - ay) - (g(p[1].y) - ay) * (g(p[2].x) - ax)
+    mul_i32(g(p[1].x) - ax, g(p[2].y) - ay) - mul_i32(g(p[1].y) - ay, g(p[2].x) - ax)
 }
 
 /// A cache entry for one mesh vertex, for
@@ -236,6 +238,16 @@ impl VertexSlot {
         corner: Corner::EMPTY,
         vertex: 0,
     };
+
+    /// Empties every slot of `slots`: the corner's marker alone is
+    /// written (a slot is filled whole before it is read), where storing
+    /// [`VertexSlot::EMPTY`] is a 16-byte copy a slot (a call of `memcpy`
+    /// on the M0).
+    pub(crate) fn clear(slots: &mut [VertexSlot]) {
+        for s in slots {
+            s.corner.out = EMPTY;
+        }
+    }
 
     /// Whether the slot holds mesh vertex `i`.
     pub(crate) fn holds(&self, i: usize) -> bool {

@@ -459,7 +459,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         let cache = cache
             .get_mut(..n)
             .ok_or(DrawError::CacheTooSmall { needed: n })?;
-        cache.fill(VertexSlot::EMPTY);
+        VertexSlot::clear(cache);
         self.run(&mut self.cached(cache)?, |_| false, |_, _| true, visit)
     }
 
@@ -691,25 +691,30 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             if !clipped {
                 // The common path: Gouraud from the corners' intensities,
                 // lit once; flat and Phong from the vertices recomputed.
-                let shading = match self.draw.method {
-                    Method::Gouraud => {
-                        Shading::Gouraud(corners.intensities(self, idx).ok_or(out_of_range)?)
+                // The primitive is made first and its intensities written
+                // where it holds them: moving a whole `Shading` (120 bytes)
+                // into it is a call of `memcpy` a triangle on the M0.
+                let mut prim = Primitive {
+                    triangle: k,
+                    positions: pos,
+                    shading: Shading::Gouraud([[0; 3]; 3]),
+                    clipped: false,
+                };
+                match (self.draw.method, &mut prim.shading) {
+                    (Method::Gouraud, Shading::Gouraud(rgb)) => {
+                        corners.intensities(self, idx, rgb).ok_or(out_of_range)?;
                     }
                     // The face from the mesh positions alone, as
                     // light_triangle finds it (flat lights no vertex).
-                    Method::Flat => Shading::Flat(self.flat(idx).ok_or(out_of_range)?),
-                    Method::Phong => {
+                    (Method::Flat, shading) => {
+                        *shading = Shading::Flat(self.flat(idx).ok_or(out_of_range)?);
+                    }
+                    (_, shading) => {
                         let mut v = corners.unclipped(self, idx).ok_or(out_of_range)?;
                         let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
-                        self.vertex_shading(&v, flat)
+                        *shading = self.vertex_shading(&v, flat);
                     }
-                };
-                let prim = Primitive {
-                    triangle: k,
-                    positions: pos,
-                    shading,
-                    clipped: false,
-                };
+                }
                 if visit(&prim)? {
                     stats.drawn += 1;
                 } else {
@@ -815,13 +820,16 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
     ) -> Option<([u16; 3], [Position; 3])>;
-    /// The Gouraud intensities of the same vertices; called after
+    /// The Gouraud intensities of the same vertices, into `rgb` (where
+    /// the caller's primitive holds them: an 18-byte, 2-aligned value
+    /// returned is a call of `memcpy` on the M0); called after
     /// [`Corners::screen`] with the same `idx`.
     fn intensities(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[[u16; 3]; 3]>;
+        rgb: &mut [[u16; 3]; 3],
+    ) -> Option<()>;
     /// The same vertices projected, unlit (for clipping); called after
     /// [`Corners::screen`] with the same `idx`. Projected again from the
     /// mesh (the same functions as the first time, so the same bits).
@@ -875,12 +883,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[[u16; 3]; 3]> {
-        Some([
-            pass.intensity(idx[0])?,
-            pass.intensity(idx[1])?,
-            pass.intensity(idx[2])?,
-        ])
+        rgb: &mut [[u16; 3]; 3],
+    ) -> Option<()> {
+        for k in 0..3 {
+            rgb[k] = pass.intensity(idx[k])?;
+        }
+        Some(())
     }
 
     fn unclipped(
@@ -933,8 +941,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[[u16; 3]; 3]> {
-        let mut rgb = [[0; 3]; 3];
+        rgb: &mut [[u16; 3]; 3],
+    ) -> Option<()> {
         for k in 0..3 {
             let i = idx[k];
             let slot = self.slot(i)?;
@@ -952,7 +960,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
                 }
             };
         }
-        Some(rgb)
+        Some(())
     }
 
     fn unclipped(

@@ -110,13 +110,13 @@ where
         #[cfg(feature = "flat")]
         Shading::Flat(i) => raster.draw_flat_ops(target, pos, cull, color(*i, alpha), ops),
         #[cfg(feature = "gouraud")]
-        Shading::Gouraud(i) => raster.draw_intensity_ops(target, pos, cull, *i, alpha, ops),
+        Shading::Gouraud(i) => raster.draw_intensity_ops(target, pos, cull, i, alpha, ops),
         #[cfg(feature = "phong")]
         Shading::Phong(piece) => {
             #[cfg(all(feature = "gouraud", feature = "specialize"))]
             if options.skips.phong_to_gouraud && super::swap::worth_a_swap(prim, S) {
                 if let Some(i) = super::swap::gouraud_instead(shader, k, piece) {
-                    return raster.draw_intensity_ops(target, pos, cull, i, alpha, ops);
+                    return raster.draw_intensity_ops(target, pos, cull, &i, alpha, ops);
                 }
             }
             super::phong::phong(raster, target, pos, cull, piece, shader, k, ops)

@@ -176,7 +176,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     /// has vertices.
     pub fn clear_cache(&self, cache: &mut [VertexSlot]) -> Result<(), DrawError> {
         self.cached(cache)?;
-        cache.fill(VertexSlot::EMPTY);
+        VertexSlot::clear(cache);
         Ok(())
     }
 

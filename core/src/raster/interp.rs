@@ -16,7 +16,7 @@
 //! of `div_euclid` and `rem_euclid`, for any `i64`) from at most four
 //! `u32 x u32 -> u64` products, two when the quotient is below `2^32`.
 
-use crate::num::{mul_i64, mul_i64_u32, mul_u32, Divisor};
+use crate::num::{mul_i32, mul_i64, mul_i64_u32, mul_u32, Divisor};
 
 mod private {
     pub trait Sealed {}
@@ -472,9 +472,15 @@ impl Interpolation for Fast {
         let dy = fast_fixed::<Q, BITS>(plane, plane.ny);
         // `rows * dy` is the difference of two accumulators the traversal
         // of the rectangle forms, each within Q's LIMIT (`fits`), so the
-        // product is below 2^63 and the sum inside Q.
+        // product is below 2^63 and the sum inside Q. Both factors fit an
+        // `i32` for a 32-bit stepper: a 32 x 32 product (an `i64` one is a
+        // call of `__aeabi_lmul` on the M0).
+        let down = match (i32::try_from(rows), i32::try_from(dy)) {
+            (Ok(r), Ok(d)) => mul_i32(r, d),
+            _ => rows * dy,
+        };
         FastStep {
-            acc: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.n0) + half + rows * dy),
+            acc: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.n0) + half + down),
             dx: Q::from_i64(fast_fixed::<Q, BITS>(plane, plane.nx)),
             dy: Q::from_i64(dy),
         }

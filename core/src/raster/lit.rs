@@ -206,7 +206,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: [[u16; 3]; 3],
+        intensity: &[[u16; 3]; 3],
         alpha: u8,
     ) -> Result<bool, RasterError> {
         Ok(
@@ -224,7 +224,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: [[u16; 3]; 3],
+        intensity: &[[u16; 3]; 3],
         alpha: u8,
         ops: PixelOps,
     ) -> Result<bool, RasterError> {
@@ -244,12 +244,12 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &'a mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: [[u16; 3]; 3],
+        intensity: &[[u16; 3]; 3],
         alpha: u8,
     ) -> Result<Result<Planes<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
         Ok(Self::prepare(target, pos, cull)?.map(|setup| Planes {
             z: setup.plane(pos.map(|p| p.z)),
-            colors: intensity_planes(&setup, &intensity),
+            colors: intensity_planes(&setup, intensity),
             setup,
             target,
             shader: IntensityShader(alpha),

@@ -114,7 +114,7 @@ fn cull_rules_on_both_windings() {
                 let mut b = Frame::<8, 8>::new(BG);
                 let mut c = Frame::<8, 8>::new(BG);
                 assert_eq!(r.draw_flat(&mut a, &tri, cull, red), Ok(kept));
-                let lit = r.draw_intensity(&mut b, &tri, cull, [[INTENSITY_MAX, 0, 0]; 3], 255);
+                let lit = r.draw_intensity(&mut b, &tri, cull, &[[INTENSITY_MAX, 0, 0]; 3], 255);
                 assert_eq!(lit, Ok(kept));
                 let mut calls = 0;
                 let lin = r.draw_linear(&mut c, &tri, cull, [[0i32; 3]; 3], |_| {
@@ -156,7 +156,7 @@ fn culling_uses_the_snapped_triangle() {
             for cull in ALL_CULLS {
                 let mut f = Frame::<8, 8>::new(BG);
                 assert_eq!(r.draw_flat(&mut f, &tri, cull, white), Ok(false));
-                let i = r.draw_intensity(&mut f, &tri, cull, [[1, 2, 3]; 3], 9);
+                let i = r.draw_intensity(&mut f, &tri, cull, &[[1, 2, 3]; 3], 9);
                 assert_eq!(i, Ok(false));
                 let l = r.draw_linear(&mut f, &tri, cull, [[1]; 3], |_| |_: &[i64; 1]| white);
                 assert_eq!(l, Ok(false));
@@ -197,7 +197,7 @@ fn errors_are_those_of_draw() {
     for cull in ALL_CULLS {
         let e = Err(RasterError::OutsideGuardBand);
         assert_eq!(r.draw_flat(&mut f, &far, cull, WHITE), e);
-        assert_eq!(r.draw_intensity(&mut f, &far, cull, [[0; 3]; 3], 0), e);
+        assert_eq!(r.draw_intensity(&mut f, &far, cull, &[[0; 3]; 3], 0), e);
         let l = r.draw_linear(&mut f, &far, cull, [[0]; 3], |_| |_: &[i64; 1]| BG);
         assert_eq!(l, e);
     }
@@ -230,7 +230,7 @@ fn coverage_as_draw<M: Interpolation, const S: u32>(seed: u64) -> u32 {
             let mut lin = Frame::<16, 12>::new(BG);
             assert_eq!(r.draw_flat(&mut flat, &pos, cull, color), Ok(kept));
             let i = [[100, 200, 300]; 3];
-            assert_eq!(r.draw_intensity(&mut lit, &pos, cull, i, 7), Ok(kept));
+            assert_eq!(r.draw_intensity(&mut lit, &pos, cull, &i, 7), Ok(kept));
             let l = r.draw_linear(&mut lin, &pos, cull, [[5, -5]; 3], |_| |_: &[i64; 2]| color);
             assert_eq!(l, Ok(kept));
             for j in 0..12 {
@@ -285,7 +285,7 @@ fn intensities<M: Interpolation, const S: u32>(seed: u64, exact: bool) -> (u32, 
         });
         let alpha = rng.next() as u8;
         let mut f = Frame::<16, 12>::new(BG);
-        let kept = r.draw_intensity(&mut f, &pos, Cull::None, raw, alpha);
+        let kept = r.draw_intensity(&mut f, &pos, Cull::None, &raw, alpha);
         assert!(kept.is_ok());
         let a = raw.map(|v| v.map(|c| i128::from(c.min(INTENSITY_MAX))));
         for j in 0..12 {
@@ -357,11 +357,11 @@ fn intensities_are_clipped_and_reach_255() {
     let mut e = Frame::<8, 8>::new(BG);
     let mut f = Frame::<8, 8>::new(BG);
     assert_eq!(
-        Rasterizer::<Exact, 4>::new().draw_intensity(&mut e, &tri, Cull::Back, i, 3),
+        Rasterizer::<Exact, 4>::new().draw_intensity(&mut e, &tri, Cull::Back, &i, 3),
         Ok(true)
     );
     assert_eq!(
-        Rasterizer::<Fast, 4>::new().draw_intensity(&mut f, &tri, Cull::Back, i, 3),
+        Rasterizer::<Fast, 4>::new().draw_intensity(&mut f, &tri, Cull::Back, &i, 3),
         Ok(true)
     );
     for frame in [e, f] {
@@ -375,7 +375,7 @@ fn intensities_are_clipped_and_reach_255() {
     let i = [[0; 3], [0; 3], [INTENSITY_MAX, 0, 0]];
     let mut e = Frame::<8, 8>::new(BG);
     Rasterizer::<Exact, 4>::new()
-        .draw_intensity(&mut e, &tri, Cull::Back, i, 255)
+        .draw_intensity(&mut e, &tri, Cull::Back, &i, 255)
         .unwrap();
     assert_eq!(e.pixel(3, 0).unwrap().color, Rgba::new(112, 0, 0, 255));
 }
