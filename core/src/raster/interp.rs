@@ -136,27 +136,20 @@ pub trait Stepper: Copy + core::fmt::Debug {
     const UNROLL: bool = true;
 }
 
-/// A word made of every accumulator's value: what a span loop that must
-/// not be unrolled keeps past its end ([`Attributes::UNROLL`]).
-#[inline(always)]
-fn fold_values<Z: Stepper, C: Stepper>(z: &Z, c: &[C]) -> i32 {
-    c.iter().fold(z.value(), |w, s| w ^ s.value())
-}
-
 /// The attributes of one triangle stepped together: depth and `N` colors.
 pub trait Attributes: Copy {
     /// Whether the span loop over these attributes is left to the compiler
-    /// to unroll. Not for the fast steppers': on thumbv6m, LLVM unrolls a
-    /// loop four times unless several values live past it, and four
-    /// accumulators, their steps and the row pointer then no longer fit
-    /// the eight low registers; the loop kept single holds the
-    /// accumulators in registers (26 instructions a written pixel against
-    /// 35 unrolled, measured on the three-channel Gouraud loop). The exact
-    /// steppers' loop spills either way and runs faster unrolled.
+    /// to unroll. Not for the fast steppers': LLVM unrolls the loop four
+    /// times on the Cortex-M cores, and four accumulators, their steps and
+    /// the row pointer then no longer fit the registers (the M0's eight
+    /// low ones; on the M4F the unrolled copies' multiples of the steps
+    /// spill); the loop kept single holds the accumulators in registers
+    /// (the three-channel Gouraud loop: on the M0 26 instructions a
+    /// written pixel against 35 unrolled, on the M4F 23.1 a covered pixel
+    /// against 35.3).
+    /// The exact steppers' loop spills either way and runs faster
+    /// unrolled.
     const UNROLL: bool = true;
-    /// A word made of every accumulator, which a loop that must not be
-    /// unrolled keeps past its end (four instructions a span).
-    fn fold(&self) -> i32;
     /// One sample right.
     fn step_x(&mut self);
     /// One sample down.
@@ -167,10 +160,6 @@ pub trait Attributes: Copy {
 
 impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
     const UNROLL: bool = Z::UNROLL && C::UNROLL;
-    #[inline(always)]
-    fn fold(&self) -> i32 {
-        fold_values(&self.0, &self.1)
-    }
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();

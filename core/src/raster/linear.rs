@@ -64,12 +64,6 @@ impl<const N: usize> Linear<N> {
 }
 
 impl<Z: Stepper, const N: usize> Attributes for (Z, Linear<N>) {
-    /// Every numerator's low word and the depth (the loop is unrolled:
-    /// never called by it).
-    #[inline(always)]
-    fn fold(&self) -> i32 {
-        self.1.v.iter().fold(self.0.value(), |w, &v| w ^ v as i32)
-    }
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();

@@ -313,8 +313,6 @@ impl<C: Column> Traversal<C> {
         }
         let (x0, x1) = (self.x0.get(), self.x1.get());
         let mut y = self.y;
-        // What each span leaves past its loop (see `span`); never read.
-        let mut past = 0;
         loop {
             let [l, m, r] = &self.walkers;
             let (mut first, mut last) = (x0.max(l.col.get()), x1.min(r.col.get()));
@@ -334,7 +332,6 @@ impl<C: Column> Traversal<C> {
                 span(
                     &mut target.frame_row_mut(y)[first as usize..=last as usize],
                     cursor,
-                    &mut past,
                     &mut shade,
                 );
             }
@@ -375,12 +372,7 @@ const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 84);
 /// Kept out of line: alone, the loop's accumulators and increments get the
 /// registers to themselves instead of competing with the row setup's state.
 #[inline(never)]
-fn span<A: Attributes>(
-    row: &mut [RgbaZ],
-    start: &A,
-    past: &mut i32,
-    shade: &mut impl FnMut(&mut RgbaZ, &A),
-) {
+fn span<A: Attributes>(row: &mut [RgbaZ], start: &A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
     // By reference, then copied here: the state goes straight into registers
     // instead of through a copy on the stack at every call.
     let mut a = *start;
@@ -391,11 +383,13 @@ fn span<A: Attributes>(
     for i in 0..row.len() {
         shade(&mut row[i], &a);
         a.step_x();
-    }
-    // The accumulators one past the span, folded and stored for no one:
-    // values live past the loop keep LLVM from unrolling it
-    // (Attributes::UNROLL).
-    if !A::UNROLL {
-        *past = a.fold();
+        // A loop that must not be unrolled (Attributes::UNROLL) holds an
+        // empty barrier: LLVM's unroller for the Cortex-M cores leaves a
+        // loop with a call in it alone, and an inline assembly statement
+        // is one, which emits no instruction. The accumulators, kept in
+        // registers, are not in memory for its clobber to touch.
+        if !A::UNROLL && cfg!(target_arch = "arm") {
+            core::hint::black_box(());
+        }
     }
 }
