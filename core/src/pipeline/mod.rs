@@ -841,8 +841,8 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
         all3(idx.map(|i| pass.project(i)))
     }
     /// [`Corners::vertices`] for a triangle that needs no clipping: only
-    /// the view-space positions are meaningful (flat faces and Phong read
-    /// nothing else), the clip-space ones may be left zero.
+    /// the view-space positions are meaningful (Phong, its only caller,
+    /// reads nothing else), the clip-space ones may be left zero.
     fn unclipped(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
@@ -853,8 +853,9 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
 }
 
 /// Every triangle's vertices computed afresh (no storage): the view-space
-/// positions of the last triangle's vertices, which Gouraud lighting, flat
-/// faces and Phong read. A triangle to clip projects its vertices again
+/// positions of the last triangle's vertices, which Phong reads (Gouraud
+/// and flat lighting take their points from the mesh positions, by
+/// [`Transforms::light_point`]). A triangle to clip projects its vertices again
 /// (the same functions, so the same bits): clipping is rare, and a triangle
 /// of three whole clip-space vertices is 240 bytes to copy.
 struct Uncached(Option<[[i64; 3]; 3]>);

@@ -34,9 +34,9 @@ fn lerp(a: i64, b: i64, t: i64) -> i64 {
 }
 
 impl ClipVertex {
-    /// A vertex of a triangle that needs no clipping, as flat faces and
-    /// Phong read it: the view-space position alone (clip space, normal
-    /// and intensity zero).
+    /// A vertex of a triangle that needs no clipping, as Phong reads it:
+    /// the view-space position alone (clip space, normal and intensity
+    /// zero).
     pub fn at_view(view: [i64; 3]) -> Self {
         Self {
             clip: [0; 4],
