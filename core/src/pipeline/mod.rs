@@ -506,19 +506,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// M0).
     #[inline(never)]
     fn fill(&self, slot: &mut VertexSlot, i: usize) -> Option<()> {
-        let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-        match self
-            .map
-            .as_ref()
-            .and_then(|map| map.snap(&self.tf.model_view, &p))
-        {
-            Some(c) => slot.corner.set_snapped(&c),
-            None => {
-                let v = self.project(i);
-                let (w, h, s) = (self.width, self.height, self.subpixel_bits);
-                slot.corner.set(v.as_ref()?, &self.planes, w, h, s);
-            }
-        }
+        self.set_corner(&mut slot.corner, i, None)?;
         // Mesh indices are `u16`: so is every vertex used.
         slot.vertex = u16::try_from(i).ok()?;
         Some(())
@@ -529,16 +517,34 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     /// where the pass has one, as [`MeshPass::fill`] makes it.
     fn corner(&self, i: usize, v: &ClipVertex) -> Option<Corner> {
         let mut c = Corner::EMPTY;
-        let p = self.draw.mesh.positions().get(i)?.map(I16F16::to_bits);
-        match self
+        self.set_corner(&mut c, i, Some(v))?;
+        Some(c)
+    }
+
+    /// Makes `c` the corner of mesh vertex `i`: the 32-bit path's where
+    /// the pass has one and it snaps the vertex, else the 64-bit path's of
+    /// `v`, the vertex projected (projected here for none).
+    #[inline(always)]
+    fn set_corner(&self, c: &mut Corner, i: usize, v: Option<&ClipVertex>) -> Option<()> {
+        let p = self.position(i)?;
+        if let Some(s) = self
             .map
             .as_ref()
-            .and_then(|map| map.snap(&self.tf.model_view, &p))
+            .and_then(|m| m.snap(&self.tf.model_view, &p))
         {
-            Some(s) => c.set_snapped(&s),
-            None => c.set(v, &self.planes, self.width, self.height, self.subpixel_bits),
+            c.set_snapped(&s);
+            return Some(());
         }
-        Some(c)
+        let projected;
+        let v = match v {
+            Some(v) => v,
+            None => {
+                projected = self.project(i)?;
+                &projected
+            }
+        };
+        c.set(v, &self.planes, self.width, self.height, self.subpixel_bits);
+        Some(())
     }
 
     /// Projected vertex `v` of mesh vertex `i` lit as the method needs

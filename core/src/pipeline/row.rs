@@ -81,6 +81,14 @@ impl Real {
         }
     }
 
+    /// `x 2^-16`: a coefficient per raw unit of an `I16F16` position.
+    pub fn per_raw16(self) -> Self {
+        Self {
+            m: self.m,
+            e: self.e - 16,
+        }
+    }
+
     pub fn abs(self) -> Self {
         Self {
             m: self.m.abs(),
@@ -176,14 +184,7 @@ impl AffineRows {
         let rows = m.rows();
         let row = |i: usize| {
             let r = &rows[i];
-            // Per raw unit of p: 2^-16 of the entry.
-            let per_raw = |j: usize| {
-                let c = Real::fixed(r[j].to_bits());
-                Real {
-                    m: c.m,
-                    e: c.e - 16,
-                }
-            };
+            let per_raw = |j: usize| Real::fixed(r[j].to_bits()).per_raw16();
             Row::new(
                 [per_raw(0), per_raw(1), per_raw(2)],
                 Real::fixed(r[3].to_bits()),

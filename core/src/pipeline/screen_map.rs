@@ -184,16 +184,11 @@ impl ScreenMap {
         let (kx, ky) = (w << (s - 1), h << (s - 1));
         let (cx, cy) = ((w / 2) << s, (h / 2) << s);
         let l = |i: usize, j: usize| Real::fixed(rows[i][j]);
-        // Per raw unit of p: 2^-16 of the real coefficient.
-        let per_raw = |r: Real| Real {
-            m: r.m,
-            e: r.e - 16,
-        };
         let int = |k: i64| Real::new(k.into(), 0);
         // H_x = K_x s_x view_x - (K_x - C_x) view_z; H_y = -K_y s_y view_y
         // - (K_y - C_y) view_z.
         let row = |i: usize, k: Real, off: Real| {
-            let coef = |j: usize| per_raw(k.mul(l(i, j)).add(off.mul(l(2, j)).neg()));
+            let coef = |j: usize| k.mul(l(i, j)).add(off.mul(l(2, j)).neg()).per_raw16();
             let c3 = k.mul(l(i, 3)).add(off.mul(l(2, 3)).neg());
             Row::new([coef(0), coef(1), coef(2)], c3)
         };

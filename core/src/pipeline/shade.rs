@@ -158,7 +158,7 @@ where
         #[cfg(feature = "flat")]
         Shading::Flat(i) => raster.start_flat_in(band, pos, cull, color(*i, alpha), ops, place),
         #[cfg(feature = "gouraud")]
-        Shading::Gouraud(i) => raster.start_intensity_in(band, pos, cull, *i, alpha, ops, place),
+        Shading::Gouraud(i) => raster.start_intensity_in(band, pos, cull, i, alpha, ops, place),
         #[allow(unreachable_patterns)]
         _ => Ok(Start::Wide),
     }

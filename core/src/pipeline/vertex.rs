@@ -140,10 +140,10 @@ impl Transforms {
     /// `2^-28` of the linear part's bound, see [`AffineRows`]), else exactly as
     /// [`Transforms::view`]; `None` when a coordinate leaves `I32F32`.
     pub fn light_point(&self, p: &[i32; 3]) -> Option<[i64; 3]> {
-        match self.rows.as_ref().and_then(|r| r.point(p)) {
-            Some(v) => Some(v),
-            None => self.model_view.point16_raw(*p),
-        }
+        self.rows
+            .as_ref()
+            .and_then(|r| r.point(p))
+            .or_else(|| self.model_view.point16_raw(*p))
     }
 
     /// The normal matrix times `v`, normalized: `I2F30` raw, zero for a

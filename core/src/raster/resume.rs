@@ -146,7 +146,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         band: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: [[u16; 3]; 3],
+        intensity: &[[u16; 3]; 3],
         alpha: u8,
         ops: PixelOps,
     ) -> Result<Started<M>, RasterError> {
@@ -163,7 +163,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         band: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: [[u16; 3]; 3],
+        intensity: &[[u16; 3]; 3],
         alpha: u8,
         ops: PixelOps,
         place: &mut Option<Paused<M>>,
@@ -177,7 +177,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             place,
             |setup| {
                 let z = setup.plane(pos.map(|p| p.z));
-                let planes = intensity_planes(setup, &intensity);
+                let planes = intensity_planes(setup, intensity);
                 let (cols, rows) = setup.cols_rows();
                 let narrow = M::fits::<i32, 16>(&z, cols, rows)
                     && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
