@@ -148,6 +148,47 @@ impl Divisor {
         self.div_floor(n + i64::from(self.get() >> 1)).0
     }
 
+    /// The ratios `n[k] / d` as 32-bit numerators over one power of two:
+    /// `(w, g)` with `w[k]` within `5/8` of `n[k] 2^g / d`, `|w[k]| <=
+    /// 2^30`, and `g = 61 - shift - b` for `b` the bit length of `m =
+    /// max |n[k]|`, so that `m 2^g / d` lies in `[2^28, 2^30)` and
+    /// `2^-g < m / (2^28 d)`. `(0, 0)` when both are zero. `|n[k]| < 2^31`.
+    ///
+    /// One `u32 x u32 -> u64` product each, no division: with `a = |n[k]|`
+    /// and `V = 2^32 + v = floor((2^64 - 1) / norm)`, `a 2^g / d = a
+    /// 2^(61 - b) / norm`, and `a V / 2^(b + 3)` lies within
+    /// `a / 2^(b + 3) < 1/8` below it (`2^64 / norm - 1 < V <= 2^64 /
+    /// norm`); rounding that adds at most `1/2`. The value is below
+    /// `2^b 2^(61 - b) / 2^31 = 2^30`, and so is its rounding, or equal.
+    pub fn ratios(self, n: [i32; 2]) -> ([i32; 2], i32) {
+        let m = n[0].unsigned_abs().max(n[1].unsigned_abs());
+        if m == 0 {
+            return ([0, 0], 0);
+        }
+        // m < 2^31: b in 1..=31, t in 4..=34.
+        let b = 32 - lz32(m);
+        let t = b + 3;
+        let ratio = |k: i32| {
+            let a = k.unsigned_abs();
+            // a V = a 2^32 + a v < 2^b 2^33 <= 2^64: no carry out.
+            let product = (u64::from(a) << 32) + mul_u32(a, self.v);
+            // floor((floor(x / 2^(t-1)) + 1) / 2) = floor(x / 2^t + 1/2),
+            // with no carry: the shifted product is below 2^(b + 33 - t + 1)
+            // = 2^31, the result at most 2^30.
+            let q = (((product >> (t - 1)) + 1) >> 1) as i32;
+            if k < 0 {
+                -q
+            } else {
+                q
+            }
+        };
+        // shift <= 31 and b <= 31: g in -1..=60.
+        (
+            [ratio(n[0]), ratio(n[1])],
+            61 - self.shift as i32 - b as i32,
+        )
+    }
+
     /// `floor(a / d)` and `a mod d` for `a < 2^63`.
     ///
     /// `a 2^shift / norm` has the same quotient, and its remainder is the
@@ -259,6 +300,62 @@ mod tests {
             ((r as u32) >> (32 - bits)).max(1)
         });
         fixed.into_iter().chain(random.take(200))
+    }
+
+    /// `ratios` against the exact rationals, in `i128`: each numerator
+    /// within `5/8` of `n 2^g / d` (`|8 (w d - n 2^g)| <= 5 d 2^max(0, -g)`
+    /// scaled to integers), at most `2^30`, and the larger in `[2^28 -
+    /// 1, 2^30]`, for every divisor above and numerators of every size
+    /// and sign.
+    #[test]
+    fn ratios_are_within_five_eighths() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let mut rd = Rng(0x9e37_79b9_7f4a_7c15);
+        for d in divisors(&mut rd) {
+            let div = Divisor::new(d).unwrap();
+            for _ in 0..40 {
+                let r = rng.next();
+                let bits = |s: u32| ((r >> s) as u32 % 31) + 1;
+                let num = |v: u64, b: u32| {
+                    let m = (v as u32) >> (32 - b);
+                    let m = m.min((1 << 31) - 1) as i32;
+                    if v & (1 << 40) != 0 {
+                        -m
+                    } else {
+                        m
+                    }
+                };
+                let n = [num(r, bits(33)), num(r.rotate_left(17), bits(43))];
+                let (w, g) = div.ratios(n);
+                if n == [0, 0] {
+                    assert_eq!((w, g), ([0, 0], 0));
+                    continue;
+                }
+                let (d128, m) = (i128::from(d), n[0].unsigned_abs().max(n[1].unsigned_abs()));
+                assert_eq!(
+                    g,
+                    61 - lz32(d) as i32 - (32 - lz32(m)) as i32,
+                    "{n:?} / {d}"
+                );
+                for k in 0..2 {
+                    // 8 |w d 2^-g' - n 2^g''| <= 5 d 2^-g' with the powers
+                    // split so both sides are integers.
+                    let (up, down) = if g >= 0 {
+                        (g as u32, 0)
+                    } else {
+                        (0, (-g) as u32)
+                    };
+                    let lhs = ((i128::from(w[k]) * d128) << down) - (i128::from(n[k]) << up);
+                    assert!(
+                        8 * lhs.abs() <= 5 * (d128 << down),
+                        "{n:?} / {d}: {w:?}, {g}"
+                    );
+                    assert!(w[k].unsigned_abs() <= 1 << 30, "{n:?} / {d}: {w:?}");
+                }
+                let top = w[0].unsigned_abs().max(w[1].unsigned_abs());
+                assert!(top >= (1 << 28) - 1, "{n:?} / {d}: {w:?}, {g}");
+            }
+        }
     }
 
     #[test]

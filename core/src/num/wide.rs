@@ -68,6 +68,33 @@ pub(crate) fn mul_i32_u16(a: i32, b: u16) -> i64 {
     }
 }
 
+/// `a b` exactly for `|b| < 2^16`: `|a b| < 2^47`. On a Cortex-M0
+/// [`mul_i32_u16`] of `|b|` and a negation (the fast setup's attribute
+/// differences times its weights), elsewhere natively.
+#[inline(always)]
+pub(crate) fn mul_i32_s16(a: i32, b: i32) -> i64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        mul_i32_s16_split(a, b)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        i64::from(a) * i64::from(b)
+    }
+}
+
+/// [`mul_i32_s16`] by [`mul_i32_u16_split`].
+#[inline(always)]
+fn mul_i32_s16_split(a: i32, b: i32) -> i64 {
+    // |b| < 2^16: the conversion is exact.
+    let p = mul_i32_u16_split(a, b.unsigned_abs() as u16);
+    if b < 0 {
+        -p
+    } else {
+        p
+    }
+}
+
 /// [`mul_i32_u16`] by two 32-bit products.
 #[inline(always)]
 fn mul_i32_u16_split(a: i32, b: u16) -> i64 {
@@ -259,6 +286,12 @@ mod tests {
                 assert_eq!(mul_i32_u16(a, b), want, "{a} {b}");
                 let c = x as u16;
                 assert_eq!(mul_i32_u16_split(a, c), i64::from(a) * i64::from(c));
+                // Signed factors of magnitude up to 2^16 - 1.
+                for s in [i32::from(b), -i32::from(b), i32::from(c), -i32::from(c)] {
+                    let want = i64::from(a) * i64::from(s);
+                    assert_eq!(mul_i32_s16_split(a, s), want, "{a} {s}");
+                    assert_eq!(mul_i32_s16(a, s), want, "{a} {s}");
+                }
             }
         }
     }

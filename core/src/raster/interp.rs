@@ -16,6 +16,8 @@
 //! of `div_euclid` and `rem_euclid`, for any `i64`) from at most four
 //! `u32 x u32 -> u64` products, two when the quotient is below `2^32`.
 
+use super::setup::{Setup, Steppers};
+use super::weights::Weights;
 use crate::num::{mul_i32, mul_i64, mul_i64_u32, mul_u32, Divisor};
 
 mod private {
@@ -196,6 +198,19 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
     /// `rows` lies in `0..` the rows `fits` was asked about.
     #[doc(hidden)]
     fn stepper_down<Q: Word, const BITS: u32>(plane: &Plane, rows: i64) -> Self::Step<Q, BITS>;
+    /// The steppers in 32-bit words of a triangle's depth `z` and channels
+    /// `colors` (values at the vertices in the caller's order, below
+    /// `2^CB`), set up at the target's first row; `None` where one needs a
+    /// 64-bit word.
+    #[doc(hidden)]
+    #[inline(always)]
+    fn narrow<const CB: u32, const N: usize>(
+        setup: &Setup,
+        z: [u16; 3],
+        colors: &[[u16; 3]; N],
+    ) -> Option<Steppers<Self, i32, CB, N>> {
+        setup.narrow_planes::<Self, CB, N>(z, colors)
+    }
 }
 
 /// The largest `|N|` over the corners of the `cols x rows` rectangle, widened
@@ -418,6 +433,23 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
     const UNROLL: bool = false;
 }
 
+impl<const BITS: u32> FastStep<i32, BITS> {
+    /// The stepper of the attribute with values `a` (winding order, below
+    /// `2^BITS`) from the triangle's weights, set up `skip` rows down.
+    #[inline(always)]
+    fn weighted(weights: &Weights, a: [u16; 3], skip: i32) -> Self {
+        let (start, dx, dy) = weights.attribute(a, Self::FRAC);
+        let half = 1 << (Self::FRAC - 1);
+        // `skip * dy` is the difference of two accumulators of the
+        // rectangle, both within 2^30 (weights' "Range"): no overflow.
+        Self {
+            acc: start + half + skip * dy,
+            dx,
+            dy,
+        }
+    }
+}
+
 /// The fixed-point value `v * 2^F`, rounded, for `F = Q::FRAC_BASE - BITS`.
 fn fast_fixed<Q: Word, const BITS: u32>(plane: &Plane, n: i64) -> i64 {
     // |N| < 2^49 with F <= 13 for 16-bit attributes, |N| < 2^41 with
@@ -427,6 +459,32 @@ fn fast_fixed<Q: Word, const BITS: u32>(plane: &Plane, n: i64) -> i64 {
 
 impl Interpolation for Fast {
     type Step<Q: Word, const BITS: u32> = FastStep<Q, BITS>;
+
+    /// From the triangle's weights where they serve it (one reciprocal,
+    /// two products an attribute and step), from the planes' exact
+    /// quotients otherwise, and for depth alone (flat shading, Phong's
+    /// depth): one plane's three quotients cost less than the weights.
+    #[inline(always)]
+    fn narrow<const CB: u32, const N: usize>(
+        setup: &Setup,
+        z: [u16; 3],
+        colors: &[[u16; 3]; N],
+    ) -> Option<Steppers<Self, i32, CB, N>> {
+        let weights = if N == 0 { None } else { setup.weights() };
+        let Some(w) = weights else {
+            return setup.narrow_planes::<Self, CB, N>(z, colors);
+        };
+        let skip = i32::from(setup.skip);
+        // The closure captures locals alone: a setup whose address reaches
+        // an out-of-line call lives in memory, and each move of it is a
+        // `memcpy` on the Cortex-M cores.
+        let swapped = setup.swapped;
+        Some((
+            FastStep::weighted(&w, setup.winding(z), skip),
+            // from_fn's index runs over 0..N: the indexing cannot fail.
+            core::array::from_fn(|k| FastStep::weighted(&w, Setup::wind(swapped, colors[k]), skip)),
+        ))
+    }
 
     fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
         // A corner's accumulator is its rounded fixed value plus the half

@@ -40,8 +40,8 @@ impl<const N: usize> Linear<N> {
         // Winding position k holds the caller's vertex order[k], whose weight
         // is the edge function opposite position k.
         let a = setup
-            .order
-            .map(|k| values[k].map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
+            .winding(*values)
+            .map(|v| v.map(|c| c.clamp(-LINEAR_MAX, LINEAR_MAX)));
         let e0 = setup.e0;
         let ex = setup.edges.map(|e| e.step_x);
         let ey = setup.edges.map(|e| e.step_y);
@@ -54,7 +54,7 @@ impl<const N: usize> Linear<N> {
         // Moved down to the first visited row: `skip * dy` is the difference
         // of two numerators inside the rectangle, below 2^63 (module docs),
         // and exact, so the numerators are the full frame's.
-        let skip = setup.skip;
+        let skip = i64::from(setup.skip);
         Self {
             v: core::array::from_fn(|i| combine(e0, i) + skip * combine(ey, i)),
             dx: core::array::from_fn(|i| combine(ex, i)),

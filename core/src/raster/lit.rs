@@ -12,7 +12,7 @@ use super::interp::{Interpolation, Stepper};
 use super::linear::Linear;
 use super::ops::{dispatch, Pass, PixelOps, Writer, DEFAULT_WRITER};
 use super::traverse::traverse;
-use super::{run, FlatShader, PixelShader, Plane, Prepared, RasterError, Rasterizer, Setup};
+use super::{run, FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
 use crate::color::Rgba;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
@@ -27,19 +27,20 @@ pub const INTENSITY_MAX: u16 = 255 * 256;
 /// shift a channel in the pixel loop.
 const INTENSITY_BIAS: u16 = 128;
 
-/// The R, G, B planes of the 8.8 `intensity` at the three vertices, each
-/// clipped to [`INTENSITY_MAX`] and biased by [`INTENSITY_BIAS`].
+/// The R, G, B channels of the 8.8 `intensity` at the three vertices
+/// (channel by channel), each clipped to [`INTENSITY_MAX`] and biased by
+/// [`INTENSITY_BIAS`].
 ///
 /// Biased values lie in `128..=65408`, 16-bit like the plain ones, so every
 /// bound of the planes holds as before. The bias moves the plane by exactly
 /// `128` at every sample (the three edge functions sum to `D`), so both
 /// modes step `v + 128` with the same rounding as `v`: the exact mode's
 /// `floor(v + 1/2)` and the fast mode's rounded numerators move by the
-/// integer `128` (times `2^F`), bit for bit.
+/// integer `128` (times `2^F`), bit for bit; from the fast mode's weights
+/// only the start moves, by `128 * 2^F`, the differences being the same.
 #[inline(always)]
-pub(super) fn intensity_planes(setup: &Setup, intensity: &[[u16; 3]; 3]) -> [Plane; 3] {
-    let channel =
-        |c: usize| setup.plane(intensity.map(|i| i[c].min(INTENSITY_MAX) + INTENSITY_BIAS));
+pub(super) fn intensity_channels(intensity: &[[u16; 3]; 3]) -> [[u16; 3]; 3] {
+    let channel = |c: usize| intensity.map(|i| i[c].min(INTENSITY_MAX) + INTENSITY_BIAS);
     [channel(0), channel(1), channel(2)]
 }
 
@@ -182,9 +183,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         pos: &[Position; 3],
         cull: Cull,
         color: Rgba,
-    ) -> Result<Result<Planes<'a, M, T, FlatShader, 0, 8>, bool>, RasterError> {
-        Ok(Self::prepare(target, pos, cull)?.map(|setup| Planes {
-            z: setup.plane(pos.map(|p| p.z)),
+    ) -> Result<Result<Interpolated<'a, M, T, FlatShader, 0, 8>, bool>, RasterError> {
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| Interpolated {
+            z: pos.map(|p| p.z),
             colors: [],
             setup,
             target,
@@ -246,10 +247,10 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         cull: Cull,
         intensity: &[[u16; 3]; 3],
         alpha: u8,
-    ) -> Result<Result<Planes<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
-        Ok(Self::prepare(target, pos, cull)?.map(|setup| Planes {
-            z: setup.plane(pos.map(|p| p.z)),
-            colors: intensity_planes(&setup, intensity),
+    ) -> Result<Result<Interpolated<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
+        Ok(Self::prepare(target, pos, cull)?.map(|setup| Interpolated {
+            z: pos.map(|p| p.z),
+            colors: intensity_channels(intensity),
             setup,
             target,
             shader: IntensityShader(alpha),
@@ -351,9 +352,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         F: FnMut(&[i64; N]) -> Rgba,
     {
         Ok(Self::prepare(target, pos, cull)?.map(|setup| LinearPass {
-            z: setup.plane(pos.map(|p| p.z)),
+            z: pos.map(|p| p.z),
             lin: Linear::new(&setup, values),
-            shade: shader(setup.d),
+            shade: shader(setup.d()),
             setup,
             target,
             mode: PhantomData,
@@ -361,18 +362,18 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     }
 }
 
-/// A triangle set up with its depth and `N` color planes of `CB`-bit
-/// values, waiting for its writer.
-pub(super) struct Planes<'a, M, T: ?Sized, P, const N: usize, const CB: u32> {
+/// A triangle set up with its vertices' depths and `N` channels of
+/// `CB`-bit values, waiting for its writer.
+pub(super) struct Interpolated<'a, M, T: ?Sized, P, const N: usize, const CB: u32> {
     target: &'a mut T,
     setup: Setup,
-    z: Plane,
-    colors: [Plane; N],
+    z: [u16; 3],
+    colors: [[u16; 3]; N],
     shader: P,
     mode: PhantomData<M>,
 }
 
-impl<M, T, P, const N: usize, const CB: u32> Pass for Planes<'_, M, T, P, N, CB>
+impl<M, T, P, const N: usize, const CB: u32> Pass for Interpolated<'_, M, T, P, N, CB>
 where
     M: Interpolation,
     T: RowWindow + ?Sized,
@@ -400,7 +401,7 @@ where
 pub(super) struct LinearPass<'a, M, T: ?Sized, F, const N: usize> {
     target: &'a mut T,
     setup: Setup,
-    z: Plane,
+    z: [u16; 3],
     lin: Linear<N>,
     shade: F,
     mode: PhantomData<M>,
@@ -424,16 +425,15 @@ where
             mut shade,
             ..
         } = self;
-        let (cols, rows) = setup.cols_rows();
         // The writer calls the shader only for the fragments it writes:
         // with the depth test, hidden samples cost no lighting.
-        if M::fits::<i32, 16>(&z, cols, rows) {
-            let attrs = (M::stepper_down::<i32, 16>(&z, setup.skip), lin);
+        if let Some((z, [])) = M::narrow::<8, 0>(&setup, z, &[]) {
+            let attrs = (z, lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });
         } else {
-            let attrs = (M::stepper_down::<i64, 16>(&z, setup.skip), lin);
+            let attrs = (setup.wide::<M, 8, 0>(z, &[]).0, lin);
             traverse(target, setup.rect, setup.edges, attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });

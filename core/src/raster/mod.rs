@@ -70,10 +70,12 @@ mod linear;
 mod lit;
 mod ops;
 mod resume;
+mod setup;
 mod snap;
 #[cfg(test)]
 mod tests;
 mod traverse;
+mod weights;
 
 use core::marker::PhantomData;
 
@@ -86,12 +88,13 @@ pub(crate) use resume::Start;
 pub use resume::{Paused, Started};
 
 use crate::color::Rgba;
-use crate::num::{mul_i32_u16, Divisor};
+use crate::num::Divisor;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
 use edge::{eval, Edge};
-use interp::{Plane, Stepper};
+use interp::Stepper;
 use ops::{dispatch, Pass, Writer, DEFAULT_WRITER};
+use setup::Setup;
 use snap::{snap_point, SubPoint};
 use traverse::{traverse, Rect};
 
@@ -188,28 +191,6 @@ pub struct Rasterizer<M: Interpolation = Exact, const S: u32 = 4> {
     mode: PhantomData<M>,
 }
 
-/// The snapped, correctly wound triangle and the samples it may cover.
-struct Setup {
-    /// The vertices' indices into the caller's array, in winding order.
-    order: [usize; 3],
-    /// The samples to visit: the bounding box clipped to the frame and to
-    /// the target's rows.
-    rect: Rect,
-    /// The bounding box clipped to the frame alone, as a full frame would
-    /// visit it: the steppers' range checks and the planes' origin.
-    full: Rect,
-    /// `rect.y0 - full.y0`: the rows of `full` above the target's rows.
-    skip: i64,
-    /// The edges at `rect`'s first sample.
-    edges: [Edge; 3],
-    /// Unbiased edge functions at `full`'s first sample, opposite each
-    /// vertex: the origin of the attribute planes.
-    e0: [i32; 3],
-    d: i64,
-    /// `d`'s reciprocal, taken once per triangle for every plane's setup.
-    div: Divisor,
-}
-
 /// What setup found for a triangle.
 enum Prepared {
     /// Dropped by the cull rule, or of zero area after snapping.
@@ -218,40 +199,6 @@ enum Prepared {
     Empty,
     /// Kept, with samples to visit.
     Ready(Setup),
-}
-
-impl Setup {
-    /// The plane of an attribute with values `a` at the vertices in the
-    /// caller's order.
-    #[inline(always)]
-    fn plane(&self, a: [u16; 3]) -> Plane {
-        // Winding position k holds the caller's vertex order[k]; the order
-        // is [0, 1, 2] or [0, 2, 1].
-        let [a0, mut a1, mut a2] = a;
-        if self.order[1] == 2 {
-            core::mem::swap(&mut a1, &mut a2);
-        }
-        // |E| < 2^31 and steps below 2^24, times values below 2^16: each
-        // product below 2^47, sums below 2^49 (module bounds of interp).
-        let dot =
-            |e: [i32; 3]| mul_i32_u16(e[0], a0) + mul_i32_u16(e[1], a1) + mul_i32_u16(e[2], a2);
-        Plane {
-            n0: dot(self.e0),
-            nx: dot(self.edges.map(|f| f.step_x)),
-            ny: dot(self.edges.map(|f| f.step_y)),
-            div: self.div,
-        }
-    }
-
-    /// The size of the full-frame rectangle, which the range checks of the
-    /// steppers cover (so the choice of word, and with it every value, is
-    /// the full frame's whatever the target's rows).
-    fn cols_rows(&self) -> (i64, i64) {
-        (
-            i64::from(self.full.x1 - self.full.x0) + 1,
-            i64::from(self.full.y1 - self.full.y0) + 1,
-        )
-    }
 }
 
 impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
@@ -405,10 +352,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         if w == 0 || h == 0 {
             return Ok(Prepared::Empty);
         }
-        let mut order = [0, 1, 2];
-        if d < 0 {
+        let swapped = d < 0;
+        if swapped {
             v.swap(1, 2);
-            order.swap(1, 2);
             d = -d;
         }
         // Pixel i's center is i * 2^S + 2^(S-1) - cx in relative units; the
@@ -478,14 +424,16 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             return Ok(Prepared::Culled);
         };
         Ok(Prepared::Ready(Setup {
-            order,
+            swapped,
             rect,
             full,
-            skip: i64::from(ry0 - y0),
+            // ry0..=ry1 inside y0..=y1, frame rows.
+            skip: (ry0 - y0) as u16,
             edges,
             e0,
-            d: i64::from(d),
             div,
+            // Sides and sizes below 2^16: no overflow.
+            weighted: (x1 - x0 + 1) + (y1 - y0 + 1) + weights::SLACK as i32 <= w + h,
         }))
     }
 }
@@ -529,7 +477,7 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
             alpha,
             ..
         } = self;
-        let z = setup.plane(vertices.map(|v| v.z));
+        let z = vertices.map(|v| v.z);
         match shading {
             #[cfg(feature = "flat")]
             Shading::Flat => {
@@ -538,14 +486,14 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
             }
             #[cfg(feature = "gouraud")]
             Shading::Gouraud => {
-                let channel =
-                    |f: fn(Rgba) -> u8| setup.plane(vertices.map(|v| u16::from(f(v.color))));
+                let channel = |f: fn(Rgba) -> u8| vertices.map(|v| u16::from(f(v.color)));
                 let rgb = [channel(|c| c.r), channel(|c| c.g), channel(|c| c.b)];
                 // The general writer keeps the four-channel loop alone.
                 match alpha.filter(|_| W::SPECIALIZED) {
                     // A constant plane's value is the constant itself at
-                    // every sample in both modes, and it fits the 32-bit
-                    // word whatever the rectangle (`|N| = a D`, no step):
+                    // every sample in both modes and both fast setups, and
+                    // it fits the 32-bit word whatever the rectangle (`|N|
+                    // = a D`, no step; no change of the weights' sum):
                     // the loop and its word are the four-channel loop's,
                     // less one channel.
                     Some(a) => {
@@ -565,13 +513,14 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
     }
 }
 
-/// Steps depth and `N` color planes of `CB`-bit values in i32 where they
-/// all fit, in i64 otherwise, and writes with `w`.
+/// Steps depth `z` and `N` channels of `CB`-bit values `colors` (values
+/// at the vertices in the caller's order) in i32 where they all fit, in
+/// i64 otherwise, and writes with `w`.
 fn run<M, T, P, W, const N: usize, const CB: u32>(
     target: &mut T,
     setup: &Setup,
-    z: Plane,
-    colors: [Plane; N],
+    z: [u16; 3],
+    colors: [[u16; 3]; N],
     shader: P,
     w: W,
 ) where
@@ -580,41 +529,20 @@ fn run<M, T, P, W, const N: usize, const CB: u32>(
     P: PixelShader<N>,
     W: Writer,
 {
-    let (cols, rows) = setup.cols_rows();
-    let narrow = M::fits::<i32, 16>(&z, cols, rows)
-        && colors.iter().all(|c| M::fits::<i32, CB>(c, cols, rows));
     // The closures take the shader and the writer by value: their state (a
     // flat color, an alpha, the general writer's flags) then lies in the
     // closure the span loop borrows, loaded once per span instead of
     // through a second reference at every pixel.
-    if narrow {
-        let attrs = (
-            M::stepper_down::<i32, 16>(&z, setup.skip),
-            steppers::<M, i32, CB, N>(&colors, setup.skip),
-        );
+    if let Some(attrs) = M::narrow::<CB, N>(setup, z, &colors) {
         traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     } else {
-        let attrs = (
-            M::stepper_down::<i64, 16>(&z, setup.skip),
-            steppers::<M, i64, CB, N>(&colors, setup.skip),
-        );
+        let attrs = setup.wide::<M, CB, N>(z, &colors);
         traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     }
-}
-
-/// The steppers of `N` color planes, built in place (an array `map` is an
-/// out-of-line call per triangle).
-#[inline(always)]
-fn steppers<M: Interpolation, Q: interp::Word, const BITS: u32, const N: usize>(
-    planes: &[Plane; N],
-    skip: i64,
-) -> [M::Step<Q, BITS>; N] {
-    // from_fn's index runs over 0..N: the indexing cannot fail.
-    core::array::from_fn(|k| M::stepper_down::<Q, BITS>(&planes[k], skip))
 }
 
 /// The pixel stage of a shading mode, given depth and `N` colors at a

@@ -21,7 +21,7 @@
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
-use super::lit::{intensity_planes, Cull, IntensityShader, Position};
+use super::lit::{intensity_channels, Cull, IntensityShader, Position};
 use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
 use super::traverse::Traversal;
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
@@ -126,12 +126,8 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         place: &mut Option<Paused<M>>,
     ) -> Result<Start, RasterError> {
         Self::start_with(band, pos, cull, Paint::Flat(color), ops, place, |setup| {
-            let z = setup.plane(pos.map(|p| p.z));
-            let (cols, rows) = setup.cols_rows();
-            M::fits::<i32, 16>(&z, cols, rows).then(|| {
-                let z = M::stepper_down::<i32, 16>(&z, setup.skip);
-                (z, [z; 3])
-            })
+            let (z, []) = M::narrow::<16, 0>(setup, pos.map(|p| p.z), &[])?;
+            Some((z, [z; 3]))
         })
     }
 
@@ -175,20 +171,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             Paint::Intensity(alpha),
             ops,
             place,
-            |setup| {
-                let z = setup.plane(pos.map(|p| p.z));
-                let planes = intensity_planes(setup, intensity);
-                let (cols, rows) = setup.cols_rows();
-                let narrow = M::fits::<i32, 16>(&z, cols, rows)
-                    && planes.iter().all(|c| M::fits::<i32, 16>(c, cols, rows));
-                narrow.then(|| {
-                    let z = M::stepper_down::<i32, 16>(&z, setup.skip);
-                    (
-                        z,
-                        planes.map(|c| M::stepper_down::<i32, 16>(&c, setup.skip)),
-                    )
-                })
-            },
+            |setup| M::narrow::<16, 3>(setup, pos.map(|p| p.z), &intensity_channels(intensity)),
         )
     }
 

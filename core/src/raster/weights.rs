@@ -1,0 +1,256 @@
+//! The fast mode's setup in 32-bit words: barycentric weights from one
+//! reciprocal of the area.
+//!
+//! An attribute with values `a0, a1, a2` at the vertices (in winding
+//! order) has at sample `p` the value `v(p) = a0 + Δ1 λ1(p) + Δ2 λ2(p)`,
+//! with `Δk = ak - a0` and `λk = Ek(p) / D` the weight of vertex `k` (the
+//! edge function opposite it over twice the area). [`Weights`] holds `λ1`
+//! and `λ2` at the rectangle's first sample and their changes one pixel
+//! right and one down, each pair as 32-bit numerators over its own power
+//! of two ([`Divisor::ratios`]: one product each from the triangle's one
+//! reciprocal). An attribute's fixed-point start and steps are then two
+//! products of a weight by a difference below `2^16` each, rounded once:
+//! no plane numerators, no quotient of a 64-bit numerator, no range check
+//! per attribute.
+//!
+//! # Range
+//!
+//! The weights serve a triangle when `Σk |λk| <= 5` at the four corners of
+//! its rectangle extended by one column and one row (`Σ |Ek| <= 5 D`, the
+//! edge functions there are exact 32-bit integers), so everywhere in it
+//! (the sum is convex). The weights sum to 1, so their positive part is
+//! `(Σ |λk| + 1) / 2 <= 3` and their negative part at most 2: each `λk`
+//! lies in `[-2, 3]`, each changes by at most 5 over the rectangle's width
+//! or height (and by at most 5 a step), and an attribute of values in
+//! `0..2^B` lies in `(-2^(B+1), 3 2^B)`. With `F = 28 - B` fraction bits
+//! (the 32-bit word's, [`Word::FRAC_BASE`]) the value times `2^F` is then
+//! within `3 2^28` at every sample the traversal forms (a span steps once
+//! past its last sample, into the extra column), and with the error below
+//! within `2^30 - 2^21`, the fast steppers' range. Every pair's larger
+//! numerator lies in `[2^28, 2^30)`, so its exponent is at least `28 -
+//! log2(5) > 25 > F + 1` (checked, so every shift below is in range).
+//!
+//! # Bound
+//!
+//! In units of `2^-F`, with each weight within `5/8` of its ratio and
+//! `2^-g < max|λ| / 2^28` ([`Divisor::ratios`]):
+//! - the start: rounding `1/2`, plus `2^(F-g) (|Δ1| + |Δ2|) 5/8 <
+//!   2^(28-g) 5/4 < (5/4) max|λk(p0)| <= 15/4`;
+//! - each step right: rounding `1/2`, plus `(5/4) max|∂λk/∂x|`, and over
+//!   the `cols - 1` steps a row can take, `(cols - 1) |∂λk/∂x| <= 5`: at
+//!   most `(cols - 1) / 2 + 25/4`; the same down, with the rows.
+//!
+//! A sample `i` columns and `j` rows from the first is within `67/4 + (i +
+//! j) / 2 <= (cols + rows + 63/2) / 2` units of `2^F v`. A triangle takes
+//! this setup when `cols + rows + 33 <= W + H` for its frame of `W x H`
+//! ([`SLACK`]), so the error stays below `(W + H - 1) 2^-(F+1)`, the bound
+//! of the exact-quotient setup ([`super::interp::Fast`]): the fast mode's
+//! bound is one, whichever setup a triangle takes.
+//!
+//! [`Word::FRAC_BASE`]: super::interp::Word::FRAC_BASE
+
+use crate::num::{mul_i32_s16, Divisor};
+
+/// `Σ |λk|` at most this at the corners of the extended rectangle.
+const SPREAD: u32 = 5;
+
+/// A triangle whose rectangle's columns plus rows plus `SLACK` exceed its
+/// frame's width plus height is set up from exact quotients instead.
+pub(super) const SLACK: u32 = 33;
+
+/// The smallest exponent of a pair used: above every fraction width (at
+/// most 20), so that each rounding shift is at least one bit.
+const MIN_EXPONENT: i32 = 21;
+
+/// Two ratios over a common power of two: `w[k] / 2^g`.
+#[derive(Clone, Copy, Debug)]
+struct Pair {
+    w: [i32; 2],
+    g: i32,
+}
+
+impl Pair {
+    fn of(div: Divisor, n: [i32; 2]) -> Self {
+        let (w, g) = div.ratios(n);
+        // Both ratios zero: any exponent in range gives the zero products.
+        let g = if w == [0, 0] { 32 } else { g };
+        Self { w, g }
+    }
+
+    /// `round(2^F (Δ1 w1 + Δ2 w2) / 2^g)` for `|Δk| < 2^16`: the
+    /// attribute's change over this pair's displacement, in `2^-F` units.
+    #[inline(always)]
+    fn fixed(self, delta: [i32; 2], frac: u32) -> i32 {
+        // g in MIN_EXPONENT..=62 (checked by `Weights::new`) and frac <= 20:
+        // s in 1..=50.
+        let s = (self.g - frac as i32) as u32;
+        // |w| <= 2^30, |Δ| < 2^16: each product below 2^46, the sum 2^47.
+        let sum = mul_i32_s16(self.w[0], delta[0]) + mul_i32_s16(self.w[1], delta[1]);
+        // The change lies within 5 2^28 + 1 (module docs, "Range"): an i32.
+        ((sum + (1 << (s - 1))) >> s) as i32
+    }
+}
+
+/// The weights of vertices 1 and 2 at a triangle's first sample and their
+/// steps, each pair over its own power of two.
+#[derive(Clone, Copy, Debug)]
+pub struct Weights {
+    start: Pair,
+    x: Pair,
+    y: Pair,
+}
+
+impl Weights {
+    /// The weights of the triangle with unbiased edge functions `e0` at
+    /// the first sample of its `cols x rows` rectangle and edge steps
+    /// `steps` (right, down), over `div` (twice the area); `None` where `Σ |λk|` exceeds
+    /// 5 at a corner of the rectangle extended by one column and one row.
+    ///
+    /// `cols, rows <= 2^(15 - S)` (the guard band), so each `i * step`
+    /// below is below `2^15 * 2^15`, and the edge functions at the corners
+    /// (points of the guard band widened by one pixel) below `2^31`.
+    pub(crate) fn new(
+        e0: [i32; 3],
+        steps: [(i32, i32); 3],
+        div: Divisor,
+        cols: u16,
+        rows: u16,
+    ) -> Option<Self> {
+        let (c, r) = (i32::from(cols), i32::from(rows));
+        // d <= 2^30: the limit is below 2^32.
+        let limit = SPREAD * div.get();
+        let spread = |i: i32, j: i32| {
+            steps.iter().zip(e0).fold(0u32, |sum, (&(sx, sy), e0)| {
+                sum.saturating_add((e0 + i * sx + j * sy).unsigned_abs())
+            })
+        };
+        let inside = [(0, 0), (c, 0), (0, r), (c, r)]
+            .into_iter()
+            .all(|(i, j)| spread(i, j) <= limit);
+        if !inside {
+            return None;
+        }
+        let [_, (x1, y1), (x2, y2)] = steps;
+        let weights = Self {
+            start: Pair::of(div, [e0[1], e0[2]]),
+            x: Pair::of(div, [x1, x2]),
+            y: Pair::of(div, [y1, y2]),
+        };
+        let exponents = (MIN_EXPONENT..=62).contains(&weights.start.g)
+            && (MIN_EXPONENT..=62).contains(&weights.x.g)
+            && (MIN_EXPONENT..=62).contains(&weights.y.g);
+        exponents.then_some(weights)
+    }
+
+    /// The attribute with values `a` at the vertices (winding order) in
+    /// `2^-F` units: its value at the first sample, and its steps one
+    /// pixel right and one down.
+    #[inline(always)]
+    pub fn attribute(&self, a: [u16; 3], frac: u32) -> (i32, i32, i32) {
+        let [a0, a1, a2] = a.map(i32::from);
+        let delta = [a1 - a0, a2 - a0];
+        // a0 2^F < 2^28 and the change within 5 2^28 + 1: an i32.
+        let start = (a0 << frac) + self.start.fixed(delta, frac);
+        (start, self.x.fixed(delta, frac), self.y.fixed(delta, frac))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::edge::{eval, Edge};
+    use super::super::snap::SubPoint;
+    use super::*;
+    use crate::test_rng::Rng;
+
+    /// Random triangles of every size up to 1024 pixels (S = 4) and
+    /// attributes of 8 and 16 bits: wherever the weights serve, the
+    /// accumulator `i` columns and `j` rows from the first sample is
+    /// within `67/4 + (i + j) / 2` units of `2^F v` (exact rationals in
+    /// `i128`), and within `2^30 - 2^21` over the extended rectangle. Returns how
+    /// many triangles the weights served.
+    #[test]
+    fn attributes_are_within_the_stated_bound() {
+        let mut rng = Rng(0x853c_49e6_748f_ea9b);
+        let mut served = 0;
+        for t in 0..4000 {
+            let extent = 16i64 << (t % 11);
+            let coord = |rng: &mut Rng| (rng.next() % (2 * extent as u64)) as i32 - extent as i32;
+            let mut v = [(); 3].map(|_| SubPoint {
+                x: coord(&mut rng),
+                y: coord(&mut rng),
+            });
+            let mut d = eval(v[0], v[1], v[2]);
+            if d == 0 {
+                continue;
+            }
+            if d < 0 {
+                v.swap(1, 2);
+                d = -d;
+            }
+            let [a, b, c] = v;
+            // The first sample: the pixel center at or above-left of the
+            // bounding box's corner; the rectangle covers the box.
+            let lo = |f: fn(&SubPoint) -> i32| v.iter().map(f).min().unwrap_or(0);
+            let hi = |f: fn(&SubPoint) -> i32| v.iter().map(f).max().unwrap_or(0);
+            let first = |m: i32| ((m - 8) >> 4 << 4) + 8;
+            let p0 = SubPoint {
+                x: first(lo(|p| p.x)),
+                y: first(lo(|p| p.y)),
+            };
+            let cols = ((hi(|p| p.x) - p0.x) >> 4) + 1;
+            let rows = ((hi(|p| p.y) - p0.y) >> 4) + 1;
+            let e0 = [eval(b, c, p0), eval(c, a, p0), eval(a, b, p0)];
+            let edges = [
+                Edge::new(b, c, e0[0], 4),
+                Edge::new(c, a, e0[1], 4),
+                Edge::new(a, b, e0[2], 4),
+            ];
+            let div = Divisor::new(d as u32).unwrap();
+            let steps = edges.map(|e| (e.step_x, e.step_y));
+            let Some(w) = Weights::new(e0, steps, div, cols as u16, rows as u16) else {
+                continue;
+            };
+            served += 1;
+            for (bits, frac) in [(16u32, 12u32), (8, 20)] {
+                let r = rng.next();
+                let attr = [0, 21, 42].map(|s| ((r >> s) as u16) >> (16 - bits));
+                let (start, dx, dy) = w.attribute(attr, frac);
+                let d = i128::from(d);
+                let check = |i: i32, j: i32| {
+                    let acc = i128::from(start)
+                        + i128::from(i) * i128::from(dx)
+                        + i128::from(j) * i128::from(dy);
+                    let e = |k: usize| {
+                        i128::from(e0[k])
+                            + i128::from(i) * i128::from(edges[k].step_x)
+                            + i128::from(j) * i128::from(edges[k].step_y)
+                    };
+                    let n: i128 = (0..3).map(|k| e(k) * i128::from(attr[k])).sum();
+                    (acc, (acc * d - (n << frac)).abs())
+                };
+                let samples = [(0, 0), (cols - 1, 0), (0, rows - 1), (cols - 1, rows - 1)];
+                let inner = [(); 8].map(|_| {
+                    let r = rng.next();
+                    ((r % cols as u64) as i32, ((r >> 32) % rows as u64) as i32)
+                });
+                for (i, j) in samples.into_iter().chain(inner) {
+                    let (_, err) = check(i, j);
+                    // 4 err / d <= 67 + 2 (i + j).
+                    let bound = (67 + 2 * i128::from(i + j)) * d;
+                    assert!(
+                        4 * err <= bound,
+                        "{v:?} {attr:?} F {frac} at ({i}, {j}): {err} / {d}"
+                    );
+                }
+                for (i, j) in [(0, 0), (cols, 0), (0, rows), (cols, rows)] {
+                    let (acc, _) = check(i, j);
+                    assert!(
+                        acc.abs() < 1 << 30,
+                        "{v:?} {attr:?} F {frac} at ({i}, {j}): {acc}"
+                    );
+                }
+            }
+        }
+        assert!(served > 1000, "{served}");
+    }
+}
