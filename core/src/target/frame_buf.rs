@@ -87,6 +87,9 @@ impl Target for FrameBuf<'_> {
         &self.pixels[self.span(y)]
     }
 
+    /// Inlined: the rasterizer asks for a row a span, and the call cost
+    /// the M0 about 20 instructions a row.
+    #[inline]
     fn row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
         assert!(y < self.height, "row {y} outside the frame");
         let span = self.span(y);
