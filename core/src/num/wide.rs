@@ -83,11 +83,22 @@ pub(crate) fn mul_i32_s16(a: i32, b: i32) -> i64 {
     }
 }
 
-/// [`mul_i32_s16`] by [`mul_i32_u16_split`].
+/// [`mul_i32_s16`] by two 32-bit products of `|b|`, as
+/// [`mul_i32_u16_split`], with `high 2^16` formed by its words: `(high >>
+/// 16) 2^32 + (high mod 2^16) 2^16`. Written as a shift by 16 and a sum,
+/// LLVM joins the two products of the weights' setup back into a call of
+/// `__aeabi_lmul`; a shift of an `i64` by 32 is a move.
 #[inline(always)]
 fn mul_i32_s16_split(a: i32, b: i32) -> i64 {
     // |b| < 2^16: the conversion is exact.
-    let p = mul_i32_u16_split(a, b.unsigned_abs() as u16);
+    let m = b.unsigned_abs();
+    // |a >> 16| <= 2^15 and m < 2^16: |high| < 2^31.
+    let high = (a >> 16) * m as i32;
+    // l < 2^16 and m < 2^16: l m < 2^32.
+    let low = ((a & 0xffff) as u32) * m;
+    // The low word plus `low` is below 2^33.
+    let words = i64::from(high >> 16) << 32;
+    let p = words + (u64::from((high as u32) << 16) + u64::from(low)) as i64;
     if b < 0 {
         -p
     } else {
@@ -103,6 +114,37 @@ fn mul_i32_u16_split(a: i32, b: u16) -> i64 {
     // l < 2^16 and b < 2^16: l b < 2^32.
     let low = ((a & 0xffff) as u32) * u32::from(b);
     (i64::from(high) << 16) + i64::from(low)
+}
+
+/// `floor(v / 2^s)` for `s` in `0..64`: on a Cortex-M0 by 32-bit shifts
+/// of `v`'s words (a variable shift of an `i64` is a call of
+/// `__aeabi_lasr` there), elsewhere natively.
+#[inline(always)]
+pub(crate) fn shr_i64(v: i64, s: u32) -> i64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        shr_i64_split(v, s)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        v >> s
+    }
+}
+
+/// [`shr_i64`] by words.
+#[inline(always)]
+fn shr_i64_split(v: i64, s: u32) -> i64 {
+    let (hi, lo) = ((v >> 32) as i32, v as u32);
+    if s >= 32 {
+        // s - 32 in 0..32.
+        i64::from(hi >> (s - 32))
+    } else if s == 0 {
+        v
+    } else {
+        // 1 <= s <= 31: both shifts in range.
+        let low = (lo >> s) | ((hi as u32) << (32 - s));
+        (i64::from(hi >> s) << 32) | i64::from(low)
+    }
 }
 
 /// `a b` exactly, for `|a b| < 2^63` with `b` a 32-bit factor: on a
@@ -286,6 +328,13 @@ mod tests {
                 assert_eq!(mul_i32_u16(a, b), want, "{a} {b}");
                 let c = x as u16;
                 assert_eq!(mul_i32_u16_split(a, c), i64::from(a) * i64::from(c));
+                // Shifts of every amount, on the products and their words.
+                for v in [want, i64::from(a) << 31, -want - 1] {
+                    for s in 0..64 {
+                        assert_eq!(shr_i64_split(v, s), v >> s, "{v} >> {s}");
+                        assert_eq!(shr_i64(v, s), v >> s, "{v} >> {s}");
+                    }
+                }
                 // Signed factors of magnitude up to 2^16 - 1.
                 for s in [i32::from(b), -i32::from(b), i32::from(c), -i32::from(c)] {
                     let want = i64::from(a) * i64::from(s);

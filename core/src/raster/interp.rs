@@ -434,19 +434,29 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
 }
 
 impl<const BITS: u32> FastStep<i32, BITS> {
+    /// A stepper at zero with zero steps: a placeholder in an array of
+    /// steppers that is discarded.
+    const ZERO: Self = Self {
+        acc: 0,
+        dx: 0,
+        dy: 0,
+    };
+
     /// The stepper of the attribute with values `a` (winding order, below
-    /// `2^BITS`) from the triangle's weights, set up `skip` rows down.
+    /// `2^BITS`) from the triangle's weights, set up `skip` rows down;
+    /// `None` where the weights' range check fails for it.
     #[inline(always)]
-    fn weighted(weights: &Weights, a: [u16; 3], skip: i32) -> Self {
-        let (start, dx, dy) = weights.attribute(a, Self::FRAC);
+    fn weighted(weights: &Weights, a: [u16; 3], skip: i32) -> Option<Self> {
+        let (start, dx, dy) = weights.attribute(a, Self::FRAC)?;
         let half = 1 << (Self::FRAC - 1);
         // `skip * dy` is the difference of two accumulators of the
-        // rectangle, both within 2^30 (weights' "Range"): no overflow.
-        Self {
+        // rectangle, both within 2^30 - 2^21 (weights' "Range"): no
+        // overflow.
+        Some(Self {
             acc: start + half + skip * dy,
             dx,
             dy,
-        }
+        })
     }
 }
 
@@ -475,15 +485,27 @@ impl Interpolation for Fast {
             return setup.narrow_planes::<Self, CB, N>(z, colors);
         };
         let skip = i32::from(setup.skip);
-        // The closure captures locals alone: a setup whose address reaches
+        // The loop reads a copy of the flag: a setup whose address reaches
         // an out-of-line call lives in memory, and each move of it is a
         // `memcpy` on the Cortex-M cores.
         let swapped = setup.swapped;
-        Some((
-            FastStep::weighted(&w, setup.winding(z), skip),
-            // from_fn's index runs over 0..N: the indexing cannot fail.
-            core::array::from_fn(|k| FastStep::weighted(&w, Setup::wind(swapped, colors[k]), skip)),
-        ))
+        let depth = FastStep::weighted(&w, setup.winding(z), skip);
+        let mut all = true;
+        // Written in place over placeholders (`from_fn` is an out-of-line
+        // call a channel); a channel out of range leaves its placeholder
+        // and takes the whole triangle to the planes, so a placeholder is
+        // never used.
+        let mut channels = [FastStep::ZERO; N];
+        for (channel, &values) in channels.iter_mut().zip(colors) {
+            match FastStep::weighted(&w, Setup::wind(swapped, values), skip) {
+                Some(stepper) => *channel = stepper,
+                None => all = false,
+            }
+        }
+        match depth {
+            Some(depth) if all => Some((depth, channels)),
+            _ => setup.narrow_planes::<Self, CB, N>(z, colors),
+        }
     }
 
     fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {

@@ -432,8 +432,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             edges,
             e0,
             div,
-            // Sides and sizes below 2^16: no overflow.
-            weighted: (x1 - x0 + 1) + (y1 - y0 + 1) + weights::SLACK as i32 <= w + h,
+            // x0..=x1 inside 0..w and y0..=y1 inside 0..h: in 0..=w + h - 2,
+            // and w + h <= 2^12 (the guard band).
+            room: ((w - (x1 - x0 + 1)) + (h - (y1 - y0 + 1))) as u16,
         }))
     }
 }

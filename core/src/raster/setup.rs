@@ -28,10 +28,9 @@ pub struct Setup {
     /// Twice the area, `D` in `1..=2^30`, with its reciprocal, taken once
     /// per triangle for every plane's setup.
     pub(super) div: Divisor,
-    /// Whether `full`'s columns plus rows leave the frame's width plus
-    /// height the slack the fast mode's weights need for their bound
-    /// ([`SLACK`](super::weights::SLACK)).
-    pub(super) weighted: bool,
+    /// The frame's width plus height less `full`'s columns and rows: the
+    /// room the fast mode's weights have for their error.
+    pub(super) room: u16,
 }
 
 /// The steppers of depth and `N` channels in word `Q`.
@@ -95,9 +94,6 @@ impl Setup {
     /// The fast mode's weights, where they serve this triangle.
     #[inline(always)]
     pub fn weights(&self) -> Option<Weights> {
-        if !self.weighted {
-            return None;
-        }
         let full = self.full;
         // Both sides at most 2^(15 - S) <= 2^11 (the guard band).
         let (cols, rows) = (full.x1 - full.x0 + 1, full.y1 - full.y0 + 1);
@@ -109,7 +105,7 @@ impl Setup {
             (b.step_x, b.step_y),
             (c.step_x, c.step_y),
         ];
-        Weights::new(self.e0, steps, self.div, cols, rows)
+        Weights::new(self.e0, steps, self.div, (cols, rows), self.room)
     }
 
     /// The steppers of depth `z` and channels `colors` (values at the

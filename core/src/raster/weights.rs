@@ -10,14 +10,18 @@
 //! of two ([`Divisor::ratios`]: one product each from the triangle's one
 //! reciprocal). An attribute's fixed-point start and steps are then two
 //! products of a weight by a difference below `2^16` each, rounded once:
-//! no plane numerators, no quotient of a 64-bit numerator, no range check
-//! per attribute.
+//! no plane numerators and no quotient of a 64-bit numerator.
+//!
+//! Each pair's exponent `g` is checked to lie in `21..=62` (above every
+//! fraction width `F <= 20`, so each rounding shift is at least one bit);
+//! a triangle whose gradients put it outside (a weight changing by more
+//! than about `2^7` a pixel) takes the exact quotients.
 //!
 //! # Range
 //!
-//! The weights serve a triangle when `Σk |λk| <= 5` at the four corners of
-//! its rectangle extended by one column and one row (`Σ |Ek| <= 5 D`, the
-//! edge functions there are exact 32-bit integers), so everywhere in it
+//! Where `Σk |λk| <= 5` at the four corners of the rectangle extended by
+//! one column and one row (`Σ |Ek| <= 5 D`, the edge functions there are
+//! exact 32-bit integers), the *spread holds*, and so everywhere in it
 //! (the sum is convex). The weights sum to 1, so their positive part is
 //! `(Σ |λk| + 1) / 2 <= 3` and their negative part at most 2: each `λk`
 //! lies in `[-2, 3]`, each changes by at most 5 over the rectangle's width
@@ -26,30 +30,42 @@
 //! (the 32-bit word's, [`Word::FRAC_BASE`]) the value times `2^F` is then
 //! within `3 2^28` at every sample the traversal forms (a span steps once
 //! past its last sample, into the extra column), and with the error below
-//! within `2^30 - 2^21`, the fast steppers' range. Every pair's larger
-//! numerator lies in `[2^28, 2^30)`, so its exponent is at least `28 -
-//! log2(5) > 25 > F + 1` (checked, so every shift below is in range).
+//! within `2^30 - 2^21`, the fast steppers' range, for every attribute.
+//!
+//! Where the spread does not hold (slivers, whose bounding box's corners
+//! lie far from them in weight), each attribute is checked instead: its
+//! steps within `2^30` and its accumulators at the extended rectangle's
+//! four corners within `2^30 - 2^21` (affine, so at every sample between
+//! too), or the triangle takes the exact quotients.
 //!
 //! # Bound
 //!
-//! In units of `2^-F`, with each weight within `5/8` of its ratio and
-//! `2^-g < max|λ| / 2^28` ([`Divisor::ratios`]):
-//! - the start: rounding `1/2`, plus `2^(F-g) (|Δ1| + |Δ2|) 5/8 <
-//!   2^(28-g) 5/4 < (5/4) max|λk(p0)| <= 15/4`;
-//! - each step right: rounding `1/2`, plus `(5/4) max|∂λk/∂x|`, and over
-//!   the `cols - 1` steps a row can take, `(cols - 1) |∂λk/∂x| <= 5`: at
-//!   most `(cols - 1) / 2 + 25/4`; the same down, with the rows.
+//! In units of `2^-F`, each weight within `5/8` of its ratio and
+//! `|Δ1| + |Δ2| < 2^(B+1)`, a pair of exponent `g` adds `2^(F-g) (|Δ1| +
+//! |Δ2|) 5/8 < 5 2^(26-g)` to the rounding's `1/2` of the start or of a
+//! step. A sample `i` columns and `j` rows from the first is then within
 //!
-//! A sample `i` columns and `j` rows from the first is within `67/4 + (i +
-//! j) / 2 <= (cols + rows + 63/2) / 2` units of `2^F v`. A triangle takes
-//! this setup when `cols + rows + 33 <= W + H` for its frame of `W x H`
-//! ([`SLACK`]), so the error stays below `(W + H - 1) 2^-(F+1)`, the bound
-//! of the exact-quotient setup ([`super::interp::Fast`]): the fast mode's
-//! bound is one, whichever setup a triangle takes.
+//! ```text
+//! (1 + i + j) / 2 + 5 2^26 (2^-g0 + i 2^-gx + j 2^-gy)
+//! ```
+//!
+//! units of `2^F v`. Where the spread holds, with `2^-g < max|λ| / 2^28`
+//! ([`Divisor::ratios`]): the start's term is below `(5/4) max|λk(p0)| <=
+//! 15/4` and a row's `cols - 1` steps' below `(5/4) (cols - 1)
+//! max|∂λk/∂x| <= 25/4`, the same down: within `67/4 + (i + j) / 2 <=
+//! (cols + rows + 63/2) / 2`. A triangle whose spread holds takes the
+//! weights when `cols + rows + 33 <= W + H` for its frame of `W x H`
+//! ([`SLACK`]); any other when the general bound's largest value, at `i =
+//! cols - 1, j = rows - 1`, is at most `(W + H - 1) / 2` (checked in
+//! integers, `10 T <= (W + H - cols - rows) 2^36` with `T = 2^(62 - g0) +
+//! (cols - 1) 2^(62 - gx) + (rows - 1) 2^(62 - gy)`). Either way the error
+//! stays below `(W + H - 1) 2^-(F+1)`, the bound of the exact-quotient
+//! setup ([`super::interp::Fast`]): the fast mode's bound is one,
+//! whichever setup a triangle takes.
 //!
 //! [`Word::FRAC_BASE`]: super::interp::Word::FRAC_BASE
 
-use crate::num::{mul_i32_s16, Divisor};
+use crate::num::{mul_i32_s16, mul_i32_u16, shr_i64, Divisor};
 
 /// `Σ |λk|` at most this at the corners of the extended rectangle.
 const SPREAD: u32 = 5;
@@ -77,17 +93,24 @@ impl Pair {
         Self { w, g }
     }
 
+    /// `2^(62 - g)`: this pair's share of the error bound of an unchecked
+    /// triangle, for `g` in `MIN_EXPONENT..=62` (at most `2^41`).
+    fn unit(self) -> u64 {
+        1 << (62 - self.g)
+    }
+
     /// `round(2^F (Δ1 w1 + Δ2 w2) / 2^g)` for `|Δk| < 2^16`: the
     /// attribute's change over this pair's displacement, in `2^-F` units.
     #[inline(always)]
-    fn fixed(self, delta: [i32; 2], frac: u32) -> i32 {
+    fn fixed(self, delta: [i32; 2], frac: u32) -> i64 {
         // g in MIN_EXPONENT..=62 (checked by `Weights::new`) and frac <= 20:
         // s in 1..=50.
         let s = (self.g - frac as i32) as u32;
         // |w| <= 2^30, |Δ| < 2^16: each product below 2^46, the sum 2^47.
         let sum = mul_i32_s16(self.w[0], delta[0]) + mul_i32_s16(self.w[1], delta[1]);
-        // The change lies within 5 2^28 + 1 (module docs, "Range"): an i32.
-        ((sum + (1 << (s - 1))) >> s) as i32
+        // floor((x + 2^(s-1)) / 2^s) = floor((floor(x / 2^(s-1)) + 1) / 2):
+        // one variable shift, by words on the M0.
+        (shr_i64(sum, s - 1) + 1) >> 1
     }
 }
 
@@ -98,13 +121,19 @@ pub struct Weights {
     start: Pair,
     x: Pair,
     y: Pair,
+    /// Whether the spread held, so that every attribute's accumulators
+    /// are in range; otherwise each attribute is checked.
+    spread: bool,
+    cols: u16,
+    rows: u16,
 }
 
 impl Weights {
     /// The weights of the triangle with unbiased edge functions `e0` at
     /// the first sample of its `cols x rows` rectangle and edge steps
-    /// `steps` (right, down), over `div` (twice the area); `None` where `Σ |λk|` exceeds
-    /// 5 at a corner of the rectangle extended by one column and one row.
+    /// `steps` (right, down), over `div` (twice the area), in a frame
+    /// whose width plus height exceeds `cols + rows` by `room`; `None`
+    /// where they do not serve it (module docs).
     ///
     /// `cols, rows <= 2^(15 - S)` (the guard band), so each `i * step`
     /// below is below `2^15 * 2^15`, and the edge functions at the corners
@@ -113,8 +142,8 @@ impl Weights {
         e0: [i32; 3],
         steps: [(i32, i32); 3],
         div: Divisor,
-        cols: u16,
-        rows: u16,
+        (cols, rows): (u16, u16),
+        room: u16,
     ) -> Option<Self> {
         let (c, r) = (i32::from(cols), i32::from(rows));
         // d <= 2^30: the limit is below 2^32.
@@ -124,34 +153,74 @@ impl Weights {
                 sum.saturating_add((e0 + i * sx + j * sy).unsigned_abs())
             })
         };
-        let inside = [(0, 0), (c, 0), (0, r), (c, r)]
+        let spread = [(0, 0), (c, 0), (0, r), (c, r)]
             .into_iter()
             .all(|(i, j)| spread(i, j) <= limit);
-        if !inside {
-            return None;
-        }
         let [_, (x1, y1), (x2, y2)] = steps;
         let weights = Self {
             start: Pair::of(div, [e0[1], e0[2]]),
             x: Pair::of(div, [x1, x2]),
             y: Pair::of(div, [y1, y2]),
+            spread,
+            cols,
+            rows,
         };
-        let exponents = (MIN_EXPONENT..=62).contains(&weights.start.g)
-            && (MIN_EXPONENT..=62).contains(&weights.x.g)
-            && (MIN_EXPONENT..=62).contains(&weights.y.g);
-        exponents.then_some(weights)
+        let in_range = |p: Pair| (MIN_EXPONENT..=62).contains(&p.g);
+        if !(in_range(weights.start) && in_range(weights.x) && in_range(weights.y)) {
+            return None;
+        }
+        if spread && u32::from(room) >= SLACK {
+            return Some(weights);
+        }
+        // The bound from the exponents: each unit below 2^41, times at
+        // most 2^11 steps: below 2^54, ten of it below 2^58.
+        let t = weights.start.unit()
+            + u64::from(cols - 1) * weights.x.unit()
+            + u64::from(rows - 1) * weights.y.unit();
+        (10 * t <= u64::from(room) << 36).then_some(Self {
+            spread: false,
+            ..weights
+        })
     }
 
     /// The attribute with values `a` at the vertices (winding order) in
     /// `2^-F` units: its value at the first sample, and its steps one
-    /// pixel right and one down.
+    /// pixel right and one down; `None` where a triangle whose spread did
+    /// not hold takes one of its accumulators out of range.
     #[inline(always)]
-    pub fn attribute(&self, a: [u16; 3], frac: u32) -> (i32, i32, i32) {
+    pub fn attribute(&self, a: [u16; 3], frac: u32) -> Option<(i32, i32, i32)> {
         let [a0, a1, a2] = a.map(i32::from);
         let delta = [a1 - a0, a2 - a0];
-        // a0 2^F < 2^28 and the change within 5 2^28 + 1: an i32.
-        let start = (a0 << frac) + self.start.fixed(delta, frac);
-        (start, self.x.fixed(delta, frac), self.y.fixed(delta, frac))
+        let start = (i64::from(a0) << frac) + self.start.fixed(delta, frac);
+        let (dx, dy) = (self.x.fixed(delta, frac), self.y.fixed(delta, frac));
+        if self.spread {
+            // a0 2^F < 2^28 and every change within 5 2^28 + 1 (module
+            // docs, "Range"): each an i32.
+            return Some((start as i32, dx as i32, dy as i32));
+        }
+        self.checked(start, dx, dy, frac)
+    }
+
+    /// `(start, dx, dy)` narrowed where the steps lie within `2^30` and
+    /// the accumulators at the extended rectangle's corners (so at every
+    /// sample the traversal forms) within `2^30 - 2^21`.
+    #[inline(never)]
+    fn checked(&self, start: i64, dx: i64, dy: i64, frac: u32) -> Option<(i32, i32, i32)> {
+        let step = |d: i64| {
+            i32::try_from(d)
+                .ok()
+                .filter(|d| d.unsigned_abs() <= 1 << 30)
+        };
+        let (x, y) = (step(dx)?, step(dy)?);
+        // |start| < 2^28 + 2^47 / 2^1: an i64 sum with every corner below.
+        let first = start + (1 << (frac - 1));
+        let (right, down) = (mul_i32_u16(x, self.cols), mul_i32_u16(y, self.rows));
+        let limit = (1i64 << 30) - (1 << 21);
+        let inside = [first, first + right, first + down, first + right + down]
+            .iter()
+            .all(|v| v.abs() <= limit);
+        // Inside, the start is an i32 too.
+        inside.then_some((start as i32, x, y))
     }
 }
 
@@ -162,17 +231,20 @@ mod tests {
     use super::*;
     use crate::test_rng::Rng;
 
-    /// Random triangles of every size up to 1024 pixels (S = 4) and
+    /// Random triangles of every size up to 1024 pixels (S = 4), slivers
+    /// among them, on frames with room to spare and with little, and
     /// attributes of 8 and 16 bits: wherever the weights serve, the
     /// accumulator `i` columns and `j` rows from the first sample is
-    /// within `67/4 + (i + j) / 2` units of `2^F v` (exact rationals in
-    /// `i128`), and within `2^30 - 2^21` over the extended rectangle. Returns how
-    /// many triangles the weights served.
+    /// within `(1 + i + j) / 2 + 5 2^26 (2^-g0 + i 2^-gx + j 2^-gy)` units
+    /// of `2^F v` (exact rationals in `i128`), and within `67/4 + (i + j)
+    /// / 2` where the spread held; the accumulators at the extended
+    /// rectangle's corners lie within `2^30 - 2^21`; and the error stays
+    /// below the fast mode's bound on the frame, `(W + H - 1) / 2`.
     #[test]
     fn attributes_are_within_the_stated_bound() {
         let mut rng = Rng(0x853c_49e6_748f_ea9b);
-        let mut served = 0;
-        for t in 0..4000 {
+        let (mut spread, mut checked, mut refused) = (0, 0, 0);
+        for t in 0..6000 {
             let extent = 16i64 << (t % 11);
             let coord = |rng: &mut Rng| (rng.next() % (2 * extent as u64)) as i32 - extent as i32;
             let mut v = [(); 3].map(|_| SubPoint {
@@ -207,14 +279,39 @@ mod tests {
             ];
             let div = Divisor::new(d as u32).unwrap();
             let steps = edges.map(|e| (e.step_x, e.step_y));
-            let Some(w) = Weights::new(e0, steps, div, cols as u16, rows as u16) else {
+            // A 2048 x 2048 frame, or one just large enough.
+            let frame = if t % 3 == 0 {
+                (cols + rows + 4) as u16
+            } else {
+                4096
+            };
+            let room = frame - (cols + rows) as u16;
+            let sides = (cols as u16, rows as u16);
+            let Some(w) = Weights::new(e0, steps, div, sides, room) else {
+                refused += 1;
                 continue;
             };
-            served += 1;
+            if w.spread {
+                spread += 1;
+            } else {
+                checked += 1;
+            }
             for (bits, frac) in [(16u32, 12u32), (8, 20)] {
                 let r = rng.next();
-                let attr = [0, 21, 42].map(|s| ((r >> s) as u16) >> (16 - bits));
-                let (start, dx, dy) = w.attribute(attr, frac);
+                // Values over the whole range, or near each other.
+                let near = r & 1 == 0;
+                let attr = [0, 21, 42].map(|s| {
+                    let x = ((r >> s) as u16) >> (16 - bits);
+                    if near {
+                        (x >> 6) + (1 << (bits - 1))
+                    } else {
+                        x
+                    }
+                });
+                let Some((start, dx, dy)) = w.attribute(attr, frac) else {
+                    assert!(!w.spread, "{v:?} {attr:?}: the spread held");
+                    continue;
+                };
                 let d = i128::from(d);
                 let check = |i: i32, j: i32| {
                     let acc = i128::from(start)
@@ -233,24 +330,46 @@ mod tests {
                     let r = rng.next();
                     ((r % cols as u64) as i32, ((r >> 32) % rows as u64) as i32)
                 });
+                let unit = |p: Pair| 1i128 << (62 - p.g);
                 for (i, j) in samples.into_iter().chain(inner) {
                     let (_, err) = check(i, j);
-                    // 4 err / d <= 67 + 2 (i + j).
-                    let bound = (67 + 2 * i128::from(i + j)) * d;
+                    let (i, j) = (i128::from(i), i128::from(j));
+                    // err / d <= (1 + i + j) / 2 + 5 2^26 T / 2^62, scaled
+                    // by 2^37 d.
+                    let t = unit(w.start) + i * unit(w.x) + j * unit(w.y);
+                    let general = ((1 + i + j) << 36) * d + 10 * t * d;
                     assert!(
-                        4 * err <= bound,
+                        err << 37 <= general,
+                        "{v:?} {attr:?} F {frac} at ({i}, {j}): {err} / {d}"
+                    );
+                    if w.spread {
+                        // 4 err / d <= 67 + 2 (i + j).
+                        assert!(
+                            4 * err <= (67 + 2 * (i + j)) * d,
+                            "{v:?} {attr:?} at ({i}, {j})"
+                        );
+                    }
+                    // Below the frame's bound: 2 err / d < W + H - 1.
+                    let bound = i128::from(frame) - 1;
+                    assert!(
+                        2 * err < bound * d,
                         "{v:?} {attr:?} F {frac} at ({i}, {j}): {err} / {d}"
                     );
                 }
+                let limit = (1i128 << 30) - (1 << 21);
                 for (i, j) in [(0, 0), (cols, 0), (0, rows), (cols, rows)] {
                     let (acc, _) = check(i, j);
+                    let acc = acc + (1 << (frac - 1));
                     assert!(
-                        acc.abs() < 1 << 30,
+                        acc.abs() <= limit,
                         "{v:?} {attr:?} F {frac} at ({i}, {j}): {acc}"
                     );
                 }
             }
         }
-        assert!(served > 1000, "{served}");
+        assert!(
+            spread > 1000 && checked > 300 && refused > 100,
+            "{spread} {checked} {refused}"
+        );
     }
 }
