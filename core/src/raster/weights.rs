@@ -65,7 +65,7 @@
 //!
 //! [`Word::FRAC_BASE`]: super::interp::Word::FRAC_BASE
 
-use crate::num::{mul_i32_s16, mul_i32_u16, shr_i64, Divisor};
+use crate::num::{mul_i32_s16, mul_i32_u16, mul_u32, shr_i64, Divisor};
 
 /// `Σ |λk|` at most this at the corners of the extended rectangle.
 const SPREAD: u32 = 5;
@@ -93,10 +93,11 @@ impl Pair {
         Self { w, g }
     }
 
-    /// `2^(62 - g)`: this pair's share of the error bound of an unchecked
-    /// triangle, for `g` in `MIN_EXPONENT..=62` (at most `2^41`).
-    fn unit(self) -> u64 {
-        1 << (62 - self.g)
+    /// `n 2^(62 - g)`: `n` steps' share of the error bound of an
+    /// unchecked triangle, for `g` in `MIN_EXPONENT..=62` and `n < 2^12`
+    /// (below `2^53`); a shift, not a 64-bit product.
+    fn units(self, n: u16) -> u64 {
+        u64::from(n) << (62 - self.g)
     }
 
     /// `round(2^F (Δ1 w1 + Δ2 w2) / 2^g)` for `|Δk| < 2^16`: the
@@ -146,11 +147,13 @@ impl Weights {
         room: u16,
     ) -> Option<Self> {
         let (c, r) = (i32::from(cols), i32::from(rows));
-        // d <= 2^30: the limit is below 2^32.
-        let limit = SPREAD * div.get();
+        // d <= 2^30: the limit is below 2^33, the sums of three 32-bit
+        // magnitudes below 2^33, a 64-bit word each (adds with carry on
+        // the M0).
+        let limit = mul_u32(SPREAD, div.get());
         let spread = |i: i32, j: i32| {
-            steps.iter().zip(e0).fold(0u32, |sum, (&(sx, sy), e0)| {
-                sum.saturating_add((e0 + i * sx + j * sy).unsigned_abs())
+            steps.iter().zip(e0).fold(0u64, |sum, (&(sx, sy), e0)| {
+                sum + u64::from((e0 + i * sx + j * sy).unsigned_abs())
             })
         };
         let spread = [(0, 0), (c, 0), (0, r), (c, r)]
@@ -174,9 +177,7 @@ impl Weights {
         }
         // The bound from the exponents: each unit below 2^41, times at
         // most 2^11 steps: below 2^54, ten of it below 2^58.
-        let t = weights.start.unit()
-            + u64::from(cols - 1) * weights.x.unit()
-            + u64::from(rows - 1) * weights.y.unit();
+        let t = weights.start.units(1) + weights.x.units(cols - 1) + weights.y.units(rows - 1);
         (10 * t <= u64::from(room) << 36).then_some(Self {
             spread: false,
             ..weights
@@ -230,6 +231,42 @@ mod tests {
     use super::super::snap::SubPoint;
     use super::*;
     use crate::test_rng::Rng;
+
+    /// The largest twice-areas the guard band admits (near `2^30`, the
+    /// spread's limit then above `2^32`): the weights serve a right
+    /// triangle over the whole band, and a sliver across it is refused or
+    /// checked, with no overflow.
+    #[test]
+    fn the_largest_triangles_do_not_overflow() {
+        let p = |x, y| SubPoint { x, y };
+        let m = (1 << 14) - 1;
+        for (v, room) in [
+            ([p(-m, -m), p(m, -m), p(-m, m)], 4096 - 4096),
+            ([p(-m, -m), p(m, -m), p(-m, m)], 2048),
+            ([p(-m, -m), p(m, m - 1), p(-m, -m + 64)], 2048),
+        ] {
+            let [a, b, c] = v;
+            let d = eval(a, b, c);
+            assert!(d > 0, "{v:?}: {d}");
+            let p0 = p(-m + 7, -m + 7);
+            let e0 = [eval(b, c, p0), eval(c, a, p0), eval(a, b, p0)];
+            let edges = [
+                Edge::new(b, c, e0[0], 4),
+                Edge::new(c, a, e0[1], 4),
+                Edge::new(a, b, e0[2], 4),
+            ];
+            let steps = edges.map(|e| (e.step_x, e.step_y));
+            let div = Divisor::new(d as u32).unwrap();
+            let w = Weights::new(e0, steps, div, (2047, 2047), room);
+            if let Some(w) = w {
+                let _ = w.attribute([0, 65535, 40000], 12);
+            }
+            if room == 2048 && v[2] == p(-m, m) {
+                assert!(d > (1 << 29), "{d}");
+                assert!(w.is_some(), "the right triangle over the band");
+            }
+        }
+    }
 
     /// Random triangles of every size up to 1024 pixels (S = 4), slivers
     /// among them, on frames with room to spare and with little, and
@@ -330,7 +367,7 @@ mod tests {
                     let r = rng.next();
                     ((r % cols as u64) as i32, ((r >> 32) % rows as u64) as i32)
                 });
-                let unit = |p: Pair| 1i128 << (62 - p.g);
+                let unit = |p: Pair| i128::from(p.units(1));
                 for (i, j) in samples.into_iter().chain(inner) {
                     let (_, err) = check(i, j);
                     let (i, j) = (i128::from(i), i128::from(j));
