@@ -281,6 +281,12 @@ pub struct Exact;
 /// `F = 12` on a 2048 x 2048 target (the largest the guard band admits at 4
 /// subpixel bits), below `1/500` for colors. The result therefore differs from
 /// the correctly rounded value by at most 1.
+///
+/// That is the setup from the planes' exact quotients. A triangle with
+/// colour channels is set up from its barycentric weights instead where
+/// their own error, computed or proven per triangle, stays within the same
+/// bound on its frame (`raster::weights`): the bound, and so the promise
+/// of 1, hold for every triangle whichever setup it takes.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
 
