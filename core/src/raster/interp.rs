@@ -198,6 +198,11 @@ pub trait Interpolation: private::Sealed + Copy + core::fmt::Debug + Default {
     /// `rows` lies in `0..` the rows `fits` was asked about.
     #[doc(hidden)]
     fn stepper_down<Q: Word, const BITS: u32>(plane: &Plane, rows: i64) -> Self::Step<Q, BITS>;
+    /// A stepper at zero with zero steps: a placeholder an array of
+    /// steppers is made of before each is written in place (`from_fn` is
+    /// an out-of-line call a stepper).
+    #[doc(hidden)]
+    fn placeholder<Q: Word, const BITS: u32>() -> Self::Step<Q, BITS>;
     /// The steppers in 32-bit words of a triangle's depth `z` and channels
     /// `colors` (values at the vertices in the caller's order, below
     /// `2^CB`), set up at the target's first row; `None` where one needs a
@@ -356,6 +361,20 @@ impl<Q: Word> Stepper for ExactStep<Q> {
 impl Interpolation for Exact {
     type Step<Q: Word, const BITS: u32> = ExactStep<Q>;
 
+    #[inline(always)]
+    fn placeholder<Q: Word, const BITS: u32>() -> ExactStep<Q> {
+        let zero = Q::from_i64(0);
+        ExactStep {
+            q: zero,
+            s: 0,
+            qx: zero,
+            rx: 0,
+            qy: zero,
+            ry: 0,
+            d: 1,
+        }
+    }
+
     fn fits<Q: Word, const BITS: u32>(plane: &Plane, cols: i64, rows: i64) -> bool {
         // |round(N / d)| <= |N| / d + 1/2 and |floor(dN / d)| <= |dN| / d + 1.
         within::<Q>(plane, cols, rows, 0, Q::LIMIT - 1)
@@ -440,14 +459,6 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
 }
 
 impl<const BITS: u32> FastStep<i32, BITS> {
-    /// A stepper at zero with zero steps: a placeholder in an array of
-    /// steppers that is discarded.
-    const ZERO: Self = Self {
-        acc: 0,
-        dx: 0,
-        dy: 0,
-    };
-
     /// The stepper of the attribute with values `a` (winding order, below
     /// `2^BITS`) from the triangle's weights, set up `skip` rows down;
     /// `None` where the weights' range check fails for it.
@@ -476,6 +487,16 @@ fn fast_fixed<Q: Word, const BITS: u32>(plane: &Plane, n: i64) -> i64 {
 impl Interpolation for Fast {
     type Step<Q: Word, const BITS: u32> = FastStep<Q, BITS>;
 
+    #[inline(always)]
+    fn placeholder<Q: Word, const BITS: u32>() -> FastStep<Q, BITS> {
+        let zero = Q::from_i64(0);
+        FastStep {
+            acc: zero,
+            dx: zero,
+            dy: zero,
+        }
+    }
+
     /// From the triangle's weights where they serve it (one reciprocal,
     /// two products an attribute and step), from the planes' exact
     /// quotients otherwise, and for depth alone (flat shading, Phong's
@@ -501,7 +522,7 @@ impl Interpolation for Fast {
         // call a channel); a channel out of range leaves its placeholder
         // and takes the whole triangle to the planes, so a placeholder is
         // never used.
-        let mut channels = [FastStep::ZERO; N];
+        let mut channels = [Self::placeholder::<i32, CB>(); N];
         for (channel, &values) in channels.iter_mut().zip(colors) {
             match FastStep::weighted(&w, Setup::wind(swapped, values), skip) {
                 Some(stepper) => *channel = stepper,

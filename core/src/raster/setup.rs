@@ -158,10 +158,20 @@ impl Setup {
         planes: &[Plane; N],
     ) -> Steppers<M, Q, CB, N> {
         let skip = i64::from(self.skip);
-        (
-            M::stepper_down::<Q, 16>(z, skip),
-            // from_fn's index runs over 0..N: the indexing cannot fail.
-            core::array::from_fn(|k| M::stepper_down::<Q, CB>(&planes[k], skip)),
-        )
+        let depth = M::stepper_down::<Q, 16>(z, skip);
+        if N == 0 {
+            // No channel (flat shading, Phong's depth): the empty array as
+            // before the loop below, which left empty cost the exact flat
+            // draw's code 18 K instructions a frame on the M0 and 38 K on
+            // the M4F (measured, a matter of its registers).
+            return (depth, core::array::from_fn(|_| M::placeholder::<Q, CB>()));
+        }
+        // Written in place over placeholders: `from_fn` is an out-of-line
+        // call a stepper.
+        let mut steps = [M::placeholder::<Q, CB>(); N];
+        for (step, plane) in steps.iter_mut().zip(planes) {
+            *step = M::stepper_down::<Q, CB>(plane, skip);
+        }
+        (depth, steps)
     }
 }
