@@ -15,7 +15,7 @@
 
 use fixed::types::I32F32;
 
-use crate::num::{bit_length_i128, mul_i64, mul_i64_i32};
+use crate::num::{bit_length_i128, mul_i32, mul_i64, mul_i64_i32, mul_u32_i32};
 
 /// A point or vector: `[x, y, z]`.
 pub type Vec3 = [I32F32; 3];
@@ -150,21 +150,67 @@ impl Affine {
     /// Raw form of [`Affine::point`] for a point given as raw `I16F16`
     /// (`p_j 2^-16`), raw `I32F32` out: the same integers as `point` of the
     /// point widened to `I32F32` (`p_j 2^16`), whose sum `sum_j e_j (p_j
-    /// 2^16) + t 2^32` is `2^16 (sum_j e_j p_j + t 2^16)`, formed here from
-    /// products of each entry with the 32-bit `p_j` (half the partial
-    /// products on a Cortex-M0). Each `e_j p_j` is below `2^94`, the sum and
-    /// the translation below `2^97`, times `2^16` below `2^113`: no
-    /// overflow, as `point`'s checked sums never overflow for such points.
+    /// 2^16) + t 2^32` is `2^16 (sum_j e_j p_j + t 2^16)`: coordinate `i`
+    /// is `t_i + round(sum_j e_ij p_j 2^-16)` (ties towards +infinity), or
+    /// `None` outside `i64`, as `point`'s checked sums.
     pub(crate) fn point16_raw(&self, p: [i32; 3]) -> Option<[i64; 3]> {
-        let mut out = [0; 3];
-        for (i, o) in out.iter_mut().enumerate() {
+        Some([
+            self.row16_raw(0, &p)?,
+            self.row16_raw(1, &p)?,
+            self.row16_raw(2, &p)?,
+        ])
+    }
+
+    /// Coordinate `i` of [`Affine::point16_raw`]: in 64-bit words (below),
+    /// or for sums that leave them, exactly in `i128` (each `e_j p_j`
+    /// below `2^94`, the sum and the translation below `2^97`, times
+    /// `2^16` below `2^113`: no overflow). The same integer either way.
+    #[inline(always)]
+    pub(crate) fn row16_raw(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
+        self.row16_words(i, p).or_else(|| {
             let mut s = i128::from(self.at(i, 3)) << 16;
             for (j, &c) in p.iter().enumerate() {
                 s += mul_i64_i32(self.at(i, j), c);
             }
-            *o = round_raw(s << 16)?;
+            round_raw(s << 16)
+        })
+    }
+
+    /// [`Affine::row16_raw`] from `i32 x i32 -> i64` products, `None` when
+    /// a partial sum leaves `i64` (then the `i128` form decides). With
+    /// each entry `e_j = h_j 2^32 + l_j` (`h_j` its signed high word, `l_j`
+    /// its unsigned low one) and `b_j = l_j p_j` (`|b_j| < 2^63`) split as
+    /// `(b_j >> 16) 2^16 + (b_j mod 2^16)`:
+    ///
+    /// ```text
+    /// sum_j e_j p_j = 2^32 sum_j h_j p_j + 2^16 sum_j (b_j >> 16) + sum_j (b_j mod 2^16)
+    /// ```
+    ///
+    /// so its rounding by `2^-16` is `2^16 sum_j h_j p_j + sum_j (b_j >>
+    /// 16) + floor((sum_j (b_j mod 2^16) + 2^15) 2^-16)`. Each `h_j p_j`
+    /// is below `2^62`, each `b_j >> 16` below `2^47`, the remainders' sum
+    /// below `3 2^16`: only the sum of the high products, its scaling and
+    /// the last two additions can leave `i64`, and they are checked. With
+    /// `|h_j| <= |e_j| 2^-32 + 1`, none does when `sum_j |e_j| 2^15 + 3
+    /// 2^47 + |t| < 2^63`.
+    #[inline(always)]
+    fn row16_words(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
+        let (mut high, mut low, mut rest) = (0i64, 0i64, 0i64);
+        for (j, &c) in p.iter().enumerate() {
+            let e = self.at(i, j);
+            high = high.checked_add(mul_i32((e >> 32) as i32, c))?;
+            let b = mul_u32_i32(e as u32, c);
+            low += b >> 16;
+            rest += b & 0xffff;
         }
-        Some(out)
+        // |high| < 2^47: |high 2^16| < 2^63 (a test and a shift: a checked
+        // product is a call of `__aeabi_lmul` on the M0).
+        if high.unsigned_abs() >= 1 << 47 {
+            return None;
+        }
+        (high << 16)
+            .checked_add(low + ((rest + (1 << 15)) >> 16))?
+            .checked_add(self.at(i, 3))
     }
 
     /// `after ∘ self`: first `self`, then `after`. `None` when an entry
@@ -256,6 +302,65 @@ mod tests {
             let wide = p.map(|c| i64::from(c) << 16);
             assert_eq!(m.point16_raw(p), m.apply(wide, true), "{m:?} {p:?}");
         }
+    }
+
+    /// The 64-bit words give the `i128` form's integer wherever they
+    /// give one, and always for rows with `sum_j |e_j| 2^15 + 3 2^47 +
+    /// |t| < 2^63`: at the ends of every range, where a partial sum can
+    /// leave `i64` while the result does not.
+    #[test]
+    fn sixteen_bit_rows_in_words_are_exact() {
+        let wide = |m: &Affine, p: &[i32; 3]| {
+            let mut s = i128::from(m.at(0, 3)) << 16;
+            for (j, &c) in p.iter().enumerate() {
+                s += i128::from(m.at(0, j)) * i128::from(c);
+            }
+            round_raw(s << 16)
+        };
+        let ends = [
+            i64::MIN,
+            i64::MIN + 1,
+            -(1 << 48) + 1,
+            -1,
+            0,
+            1,
+            (1 << 48) - 1,
+            i64::MAX,
+        ];
+        let coords = [
+            i32::MIN,
+            i32::MIN + 1,
+            -(1 << 15),
+            -1,
+            0,
+            1,
+            1 << 15,
+            i32::MAX,
+        ];
+        let mut rng = crate::test_rng::Rng(0x2545_f491_4f6c_dd1d);
+        let mut agree = 0;
+        for _ in 0..50_000 {
+            let mut pick = |n: usize| (rng.next() % n as u64) as usize;
+            let mut rows = [[I32F32::ZERO; 4]; 3];
+            for e in &mut rows[0] {
+                *e = I32F32::from_bits(ends[pick(ends.len())]);
+            }
+            let m = Affine { rows };
+            let p = [0; 3].map(|_: i32| coords[pick(coords.len())]);
+            let exact = wide(&m, &p);
+            assert_eq!(m.row16_raw(0, &p), exact, "{m:?} {p:?}");
+            if let Some(v) = m.row16_words(0, &p) {
+                assert_eq!(Some(v), exact, "{m:?} {p:?}");
+                agree += 1;
+            }
+            // Then |2^16 sum_j h_j p_j| <= sum_j |e_j| 2^15 + 3 2^47.
+            let l1: i128 = (0..3).map(|j| i128::from(m.at(0, j)).abs()).sum();
+            if (l1 << 15) + (3 << 47) + i128::from(m.at(0, 3)).abs() < 1 << 63 {
+                assert!(m.row16_words(0, &p).is_some(), "{m:?} {p:?}");
+            }
+        }
+        // Most draws fit the words.
+        assert!(agree > 10_000, "{agree}");
     }
 
     #[test]

@@ -51,6 +51,20 @@ pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
     }
 }
 
+/// `a b` exactly for an unsigned `a`, as an `i64` (`|a b| < 2^63`): the
+/// [`mul_u32`] of `a` and `b`'s two's-complement word, less `a 2^32` for a
+/// negative `b` (`b = u_b - 2^32`), modulo `2^64`; the exact product lies
+/// in `i64`, so the residue is the product. One unsigned product and no
+/// sign of the result to apply (the low words of [`crate::geom`]'s
+/// entries times mesh positions).
+#[inline(always)]
+pub(crate) fn mul_u32_i32(a: u32, b: i32) -> i64 {
+    // `a` for a negative `b`, else 0: a mask, not a branch (which LLVM
+    // turns into a call of `__aeabi_lmul` on the M0).
+    let fix = a & ((b >> 31) as u32);
+    mul_u32(a, b as u32).wrapping_sub(u64::from(fix) << 32) as i64
+}
+
 /// `a b` exactly for a 16-bit `b`: `|a b| < 2^47`. On a Cortex-M0 two
 /// 32-bit products: with `a = h 2^16 + l` (`h = a >> 16` signed, `l` the low
 /// half, unsigned), `h b` lies within `2^31` and `l b` below `2^32`, so

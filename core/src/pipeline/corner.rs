@@ -181,6 +181,13 @@ impl Corner {
         Position::new(bits(self.x, width), bits(self.y, height), self.z)
     }
 
+    /// The snapped position relative to the target's centre, in subpixel
+    /// units, `[x, y]`: [`Corner::position`] less the centre, in
+    /// `-2^14..2^14` (zero for a corner that needs clipping).
+    pub fn grid(&self) -> [i16; 2] {
+        [self.x, self.y]
+    }
+
     /// The Gouraud intensity, if computed.
     pub fn rgb(&self) -> Option<[u16; 3]> {
         (self.out & LIT != 0).then_some(self.rgb)
@@ -191,6 +198,18 @@ impl Corner {
         self.rgb = rgb;
         self.out |= LIT;
     }
+}
+
+/// [`area2`] of three corners from their snapped positions relative to
+/// the target's centre (`Corner::grid`): the same integer, without the
+/// positions. Each coordinate of a corner lies in `-2^14..2^14` (see
+/// [`Corner::set`] and [`ScreenMap::snap`](super::screen_map::ScreenMap::snap);
+/// zero for one that needs clipping), so each difference is below `2^15`
+/// in magnitude, each product below `2^30` and their difference below
+/// `2^31`: an `i32`, two `MULS` on the M0.
+pub(crate) fn area2_grid(p: &[[i16; 2]; 3]) -> i32 {
+    let d = |k: usize, i: usize| i32::from(p[k][i]) - i32::from(p[0][i]);
+    d(1, 0) * d(2, 1) - d(1, 1) * d(2, 0)
 }
 
 /// Twice the signed area of snapped positions on the grid of `2^-s` pixel,
@@ -331,6 +350,46 @@ mod tests {
                         assert_eq!(outcode(&c, &guard), full(&c), "{w}x{h} s={s} {c:?}");
                     }
                 }
+            }
+        }
+    }
+
+    /// The area from the corners is the positions' area, at the ends of
+    /// the corners' range (the extremes of the products), on targets of
+    /// every parity and subpixel count.
+    #[test]
+    fn corner_areas_are_position_areas() {
+        let ends = [
+            -(1 << 14),
+            -(1 << 14) + 1,
+            -1,
+            0,
+            1,
+            (1 << 14) - 2,
+            (1 << 14) - 1,
+        ];
+        let mut rng = crate::test_rng::Rng(0x5851_f42d_4c95_7f2d);
+        for (w, h, s) in [(320, 240, 4), (2047, 1, 4), (127, 64, 8), (1, 1, 0)] {
+            for _ in 0..20_000 {
+                let mut c = [Corner::EMPTY; 3];
+                for c in &mut c {
+                    let mut pick = || {
+                        let r = rng.next();
+                        if r % 3 == 0 {
+                            ends[(r >> 8) as usize % ends.len()]
+                        } else {
+                            (r >> 8) as i16 >> 1
+                        }
+                    };
+                    (c.x, c.y) = (pick(), pick());
+                }
+                let grid = c.map(|c| c.grid());
+                let pos = c.map(|c| c.position(w, h, s));
+                assert_eq!(
+                    i64::from(area2_grid(&grid)),
+                    area2(&pos, s),
+                    "{grid:?} {w}x{h} s={s}"
+                );
             }
         }
     }

@@ -31,9 +31,9 @@
 //! `2^-10` units the oracle tests allow; on the reference scenes and the
 //! unit tests' random transforms both paths snap to the same points.
 //!
-//! Depth takes the 64-bit path's `w` (the model-view's third row, exact in
-//! `i128` and rounded to `I32F32`, [`Affine::point16_raw`]'s third
-//! coordinate) and `Z = 32767.5 (1 - a + b / w)`, its constant and the
+//! Depth takes the 64-bit path's `w` (the model-view's third row, exact
+//! and rounded to `I32F32`, [`Affine::point16_raw`]'s third coordinate,
+//! formed in 64-bit words) and `Z = 32767.5 (1 - a + b / w)`, its constant and the
 //! factor of `1 / w` computed once. Between the planes the two terms
 //! cancel to `0..=65535`, so each is kept below `2^17` units, a far plane
 //! at least twice as far as the near one (`32767.5 (1 - a) = 65535 f / (f
@@ -63,8 +63,8 @@
 use super::corner::GUARD_SHIFT;
 use super::row::{Real, Row};
 use crate::camera::ClipMap;
-use crate::geom::{round_raw, Affine};
-use crate::num::{bit_length_i64, mul_i64_i32, mul_u32, recip_u64};
+use crate::geom::Affine;
+use crate::num::{bit_length_i64, mul_u32, recip_u64};
 
 /// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
 /// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
@@ -240,12 +240,7 @@ impl ScreenMap {
         // view_z exactly as Affine::point16_raw forms it from the
         // model-view the map was made of (the bounds of ScreenMap::new keep
         // it inside I32F32), and w = -view_z.
-        let d = model_view.rows()[2].map(|e| e.to_bits());
-        let mut s = i128::from(d[3]) << 16;
-        for (j, &pj) in p.iter().enumerate() {
-            s += mul_i64_i32(d[j], pj);
-        }
-        let w = -round_raw(s << 16)?;
+        let w = -model_view.row16_raw(2, p)?;
         let r = (w > 0).then(|| recip_u64(w as u64))??;
         // 1 / w_raw = m 2^(exp - 31); H 2^E / w = H m 2^(E + 32 + exp - 31)
         // with w = w_raw 2^-32 (the rows' units are real ones); X and Y in
