@@ -12,7 +12,7 @@ use super::Shader;
 #[cfg(feature = "lighting")]
 use super::{dot60, fit_i32, norm2, round30, Viewer, ONE30};
 #[cfg(feature = "lighting")]
-use crate::num::{mul_u32, normalize_raw_steps, powi_unit, rsqrt_steps};
+use crate::num::{mul_i64_u32, mul_u32, normalize_raw_steps, powi_unit, rsqrt_steps};
 
 /// `1.0` of the `U9F24` sums.
 const SUM_ONE: u64 = 1 << 24;
@@ -20,11 +20,13 @@ const SUM_ONE: u64 = 1 << 24;
 /// `round(min(I, 1) 255 * 256)` of the `U9F24` sums (24 fraction bits),
 /// half up: the "8.8" result.
 ///
-/// `min(I, 1) 255 * 256 = min(I, 1) 65280`: at most `2^24 * 65280 < 2^40`,
-/// plus the half; the result is at most 65280.
+/// `min(I, 1) 255 * 256 = min(I, 1) 65280`, and `(x 256 + 2^23) 2^-24 =
+/// (x + 2^15) 2^-16` for `x = min(I, 1) 255`: at most `2^24 255`, plus
+/// the half below `2^32`, so in 32-bit words (a 64-bit product is a call
+/// of `__aeabi_lmul` on the M0); the result is at most 65280.
 #[inline]
 fn to_8_8(acc: [u64; 3]) -> [u16; 3] {
-    acc.map(|a| ((a.min(SUM_ONE) * 65280 + (1 << 23)) >> 24) as u16)
+    acc.map(|a| ((a.min(SUM_ONE) as u32 * 255 + (1 << 15)) >> 16) as u16)
 }
 
 /// The unit vector from `p` towards the point light at `position` (both
@@ -254,9 +256,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
         } else {
             i64::from(v_l[2]) << 30
         };
-        // 2 ca ne: ca <= 2^30 and |ne| <= 2^31, at most 2^62; |le| <= 3 *
-        // 2^60: the difference is below 2^63.
-        let cpsi = round30(2 * i64::from(ca) * ne - le);
+        // 2 ca ne: 2 ca <= 2^31 (a u32) and |ne| <= 2^31, at most 2^62
+        // (mul_i64_u32's bound); |le| <= 3 * 2^60: the difference is below
+        // 2^63.
+        let cpsi = round30(mul_i64_u32(ne, 2 * ca) - le);
         if cpsi <= 0 {
             return 0;
         }

@@ -22,7 +22,7 @@
 
 use super::bits::lz32;
 use super::recip::recip_mantissa;
-use super::wide::mul_u32;
+use super::wide::{mul_u32, shr_u64_low};
 
 /// A divisor `d` (`1..=2^32 - 1`; the setup's are `1..=2^30`) prepared for
 /// exact division of any `i64` by multiplication.
@@ -175,7 +175,7 @@ impl Divisor {
             // floor((floor(x / 2^(t-1)) + 1) / 2) = floor(x / 2^t + 1/2),
             // with no carry: the shifted product is below 2^(b + 33 - t + 1)
             // = 2^31, the result at most 2^30.
-            let q = (((product >> (t - 1)) + 1) >> 1) as i32;
+            let q = ((shr_u64_low(product, t - 1) + 1) >> 1) as i32;
             if k < 0 {
                 -q
             } else {

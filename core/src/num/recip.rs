@@ -128,7 +128,17 @@ pub fn recip_u64(w: u64) -> Option<Recip> {
     // 0 <= lz <= 63: d in [2^31, 2^32) is the U1F31 value D in [1, 2) with
     // w = D 2^(63 - lz) (up to the truncated bits), so 1/w = (1/D) 2^(lz - 63).
     let lz = lz64(w);
-    let d = ((w << lz) >> 32) as u32;
+    // The top word of w 2^lz, by words (a variable shift of a u64 is a
+    // library call on the M0): w's low word shifted up for lz >= 32, else
+    // the high word shifted up and filled from the low one.
+    let (hi, lo) = ((w >> 32) as u32, w as u32);
+    let d = if lz >= 32 {
+        lo << (lz - 32)
+    } else if lz == 0 {
+        hi
+    } else {
+        (hi << lz) | (lo >> (32 - lz))
+    };
     Some(Recip {
         mantissa: U1F31::from_bits(recip_mantissa(d)),
         exp: lz as i32 - 63,

@@ -4,7 +4,7 @@
 use fixed::types::{I16F16, I2F30, U1F31};
 
 use super::bits::{bit_length_i128, bit_length_i64, lz64};
-use super::wide::mul_u32;
+use super::wide::{mul_u32, shr_i64};
 
 /// `1 / sqrt(s)` as a mantissa and a power of two: `mantissa * 2^exp`.
 ///
@@ -136,13 +136,14 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;
-    let half = 1i64 << (right - 1);
     Some(v.map(|c| {
-        // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62 fits an i64; half <= 2^31:
-        // no overflow.
+        // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62 fits an i64; the floor
+        // of p 2^(1 - right), plus one, halved, is the rounded quotient
+        // without overflow (by words: a variable 64-bit shift is a library
+        // call on the M0).
         let m = mul_u32(c.unsigned_abs(), r) as i64;
         let p = if c < 0 { -m } else { m };
-        let q = (p + half) >> right;
+        let q = (shr_i64(p, right - 1) + 1) >> 1;
         q.clamp(-(1 << 30), 1 << 30) as i32
     }))
 }
@@ -181,7 +182,7 @@ pub fn normalize_i64_steps<const STEPS: u32>(v: [i64; 3]) -> Option<[i32; 3]> {
     let bits = bit_length_i64(&v);
     let k = bits.saturating_sub(31);
     // After the shift every component lies in [-2^31, 2^31): fits an i32.
-    normalize_raw_steps::<STEPS>(v.map(|c| (c >> k) as i32))
+    normalize_raw_steps::<STEPS>(v.map(|c| shr_i64(c, k) as i32))
 }
 
 /// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,

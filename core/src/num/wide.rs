@@ -161,6 +161,24 @@ fn shr_i64_split(v: i64, s: u32) -> i64 {
     }
 }
 
+/// `floor(v / 2^s)` for `s` in `0..64` and a quotient below `2^32`, by
+/// 32-bit shifts of `v`'s words on every target (one or two shifts and an
+/// `OR`; a variable shift of a `u64` is a library call on a Cortex-M0).
+#[inline(always)]
+pub(crate) fn shr_u64_low(v: u64, s: u32) -> u32 {
+    let (hi, lo) = ((v >> 32) as u32, v as u32);
+    if s >= 32 {
+        // s - 32 in 0..32.
+        hi >> (s - 32)
+    } else if s == 0 {
+        lo
+    } else {
+        // 1 <= s <= 31: both shifts in range; the quotient's high word is
+        // zero, so its low word is all of it.
+        (lo >> s) | (hi << (32 - s))
+    }
+}
+
 /// `a b` exactly, for `|a b| < 2^63` with `b` a 32-bit factor: on a
 /// Cortex-M0 two `u32 x u32 -> u64` products of `|a|`'s words (the high one
 /// below `2^31`, since `|a| b < 2^63`), elsewhere natively.
@@ -310,6 +328,26 @@ mod tests {
     use super::*;
 
     /// The 16-bit products are the wide ones, over the ends of both ranges.
+    /// The low word of a shift is the shift, for every shift and
+    /// quotients up to the top of the word.
+    #[test]
+    fn low_words_of_shifts_are_exact() {
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
+        for s in 0..64 {
+            for _ in 0..2_000 {
+                let q = rng.next() as u32 >> (rng.next() % 32);
+                let r = rng.next() & ((1u64 << s) - 1);
+                let v = (u64::from(q) << s.min(63)) | r;
+                if v >> s != u64::from(q) {
+                    continue; // q 2^s beyond u64
+                }
+                assert_eq!(shr_u64_low(v, s), q, "{v} >> {s}");
+            }
+            let top = u64::MAX >> (32 - s.min(32));
+            assert_eq!(u64::from(shr_u64_low(top, s)), top >> s, "{top} >> {s}");
+        }
+    }
+
     #[test]
     fn sixteen_bit_products_are_exact() {
         let a_ends = [

@@ -4,7 +4,7 @@
 //! that a vertex takes three `i32 x i32 -> i64` products a row. The screen
 //! map and the lighting point of the vertex stage are made of them.
 
-use crate::num::mul_i32;
+use crate::num::{mul_i32, shr_i64};
 
 /// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
 /// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
@@ -209,7 +209,11 @@ fn fixed(r: &Row, p: &[i32; 3]) -> Option<i64> {
     if s > 0 {
         // |v| < 2^63: the floor of v 2^(1 - s), plus one, halved, is the
         // rounded quotient without overflow.
-        Some(if s > 63 { 0 } else { ((v >> (s - 1)) + 1) >> 1 })
+        Some(if s > 63 {
+            0
+        } else {
+            (shr_i64(v, s as u32 - 1) + 1) >> 1
+        })
     } else {
         let l = (-s) as u32;
         if l >= 63 {

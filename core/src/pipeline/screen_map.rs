@@ -64,7 +64,7 @@ use super::corner::GUARD_SHIFT;
 use super::row::{Real, Row};
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::{bit_length_i64, mul_u32, recip_u64};
+use crate::num::{bit_length_i64, mul_u32, recip_u64, shr_i64};
 
 /// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
 /// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
@@ -79,12 +79,14 @@ fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
     }
     let k = bit_length_i64(&[h]).saturating_sub(31);
     let magnitude = h.unsigned_abs();
-    // |h| < 2^63 and the half below 2^31: no overflow; the rounded top is
-    // at most 2^31.
+    // |h| < 2^63, so its magnitude is an i64; the rounded top, the
+    // floor of |h| 2^(1 - k) (below 2^32) plus one, halved, is at most
+    // 2^31. Shifts by words (`shr_i64`): on the M0 a variable shift of a
+    // 64-bit word is a library call.
     let top = if k == 0 {
         magnitude
     } else {
-        (magnitude + (1 << (k - 1))) >> k
+        ((shr_i64(magnitude as i64, k - 1) + 1) >> 1) as u64
     };
     // top <= 2^31 and m <= 2^31: below 2^62.
     let p = mul_u32(top as u32, m) as i64;
@@ -100,8 +102,9 @@ fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
         if s >= 63 {
             0
         } else {
-            // |p| < 2^62 and the half below 2^62: no overflow.
-            (p + (1 << (s - 1))) >> s
+            // |p| < 2^62: floor(p 2^(1 - s)) plus one, halved, is the
+            // rounded quotient, without overflow.
+            (shr_i64(p, s as u32 - 1) + 1) >> 1
         }
     };
     v.clamp(-sat, sat)
