@@ -162,14 +162,28 @@ const GUESS: [u32; 32] = {
 /// `U1F31` value `d`, in (2^30, 2^31].
 pub(super) const fn recip_mantissa(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
-    let mut r = GUESS[((d >> 26) & 31) as usize];
+    let r0 = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so
     // 2^-6 -> 2^-12 -> 2^-24 -> 2^-48, then a few LSB of truncation.
-    // Bounds: r <= 2^31 (Newton approaches 1/D <= 1 from below), d < 2^32,
-    // so d r < 2^63 and dr = (d r) >> 31 < 2^32; D r is within 2^-6 of 1,
-    // so t = 2 - D r lies in (2^31 (1 - 2^-6), 2^31 (1 + 2^-6)) and r t < 2^63.
+    //
+    // The first step in 16-bit halves, 32-bit products (MULS on the M0,
+    // where a u32 x u32 -> u64 product is four): with d16 = floor(d 2^-16)
+    // in [2^15, 2^16) and r16 = floor(r0 2^-16) <= 2^15 (D and R in
+    // U1F15), d16 r16 < 2^31 is D R in units of 2^-30, t = 2^31 - d16 r16
+    // is 2 - D R there, within 2^-6 of 2^30, t16 = floor(t 2^-15) below
+    // 2^16, and r16 t16 < 2^31 is the new R in units of 2^-30. Each
+    // truncation moves R by at most 2^-15 relative (four of them), so the
+    // error after the step is below 2^-12 + 2^-13, still squared by each
+    // of the two full steps: 2^-22.8, then below 2^-45 plus truncation.
+    let (d16, r16) = (d >> 16, r0 >> 16);
+    let t16 = ((1u32 << 31) - d16 * r16) >> 15;
+    let mut r = (r16 * t16) << 1;
+    // The full steps. Bounds: r stays within 2^-11 of 1/D <= 1 (2^31 at
+    // most, times 1 + 2^-11), d < 2^32, so d r < 2^63 and dr = (d r) >> 31
+    // < 2^32; D r is within 2^-11 of 1, so t = 2 - D r lies within 2^-11
+    // of 2^31 and r t < 2^63.
     let mut k = 0;
-    while k < 3 {
+    while k < 2 {
         let dr = (mul_u32(d, r) >> 31) as u32; // D r in U1F31 (about 2^31)
         let t = (1u64 << 32) - dr as u64; // 2 - D r in U1F31, positive
         r = (mul_u32(r, t as u32) >> 31) as u32;
@@ -224,6 +238,21 @@ mod tests {
             let e = (1i64 << 62) - d as i64 * r;
             assert!(-(d as i64) <= 2 * e && 2 * e < d as i64, "d = {d}");
             d += (1 << 31) / 4096 + 7;
+        }
+        // And a million random mantissas, the ends of every table interval
+        // among them.
+        let mut rng = crate::test_rng::Rng(0x6a09_e667_f3bc_c909);
+        for k in 0..1_000_000u32 {
+            let r = rng.next() as u32;
+            let d = if k < 64 {
+                (1 << 31) + (k / 2) * (1 << 26) - (k % 2)
+            } else {
+                r | 1 << 31
+            };
+            let d = d.max(1 << 31);
+            let r = i64::from(recip_mantissa(d));
+            let e = (1i64 << 62) - i64::from(d) * r;
+            assert!(-i64::from(d) <= 2 * e && 2 * e < i64::from(d), "d = {d}");
         }
         // 2^62 / (2^32 - 1) = 2^30 + 1/4 + ...: rounds down to 2^30.
         assert_eq!(recip_mantissa(u32::MAX), 1 << 30);
