@@ -2,7 +2,8 @@
 
 use fixel::pipeline::{DrawOptions, MeshDraw, MeshPass, VertexSlot};
 use fixel::raster::DepthMode;
-use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ};
+use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ, Target};
+use zerocopy::FromZeros;
 
 use super::{Rendered, SUBPIXEL_BITS};
 use crate::scene::{MethodSpec, SceneError, World};
@@ -43,10 +44,15 @@ pub(super) fn render_world_with<M: Interpolation>(
     options: impl Fn(usize) -> DrawOptions,
 ) -> Result<Rendered, SceneError> {
     let (width, height) = (world.width, world.height);
-    let mut pixels =
-        vec![RgbaZ::cleared(world.background); usize::from(width) * usize::from(height)];
+    // Zeroed by the allocator (fresh pages cost no stores), then cleared
+    // by the core's word fill, as a firmware clears its frame: a vector
+    // of cleared pixels would be stored pixel by pixel.
+    let n = usize::from(width) * usize::from(height);
+    let mut pixels = RgbaZ::new_vec_zeroed(n)
+        .map_err(|_| SceneError::new("", format!("no memory for {n} pixels")))?;
     let mut frame = FrameBuf::new(&mut pixels, width, height)
         .map_err(|e| SceneError::new("", e.to_string()))?;
+    frame.clear(world.background);
     let camera = world
         .core_camera()
         .map_err(|e| SceneError::new("camera", e.to_string()))?;
