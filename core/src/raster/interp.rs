@@ -127,6 +127,15 @@ pub trait Stepper: Copy + core::fmt::Debug {
     fn step_y(&mut self);
     /// `k` samples right (left if negative).
     fn advance(&mut self, k: i32);
+    /// `rows` samples down, then `k` right: `rows` steps down and an
+    /// advance, in one go where the steps add exactly.
+    #[inline(always)]
+    fn move_by(&mut self, k: i32, rows: u16) {
+        for _ in 0..rows {
+            self.step_y();
+        }
+        self.advance(k);
+    }
     /// Whether [`value`](Self::value), a depth in `0..=65535` at a
     /// covered sample, is below `stored`: the depth test.
     #[inline(always)]
@@ -158,6 +167,15 @@ pub trait Attributes: Copy {
     fn step_y(&mut self);
     /// `k` samples right (left if negative).
     fn advance(&mut self, k: i32);
+    /// `rows` samples down, then `k` right (the cursor's move to the next
+    /// span's first sample).
+    #[inline(always)]
+    fn move_by(&mut self, k: i32, rows: u16) {
+        for _ in 0..rows {
+            self.step_y();
+        }
+        self.advance(k);
+    }
 }
 
 impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
@@ -176,6 +194,11 @@ impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
     fn advance(&mut self, k: i32) {
         self.0.advance(k);
         self.1.iter_mut().for_each(|c| c.advance(k));
+    }
+    #[inline(always)]
+    fn move_by(&mut self, k: i32, rows: u16) {
+        self.0.move_by(k, rows);
+        self.1.iter_mut().for_each(|c| c.move_by(k, rows));
     }
 }
 
@@ -446,6 +469,16 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
     #[inline(always)]
     fn advance(&mut self, k: i32) {
         self.acc += self.dx.times(k);
+    }
+    /// Two products: `rows dy` and `k dx` are each the difference of two
+    /// accumulators of the rectangle (the cursor's sample and one below
+    /// it, one beside it), and so is their sum, which lies within the
+    /// word's limits as the accumulators do.
+    #[inline(always)]
+    fn move_by(&mut self, k: i32, rows: u16) {
+        let mut d = self.dy.times(i32::from(rows));
+        d += self.dx.times(k);
+        self.acc += d;
     }
     /// `floor(acc / 2^F) < s` is `acc < s 2^F` for an integer `s`: the
     /// stored depth is shifted instead of the accumulator, which leaves
