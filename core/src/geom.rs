@@ -161,19 +161,33 @@ impl Affine {
         ])
     }
 
-    /// Coordinate `i` of [`Affine::point16_raw`]: in 64-bit words (below),
-    /// or for sums that leave them, exactly in `i128` (each `e_j p_j`
-    /// below `2^94`, the sum and the translation below `2^97`, times
-    /// `2^16` below `2^113`: no overflow). The same integer either way.
+    /// Coordinate `i` of [`Affine::point16_raw`]: on 32-bit targets in
+    /// 64-bit words ([`Affine::row16_words`]), or for sums that leave them
+    /// exactly in `i128` ([`Affine::row16_wide`]); on 64-bit hosts, where
+    /// an `i64 x i32 -> i128` product is two native multiplies, in `i128`.
+    /// The same integer either way (tested on the host).
     #[inline(always)]
     pub(crate) fn row16_raw(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
-        self.row16_words(i, p).or_else(|| {
-            let mut s = i128::from(self.at(i, 3)) << 16;
-            for (j, &c) in p.iter().enumerate() {
-                s += mul_i64_i32(self.at(i, j), c);
-            }
-            round_raw(s << 16)
-        })
+        #[cfg(target_pointer_width = "64")]
+        {
+            self.row16_wide(i, p)
+        }
+        #[cfg(not(target_pointer_width = "64"))]
+        {
+            self.row16_words(i, p).or_else(|| self.row16_wide(i, p))
+        }
+    }
+
+    /// [`Affine::row16_raw`] in `i128`: each `e_j p_j` below `2^94`, the
+    /// sum and the translation below `2^97`, times `2^16` below `2^113`:
+    /// no overflow.
+    #[inline(always)]
+    fn row16_wide(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
+        let mut s = i128::from(self.at(i, 3)) << 16;
+        for (j, &c) in p.iter().enumerate() {
+            s += mul_i64_i32(self.at(i, j), c);
+        }
+        round_raw(s << 16)
     }
 
     /// [`Affine::row16_raw`] from `i32 x i32 -> i64` products, `None` when
@@ -193,6 +207,7 @@ impl Affine {
     /// the last two additions can leave `i64`, and they are checked. With
     /// `|h_j| <= |e_j| 2^-32 + 1`, none does when `sum_j |e_j| 2^15 + 3
     /// 2^47 + |t| < 2^63`.
+    #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
     #[inline(always)]
     fn row16_words(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
         let (mut high, mut low, mut rest) = (0i64, 0i64, 0i64);
@@ -349,6 +364,9 @@ mod tests {
             let p = [0; 3].map(|_: i32| coords[pick(coords.len())]);
             let exact = wide(&m, &p);
             assert_eq!(m.row16_raw(0, &p), exact, "{m:?} {p:?}");
+            // The 32-bit targets' form, on the host too.
+            let words = m.row16_words(0, &p).or_else(|| m.row16_wide(0, &p));
+            assert_eq!(words, exact, "{m:?} {p:?}");
             if let Some(v) = m.row16_words(0, &p) {
                 assert_eq!(Some(v), exact, "{m:?} {p:?}");
                 agree += 1;
