@@ -180,8 +180,10 @@ impl Affine {
 
     /// [`Affine::row16_raw`] in `i128`: each `e_j p_j` below `2^94`, the
     /// sum and the translation below `2^97`, times `2^16` below `2^113`:
-    /// no overflow.
-    #[inline(always)]
+    /// no overflow. Inlined on 64-bit hosts only: on the 32-bit targets it
+    /// is the rare fallback, one copy in flash.
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
+    #[cfg_attr(not(target_pointer_width = "64"), inline(never))]
     fn row16_wide(&self, i: usize, p: &[i32; 3]) -> Option<i64> {
         let mut s = i128::from(self.at(i, 3)) << 16;
         for (j, &c) in p.iter().enumerate() {

@@ -127,8 +127,12 @@ pub trait Stepper: Copy + core::fmt::Debug {
     fn step_y(&mut self);
     /// `k` samples right (left if negative).
     fn advance(&mut self, k: i32);
+    /// Whether [`Stepper::move_by`] moves in one go (steps that add
+    /// exactly); otherwise the traversal steps down row by row (an
+    /// exact stepper's carries), as `move_by` would.
+    const MOVES_AT_ONCE: bool = false;
     /// `rows` samples down, then `k` right: `rows` steps down and an
-    /// advance, in one go where the steps add exactly.
+    /// advance.
     #[inline(always)]
     fn move_by(&mut self, k: i32, rows: u16) {
         for _ in 0..rows {
@@ -167,6 +171,9 @@ pub trait Attributes: Copy {
     fn step_y(&mut self);
     /// `k` samples right (left if negative).
     fn advance(&mut self, k: i32);
+    /// Whether [`Attributes::move_by`] moves in one go: all the steppers'
+    /// [`Stepper::MOVES_AT_ONCE`].
+    const MOVES_AT_ONCE: bool = false;
     /// `rows` samples down, then `k` right (the cursor's move to the next
     /// span's first sample).
     #[inline(always)]
@@ -180,6 +187,7 @@ pub trait Attributes: Copy {
 
 impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
     const UNROLL: bool = Z::UNROLL && C::UNROLL;
+    const MOVES_AT_ONCE: bool = Z::MOVES_AT_ONCE && C::MOVES_AT_ONCE;
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();
@@ -470,6 +478,7 @@ impl<Q: Word, const BITS: u32> Stepper for FastStep<Q, BITS> {
     fn advance(&mut self, k: i32) {
         self.acc += self.dx.times(k);
     }
+    const MOVES_AT_ONCE: bool = true;
     /// Two products: `rows dy` and `k dx` are each the difference of two
     /// accumulators of the rectangle (the cursor's sample and one below
     /// it, one beside it), and so is their sum, which lies within the

@@ -323,9 +323,20 @@ impl<C: Column> Traversal<C> {
             }
             if (!self.has_flat || self.flat_e >= 0) && first <= last {
                 // Down to this row (the cursor never lies below it), then
-                // along it.
-                cursor.move_by(first - self.cursor_x.get(), y - self.cursor_y);
-                (self.cursor_x, self.cursor_y) = (C::of(first), y);
+                // along it: in one go for steppers that can, else a row at
+                // a time (a counted loop there is unrolled into more
+                // flash, for no fewer instructions).
+                if A::MOVES_AT_ONCE {
+                    cursor.move_by(first - self.cursor_x.get(), y - self.cursor_y);
+                    self.cursor_y = y;
+                } else {
+                    while self.cursor_y < y {
+                        cursor.step_y();
+                        self.cursor_y += 1;
+                    }
+                    cursor.advance(first - self.cursor_x.get());
+                }
+                self.cursor_x = C::of(first);
                 // first..=last lies in x0..=x1, inside the row.
                 span(
                     &mut target.frame_row_mut(y)[first as usize..=last as usize],
