@@ -50,16 +50,28 @@ pub(crate) fn fill(pixels: &mut [RgbaZ], value: RgbaZ) {
     tail.fill(value);
     // Three values, not an array in memory: kept in registers.
     let [a, b, c] = pair_words(value);
-    // With the count given, not found by a division (the M0 has no divider).
-    match <[[u32; 3]]>::mut_from_prefix_with_elems(body.as_mut_bytes(), pairs) {
+    // Eight pixels (48 bytes) at a time, then the pairs left: the groups
+    // of twelve words are three 16-byte stores on x86-64, and the loop the
+    // Cortex-M cores unroll four times anyway. The counts are given, not
+    // found by a division (the M0 has no divider).
+    let (eights, rest) = body.split_at_mut(8 * (pairs / 4));
+    match <[[u32; 12]]>::mut_from_prefix_with_elems(eights.as_mut_bytes(), pairs / 4) {
+        Ok((groups, _)) => {
+            for g in groups {
+                *g = [a, b, c, a, b, c, a, b, c, a, b, c];
+            }
+        }
+        // Not reached (the body is word-aligned and holds the groups);
+        // filled all the same.
+        Err(_) => eights.fill(value),
+    }
+    match <[[u32; 3]]>::mut_from_prefix_with_elems(rest.as_mut_bytes(), pairs % 4) {
         Ok((groups, _)) => {
             for g in groups {
                 *g = [a, b, c];
             }
         }
-        // Not reached (the body is word-aligned and holds the pairs);
-        // filled all the same.
-        Err(_) => body.fill(value),
+        Err(_) => rest.fill(value),
     }
 }
 
