@@ -74,6 +74,7 @@ use crate::camera::{CameraError, Projection};
 use crate::geom::Affine;
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
+use crate::num::mul_u32;
 use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
@@ -232,38 +233,28 @@ pub struct DrawStats {
     pub drawn: usize,
 }
 
-/// `floor((2 (a + b + c) + 3) / 6)`, the mean of three `i64` rounded to
-/// nearest (ties up), exactly, without an `i128` division (a long software
-/// division on a Cortex-M0): with `v = 6 q_v + r_v` (`r_v` in `0..6`, by
-/// one reciprocal), `2 (a + b + c) + 3 = 12 (q_a + q_b + q_c) + 2 (r_a +
-/// r_b + r_c) + 3`, so the mean is `2 (q_a + q_b + q_c) + floor((2 (r_a +
-/// r_b + r_c) + 3) / 6)`. Each `|q| <= 2^63 / 6 + 1`, their sum below
-/// `2^62 + 3`; doubled, it can pass `i64` by a few units (three values
-/// near `i64::MIN`), but the mean lies among the three, an `i64`, so the
-/// last two steps wrap: exact modulo `2^64`, they give it. Values below
-/// `2^60` (every view-space coordinate in practice) take one division of
-/// the doubled sum instead of four.
-fn centroid(v: [i64; 3]) -> i64 {
-    // The reciprocal of 6, taken at compile time (6 > 0: never `None`).
-    const SIX: crate::num::Divisor = match crate::num::Divisor::new(6) {
-        Some(six) => six,
-        None => panic!("6 is not zero"),
-    };
-    let six = SIX;
-    // One division where the doubled sum fits an i64, as view-space
-    // coordinates always do: each below 2^60 in magnitude, the sum below
-    // 3 2^60 and twice it plus 3 below 2^63.
-    if v.iter().all(|x| x.unsigned_abs() < 1 << 60) {
-        return six.div_floor(2 * (v[0] + v[1] + v[2]) + 3).0;
-    }
-    let (mut q, mut r) = (0i64, 0i64);
-    for x in v {
-        let (qx, rx) = six.div_floor(x);
-        q += qx;
-        r += i64::from(rx);
-    }
-    // 2 r + 3 in 3..=33.
-    q.wrapping_mul(2).wrapping_add(six.div_floor(2 * r + 3).0)
+/// `floor((2 (a + b + c) + 3) / 6) = floor((a + b + c + 1) / 3)`, the
+/// mean of three `i32` rounded to nearest (ties up), exactly, in 32-bit
+/// words and one `u32 x u32 -> u64` product (a 64-bit division is a long
+/// software one on a Cortex-M0). With `w = a + b + c + 1 + 3 2^31` in `1
+/// ..= 3 2^32 - 2` (non-negative, and the offset a multiple of 3) and `2^32
+/// = 3 T + 1` (`T = floor(2^32 / 3)`): `w = w_h 2^32 + w_l` gives
+/// `floor(w / 3) = w_h T + floor((w_h + w_l) / 3)`, and the same once
+/// more for `z = w_h + w_l <= 2^32 + 2` (`z_h <= 1`, `z_l <= 2` when `z_h =
+/// 1`) leaves a `u32` to divide by 3, `floor(x 0xAAAA_AAAB 2^-33)` for
+/// every `u32 x`. The mean is `floor(w / 3) - 2^31`, below `2^32 - 2^31`.
+fn centroid(v: [i32; 3]) -> i32 {
+    // floor(2^32 / 3).
+    const THIRD: u32 = 1_431_655_765;
+    let div3 = |x: u32| (mul_u32(x, 0xAAAA_AAAB) >> 33) as u32;
+    // |a + b + c + 1| <= 3 2^31: the offset sum lies in 1..=3 2^32 - 2.
+    let w = (i64::from(v[0]) + i64::from(v[1]) + i64::from(v[2]) + 1 + (3 << 31)) as u64;
+    let (wh, wl) = ((w >> 32) as u32, w as u32);
+    let z = u64::from(wh) + u64::from(wl);
+    let (zh, zl) = ((z >> 32) as u32, z as u32);
+    // floor(w / 3) < 2^32: each part, and their sum, a u32.
+    let q = wh * THIRD + zh * THIRD + div3(zh + zl);
+    q.wrapping_sub(1 << 31) as i32
 }
 
 /// One primitive ready for the rasterizer: a mesh triangle, or a piece of
@@ -597,9 +588,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             self.position(idx[2])?,
         ];
         let n = self.tf.face_normal(&p);
-        // The mean of three i32 lies among them: an i32.
-        let c =
-            core::array::from_fn(|k| centroid([p[0][k], p[1][k], p[2][k]].map(i64::from)) as i32);
+        let c = core::array::from_fn(|k| centroid([p[0][k], p[1][k], p[2][k]]));
         let c = self.tf.light_point(&c)?;
         Some(shade::intensity(&self.shader, self.kernel, n, c))
     }
@@ -1069,36 +1058,39 @@ mod tests {
     #[test]
     fn centroids_are_exact() {
         let ends = [
-            i64::MIN,
-            i64::MIN + 1,
-            -(1 << 60),
-            -(1 << 60) + 1,
+            i32::MIN,
+            i32::MIN + 1,
+            i32::MIN + 2,
+            -(1 << 30),
             -7,
             -6,
             -5,
+            -3,
+            -2,
             -1,
             0,
             1,
             2,
+            3,
             5,
             6,
             7,
-            (1 << 60) - 1,
-            1 << 60,
-            i64::MAX - 1,
-            i64::MAX,
+            1 << 30,
+            i32::MAX - 2,
+            i32::MAX - 1,
+            i32::MAX,
         ];
         let mut rng = crate::test_rng::Rng(0x2545_f491_4f6c_dd1d);
-        let mut values: heapless::Vec<i64, 64> = ends.iter().copied().collect();
+        let mut values: heapless::Vec<i32, 64> = ends.iter().copied().collect();
         while !values.is_full() {
             let x = rng.next();
-            let _ = values.push((x as i64) >> (x % 63));
+            let _ = values.push((x as i32) >> (x % 31));
         }
         for &a in &values {
             for &b in &values {
                 for &c in &values {
                     let s = i128::from(a) + i128::from(b) + i128::from(c);
-                    let want = (2 * s + 3).div_euclid(6) as i64;
+                    let want = (2 * s + 3).div_euclid(6) as i32;
                     assert_eq!(centroid([a, b, c]), want, "{a} {b} {c}");
                 }
             }
