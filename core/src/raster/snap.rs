@@ -26,15 +26,15 @@ pub(crate) struct SubPoint {
 /// `v` in units of `2^-s` pixel, rounded to nearest with ties towards
 /// positive infinity: `floor(v * 2^s + 1/2)`.
 ///
-/// `s` is in `4..=8`. Widening to i64 keeps the half-unit addition from
-/// overflowing at the top of the `I16F16` range; the result is below `2^23`
-/// in magnitude.
+/// `s` is in `4..=8`; the result is below `2^23` in magnitude. In `i32`:
+/// `floor((b + 2^(k-1)) / 2^k) = floor((floor(b / 2^(k-1)) + 1) / 2)`, and
+/// the floor by `2^(k-1)` (at least `2^7`) leaves room for the one added,
+/// where the half-unit addition itself could overflow at the top of the
+/// `I16F16` range (a 64-bit sum and shift are library calls on the M0).
 #[inline(always)]
 pub(crate) fn snap(v: I16F16, s: u32) -> i32 {
     let shift = 16 - s;
-    let bits = i64::from(v.to_bits());
-    // |bits + half| < 2^31 + 2^11, shifted right by at least 8: fits i32.
-    ((bits + (1 << (shift - 1))) >> shift) as i32
+    ((v.to_bits() >> (shift - 1)) + 1) >> 1
 }
 
 /// Snaps `(x, y)` and moves it relative to the center `(cx, cy)` (subpixel
@@ -53,6 +53,28 @@ mod tests {
 
     fn fx(v: f32) -> I16F16 {
         I16F16::from_num(v)
+    }
+
+    /// The `i32` form is the widened sum's, at the ends of the range and
+    /// around every tie.
+    #[test]
+    fn snaps_in_i32_as_in_i64() {
+        for s in 4..=8 {
+            let shift = 16 - s;
+            let check = |b: i32| {
+                let want = ((i64::from(b) + (1 << (shift - 1))) >> shift) as i32;
+                assert_eq!(snap(I16F16::from_bits(b), s), want, "{b} s={s}");
+            };
+            for b in [i32::MIN, i32::MIN + 1, -1, 0, 1, i32::MAX - 1, i32::MAX] {
+                check(b);
+            }
+            for k in -4096..4096 {
+                let tie = (k << shift) + (1 << (shift - 1));
+                for d in -1..=1 {
+                    check(tie + d);
+                }
+            }
+        }
     }
 
     #[test]
