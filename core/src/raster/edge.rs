@@ -1,7 +1,6 @@
 //! Edge functions and the top-left fill rule.
 
 use super::snap::SubPoint;
-use crate::num::mul_i32;
 
 /// The edge function of the directed edge `a -> b`, biased by the fill rule
 /// and ready to step across pixels.
@@ -51,10 +50,14 @@ impl Edge {
 pub(crate) fn eval(a: SubPoint, b: SubPoint, p: SubPoint) -> i32 {
     // All three points lie in the guard band widened by one pixel, so `E` is
     // twice the area of a triangle in a square of side below 2^15 + 2^8 and
-    // stays below 2^31. Each product alone can reach 2^30 and their difference 2^31, so they are
-    // formed in i64 and the exact difference narrowed.
-    let e = mul_i32(b.x - a.x, p.y - a.y) - mul_i32(b.y - a.y, p.x - a.x);
-    e as i32
+    // stays below 2^31 in magnitude. Each product alone can reach 2^30 and
+    // their difference could pass an i32 on the way, so both are formed
+    // modulo 2^32 (wrapping): the exact difference lies in i32, so the
+    // residue is the difference itself. Two 32-bit multiplies (MULS on
+    // the M0), no 64-bit product.
+    (b.x - a.x)
+        .wrapping_mul(p.y - a.y)
+        .wrapping_sub((b.y - a.y).wrapping_mul(p.x - a.x))
 }
 
 /// Twice the signed area of the triangle `(a, b, c)`: positive when the
@@ -62,4 +65,44 @@ pub(crate) fn eval(a: SubPoint, b: SubPoint, p: SubPoint) -> i32 {
 /// the guard band.
 pub(crate) fn area2(a: SubPoint, b: SubPoint, c: SubPoint) -> i32 {
     eval(a, b, c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::snap::GUARD;
+
+    /// The wrapping products give the exact edge function for points of
+    /// the guard band widened by one pixel (`2^8` units at most), at its
+    /// corners and inside.
+    #[test]
+    fn edge_functions_are_exact_in_the_widened_band() {
+        let lo = -GUARD - (1 << 8);
+        let hi = GUARD - 1 + (1 << 8);
+        let ends = [lo, lo + 1, -1, 0, 1, hi - 1, hi];
+        let wide = |a: SubPoint, b: SubPoint, p: SubPoint| {
+            i64::from(b.x - a.x) * i64::from(p.y - a.y)
+                - i64::from(b.y - a.y) * i64::from(p.x - a.x)
+        };
+        let mut rng = crate::test_rng::Rng(0x0123_4567_89ab_cdef);
+        let mut pick = move || {
+            let r = rng.next();
+            if r % 2 == 0 {
+                ends[(r >> 8) as usize % ends.len()]
+            } else {
+                lo + ((r >> 8) % (hi - lo + 1) as u64) as i32
+            }
+        };
+        for _ in 0..200_000 {
+            let mut point = || SubPoint {
+                x: pick(),
+                y: pick(),
+            };
+            let (a, b, p) = (point(), point(), point());
+            let e = wide(a, b, p);
+            // Twice the area of a triangle in the widened band: below 2^31.
+            assert!(e.unsigned_abs() < 1 << 31, "{a:?} {b:?} {p:?}");
+            assert_eq!(i64::from(eval(a, b, p)), e, "{a:?} {b:?} {p:?}");
+        }
+    }
 }
