@@ -40,8 +40,7 @@ impl Rsqrt {
 /// Relative error at most `3 * 2^-31`: `s` is scaled by an even power of two
 /// into `M` in [1, 4) and `M` rounded to 32 bits (relative 2^-31, so 2^-32
 /// on the root); a 48-entry table gives 6 bits, three Newton steps
-/// `r (3 - M r^2) / 2` (the first in 16-bit halves) reach 2^-40 before
-/// rounding, and the last step's
+/// `r (3 - M r^2) / 2` reach 2^-42 before rounding, and the last step's
 /// three roundings add at most 2^-31 + 2^-32 + 2^-33. No division.
 ///
 /// ```
@@ -212,8 +211,7 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // m >> 58 is i = floor(16 M) in [16, 63].
     let mut r = GUESS[(m >> 58) as usize - 16];
     // Newton: r' = r (3 - M r^2) / 2; relative error e -> -(3/2) e^2 - e^3/2:
-    // 2^-6 -> 2^-11.4 -> 2^-21.8 -> 2^-42 (2^-10.5, 2^-20.4 and 2^-40
-    // for three steps, the first in 16-bit halves).
+    // 2^-6 -> 2^-11.4 -> 2^-21.8 -> 2^-42.
     // Bounds: r <= 2^31 (1 + 2^-6) throughout (Newton approaches 1/sqrt(M)
     // <= 1 from below, plus rounding), so r < 2^32 and r^2 < 2^63; r2 < 2^31
     // (1 + 2^-5) and mm < 2^32, so t < 2^32 (M r^2 is within 2^-4 of 1);
@@ -221,26 +219,6 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // below 2^64, and each rounding half (2^30) keeps the sum below 2^64.
     let steps = STEPS.clamp(1, 3);
     let mut k = 0;
-    if steps == 3 {
-        // The first of three steps in 16-bit halves, 32-bit products
-        // (MULS on the M0, where a u32 x u32 -> u64 product is four): r16
-        // = floor(r 2^-16) (U1F15, below 2^15 (1 + 2^-6)), m16 = floor(mm
-        // 2^-16) (U2F14, in [2^14, 2^16)), r2 = r16^2 in U1F15 (below 2^16),
-        // t = m16 r2 in U2F14 (within 2^-4 of 2^14: the product below
-        // 2^30), h = 3 2^14 - t (the U1F15 raw value of (3 - M r^2) / 2,
-        // below 2^15 (1 + 2^-5)) and r16 h in U2F30, below 2^31, the new r
-        // in U1F31 once doubled. The four truncations (each at most
-        // 2^-14 relative) leave the step's error below 2^-10.5 instead of
-        // 2^-11.4; the two full steps take it to 2^-20.4 and 2^-40, still
-        // far below the last step's roundings. One and two steps (the
-        // knobs) keep their full first step and bounds.
-        let (r16, m16) = (r >> 16, mm >> 16);
-        let r2 = (r16 * r16) >> 15;
-        let t = (m16 * r2) >> 15;
-        let h = (3u32 << 14) - t;
-        r = (r16 * h) << 1;
-        k = 1;
-    }
     while k < steps {
         let r2 = ((mul_u32(r, r) + (1 << 30)) >> 31) as u32; // r^2 in U1F31
         let t = ((mul_u32(mm, r2) + (1 << 30)) >> 31) as u32; // M r^2 in U2F30
