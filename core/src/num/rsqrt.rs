@@ -4,7 +4,7 @@
 use fixed::types::{I16F16, I2F30, U1F31};
 
 use super::bits::{bit_length_i128, bit_length_i64, lz64};
-use super::wide::{mul_u32, shr_i64};
+use super::wide::{mul_u32, shl_u64, shr_i64};
 
 /// `1 / sqrt(s)` as a mantissa and a power of two: `mantissa * 2^exp`.
 ///
@@ -68,7 +68,7 @@ pub fn rsqrt_steps<const STEPS: u32>(s: u64) -> Option<Rsqrt> {
     // in [2^62, 2^64), M = m 2^-62 in [1, 4), k in [0, 31]. Then
     // 1/sqrt(s) = 2^k / (sqrt(M) 2^31) = (1/sqrt(M)) 2^(k - 31).
     let k = lz64(s) / 2;
-    let m = s << (2 * k);
+    let m = shl_u64(s, 2 * k);
     Some(Rsqrt {
         mantissa: U1F31::from_bits(rsqrt_mantissa_steps::<STEPS>(m)),
         exp: k as i32 - 31,
@@ -132,7 +132,7 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
         return None;
     }
     let k = lz64(s) / 2;
-    let r = rsqrt_mantissa_steps::<STEPS>(s << (2 * k));
+    let r = rsqrt_mantissa_steps::<STEPS>(shl_u64(s, 2 * k));
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;

@@ -161,6 +161,37 @@ fn shr_i64_split(v: i64, s: u32) -> i64 {
     }
 }
 
+/// `v 2^l` modulo `2^64` for `l` in `0..64`, by 32-bit shifts of the
+/// words on every target (a variable 64-bit shift is a library call on a
+/// Cortex-M0).
+#[inline(always)]
+pub(crate) fn shl_u64(v: u64, l: u32) -> u64 {
+    let (hi, lo) = ((v >> 32) as u32, v as u32);
+    let (hi, lo) = if l >= 32 {
+        // l - 32 in 0..32.
+        (lo << (l - 32), 0)
+    } else if l == 0 {
+        (hi, lo)
+    } else {
+        // 1 <= l <= 31: both shifts in range.
+        ((hi << l) | (lo >> (32 - l)), lo << l)
+    };
+    (u64::from(hi) << 32) | u64::from(lo)
+}
+
+/// `v 2^l` for `l` in `0..63`, or `None` when it leaves `i64`: the bits
+/// shifted out must all equal the sign bit, `floor(v / 2^(63 - l))` zero
+/// or minus one. By 32-bit shifts of the words on every target (the
+/// variable 64-bit shifts are library calls on a Cortex-M0).
+#[inline(always)]
+pub(crate) fn shl_i64_checked(v: i64, l: u32) -> Option<i64> {
+    let top = shr_i64(v, 63 - l);
+    if top != 0 && top != -1 {
+        return None;
+    }
+    Some(shl_u64(v as u64, l) as i64)
+}
+
 /// `floor(v / 2^s)` for `s` in `0..64` and a quotient below `2^32`, by
 /// 32-bit shifts of `v`'s words on every target (one or two shifts and an
 /// `OR`; a variable shift of a `u64` is a library call on a Cortex-M0).
@@ -330,6 +361,36 @@ mod tests {
     /// The 16-bit products are the wide ones, over the ends of both ranges.
     /// The low word of a shift is the shift, for every shift and
     /// quotients up to the top of the word.
+    /// Checked left shifts by words are the wide ones, at the ends of the
+    /// range and around every overflow threshold.
+    #[test]
+    fn checked_left_shifts_are_exact() {
+        let mut rng = crate::test_rng::Rng(0x1234_5678_9abc_def1);
+        for l in 0..63u32 {
+            let edge = 1i64 << (62 - l);
+            let mut values = [
+                i64::MIN,
+                i64::MIN + 1,
+                -1,
+                0,
+                1,
+                i64::MAX,
+                edge - 1,
+                edge,
+                -edge,
+                -edge - 1,
+            ];
+            for _ in 0..2_000 {
+                values[0] = rng.next() as i64 >> (rng.next() % 64);
+                for &v in &values {
+                    let want = i64::try_from(i128::from(v) << l).ok();
+                    assert_eq!(shl_i64_checked(v, l), want, "{v} << {l}");
+                    assert_eq!(shl_u64(v as u64, l), (v as u64) << l, "{v} << {l}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn low_words_of_shifts_are_exact() {
         let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);

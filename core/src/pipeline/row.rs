@@ -4,7 +4,7 @@
 //! that a vertex takes three `i32 x i32 -> i64` products a row. The screen
 //! map and the lighting point of the vertex stage are made of them.
 
-use crate::num::{mul_i32, shr_i64};
+use crate::num::{mul_i32, shl_i64_checked, shr_i64};
 
 /// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
 /// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
@@ -219,7 +219,7 @@ fn fixed(r: &Row, p: &[i32; 3]) -> Option<i64> {
         if l >= 63 {
             return (v == 0).then_some(0);
         }
-        let up = v << l;
-        (up >> l == v).then_some(up)
+        // By words, checked (the usual case for view coordinates).
+        shl_i64_checked(v, l)
     }
 }

@@ -6,7 +6,7 @@ use fixed::types::{I16F16, I2F30};
 use super::row::AffineRows;
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::{bit_length_i128, bit_length_i64, mul_i32, normalize_i64};
+use crate::num::{bit_length_i128, bit_length_i64, mul_i32, normalize_i64, shr_i64};
 
 /// A vertex after the vertex stage, with everything later stages
 /// interpolate. Clipping makes new ones by interpolating every field
@@ -185,7 +185,12 @@ impl Transforms {
         let (a, b): ([i64; 3], [i64; 3]) = (edge(1), edge(2));
         // Each edge below 2^32 in magnitude; after the shift below 2^31.
         let k = bit_length_i64(&[a[0], a[1], a[2], b[0], b[1], b[2]]).saturating_sub(31);
-        let (a, b) = (a.map(|c| (c >> k) as i32), b.map(|c| (c >> k) as i32));
+        // Shifts by words (`shr_i64`: a variable 64-bit shift is a library
+        // call on the M0).
+        let (a, b) = (
+            a.map(|c| shr_i64(c, k) as i32),
+            b.map(|c| shr_i64(c, k) as i32),
+        );
         let m = mul_i32;
         let c = [
             m(a[1], b[2]) - m(a[2], b[1]),
@@ -193,7 +198,7 @@ impl Transforms {
             m(a[0], b[1]) - m(a[1], b[0]),
         ];
         let k = bit_length_i64(&c).saturating_sub(31);
-        self.transform_normal(c.map(|c| (c >> k) as i32), self.mirror)
+        self.transform_normal(c.map(|c| shr_i64(c, k) as i32), self.mirror)
     }
 }
 
