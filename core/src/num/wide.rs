@@ -161,11 +161,24 @@ fn shr_i64_split(v: i64, s: u32) -> i64 {
     }
 }
 
-/// `v 2^l` modulo `2^64` for `l` in `0..64`, by 32-bit shifts of the
-/// words on every target (a variable 64-bit shift is a library call on a
-/// Cortex-M0).
+/// `v 2^l` modulo `2^64` for `l` in `0..64`: on a Cortex-M0 by 32-bit
+/// shifts of the words (a variable 64-bit shift is a library call there),
+/// elsewhere natively.
 #[inline(always)]
 pub(crate) fn shl_u64(v: u64, l: u32) -> u64 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        shl_u64_split(v, l)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        v << l
+    }
+}
+
+/// [`shl_u64`] by words.
+#[inline(always)]
+fn shl_u64_split(v: u64, l: u32) -> u64 {
     let (hi, lo) = ((v >> 32) as u32, v as u32);
     let (hi, lo) = if l >= 32 {
         // l - 32 in 0..32.
@@ -181,8 +194,8 @@ pub(crate) fn shl_u64(v: u64, l: u32) -> u64 {
 
 /// `v 2^l` for `l` in `0..63`, or `None` when it leaves `i64`: the bits
 /// shifted out must all equal the sign bit, `floor(v / 2^(63 - l))` zero
-/// or minus one. By 32-bit shifts of the words on every target (the
-/// variable 64-bit shifts are library calls on a Cortex-M0).
+/// or minus one. By [`shr_i64`] and [`shl_u64`] (by words on a Cortex-M0,
+/// where the variable 64-bit shifts are library calls).
 #[inline(always)]
 pub(crate) fn shl_i64_checked(v: i64, l: u32) -> Option<i64> {
     let top = shr_i64(v, 63 - l);
@@ -192,11 +205,25 @@ pub(crate) fn shl_i64_checked(v: i64, l: u32) -> Option<i64> {
     Some(shl_u64(v as u64, l) as i64)
 }
 
-/// `floor(v / 2^s)` for `s` in `0..64` and a quotient below `2^32`, by
-/// 32-bit shifts of `v`'s words on every target (one or two shifts and an
-/// `OR`; a variable shift of a `u64` is a library call on a Cortex-M0).
+/// `floor(v / 2^s)` for `s` in `0..64` and a quotient below `2^32`: on a
+/// Cortex-M0 by 32-bit shifts of `v`'s words (one or two shifts and an
+/// `OR`; a variable shift of a `u64` is a library call there), elsewhere
+/// natively.
 #[inline(always)]
 pub(crate) fn shr_u64_low(v: u64, s: u32) -> u32 {
+    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
+    {
+        shr_u64_low_split(v, s)
+    }
+    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
+    {
+        (v >> s) as u32
+    }
+}
+
+/// [`shr_u64_low`] by words.
+#[inline(always)]
+fn shr_u64_low_split(v: u64, s: u32) -> u32 {
     let (hi, lo) = ((v >> 32) as u32, v as u32);
     if s >= 32 {
         // s - 32 in 0..32.
@@ -386,6 +413,7 @@ mod tests {
                     let want = i64::try_from(i128::from(v) << l).ok();
                     assert_eq!(shl_i64_checked(v, l), want, "{v} << {l}");
                     assert_eq!(shl_u64(v as u64, l), (v as u64) << l, "{v} << {l}");
+                    assert_eq!(shl_u64_split(v as u64, l), (v as u64) << l, "{v} << {l}");
                 }
             }
         }
@@ -403,9 +431,15 @@ mod tests {
                     continue; // q 2^s beyond u64
                 }
                 assert_eq!(shr_u64_low(v, s), q, "{v} >> {s}");
+                assert_eq!(shr_u64_low_split(v, s), q, "{v} >> {s}");
             }
             let top = u64::MAX >> (32 - s.min(32));
             assert_eq!(u64::from(shr_u64_low(top, s)), top >> s, "{top} >> {s}");
+            assert_eq!(
+                u64::from(shr_u64_low_split(top, s)),
+                top >> s,
+                "{top} >> {s}"
+            );
         }
     }
 
