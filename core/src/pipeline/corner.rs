@@ -9,7 +9,7 @@ use super::screen::snap;
 use super::screen_map::Snapped;
 use super::vertex::ClipVertex;
 use crate::num::mul_i32;
-use crate::raster::{Position, SubPoint};
+use crate::raster::Position;
 
 /// Outcode bits 0..=5: outside `x >= -w`, `x <= w`, `y >= -w`, `y <= w`,
 /// `z >= -w` (the near plane), `z <= w`.
@@ -202,17 +202,14 @@ impl Corner {
 
 /// [`area2`] of three corners from their snapped positions relative to
 /// the target's centre (`Corner::grid`): the same integer, without the
-/// positions, by the rasterizer's own signed area. Each coordinate of a
-/// corner lies in `-2^14..2^14` (see [`Corner::set`] and
-/// [`ScreenMap::snap`](super::screen_map::ScreenMap::snap); zero for one
-/// that needs clipping), the rasterizer's guard band, where that area is
-/// two `i32` products.
+/// positions. Each coordinate of a corner lies in `-2^14..2^14` (see
+/// [`Corner::set`] and [`ScreenMap::snap`](super::screen_map::ScreenMap::snap);
+/// zero for one that needs clipping), so each difference is below `2^15`
+/// in magnitude, each product below `2^30` and their difference below
+/// `2^31`: an `i32`, two `MULS` on the M0.
 pub(crate) fn area2_grid(p: &[[i16; 2]; 3]) -> i32 {
-    let q = p.map(|[x, y]| SubPoint {
-        x: x.into(),
-        y: y.into(),
-    });
-    crate::raster::area2(q[0], q[1], q[2])
+    let d = |k: usize, i: usize| i32::from(p[k][i]) - i32::from(p[0][i]);
+    d(1, 0) * d(2, 1) - d(1, 1) * d(2, 0)
 }
 
 /// Twice the signed area of snapped positions on the grid of `2^-s` pixel,

@@ -91,13 +91,11 @@ use crate::color::Rgba;
 use crate::num::Divisor;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
-pub(crate) use edge::area2;
 use edge::{eval, Edge};
 use interp::Stepper;
 use ops::{dispatch, Pass, Writer, DEFAULT_WRITER};
 use setup::Setup;
-use snap::snap_point;
-pub(crate) use snap::SubPoint;
+use snap::{snap_point, SubPoint};
 use traverse::{traverse, Rect};
 
 /// A vertex in screen space.
