@@ -190,6 +190,18 @@ fn fit_i32(v: [i128; 3]) -> ([i32; 3], u32) {
     (v.map(|c| (c >> k) as i32), k)
 }
 
+/// [`fit_i32`] of `i64` components, in 64-bit words: the same shift and
+/// the same values (`k <= 33`).
+#[cfg(feature = "lighting")]
+#[inline]
+fn fit_i32_i64(v: [i64; 3]) -> ([i32; 3], u32) {
+    let bits = crate::num::bit_length_i64(&v);
+    let k = bits.saturating_sub(31);
+    // After the shift every component lies in [-2^31, 2^31): fits an i32.
+    let f = |c: i64| shr_i64(c, k) as i32;
+    ([f(v[0]), f(v[1]), f(v[2])], k)
+}
+
 #[cfg(feature = "lighting")]
 /// The squared length of an `i32` triple: each square at most 2^62, the
 /// sum at most `3 * 2^62 < 2^64`.
@@ -223,7 +235,7 @@ fn round30(x: i64) -> i64 {
 
 /// The products, from `crate::num` (16-bit halves on a Cortex-M0).
 #[cfg(feature = "lighting")]
-use crate::num::{mul_i32, mul_u32};
+use crate::num::{mul_i32, mul_u32, shr_i64};
 
 #[cfg(test)]
 mod tests;

@@ -10,7 +10,7 @@ use super::attenuation::{Attenuation, ATT_ONE};
 use super::lights::ViewLight;
 use super::Shader;
 #[cfg(feature = "lighting")]
-use super::{dot60, fit_i32, norm2, round30, Viewer, ONE30};
+use super::{dot60, fit_i32, fit_i32_i64, norm2, round30, Viewer, ONE30};
 #[cfg(feature = "lighting")]
 use crate::num::{mul_i64_u32, mul_u32, normalize_raw_steps, powi_unit, rsqrt_steps};
 
@@ -39,10 +39,15 @@ fn towards_point<const STEPS: u32>(
     attenuation: Attenuation,
     p: [i64; 3],
 ) -> Option<([i32; 3], u32)> {
-    // Both below 2^63 in magnitude: the difference is below 2^64, exact in i128.
-    let diff = [0, 1, 2].map(|i| i128::from(position[i]) - i128::from(p[i]));
     // v = diff 2^-k (k in [0, 34]); the shift moves V_l by at most 1 LSB.
-    let (v, k) = fit_i32(diff);
+    // In 64-bit words where the difference is an i64 (the same values).
+    let d = |i: usize| position[i].checked_sub(p[i]);
+    let (v, k) = match (d(0), d(1), d(2)) {
+        (Some(x), Some(y), Some(z)) => fit_i32_i64([x, y, z]),
+        // Both below 2^63 in magnitude: the difference is below 2^64,
+        // exact in i128.
+        _ => fit_i32([0, 1, 2].map(|i| i128::from(position[i]) - i128::from(p[i]))),
+    };
     let s = norm2(v);
     // s = 0: the light is at p and has no direction.
     let r = rsqrt_steps::<STEPS>(s)?;
@@ -179,8 +184,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Shader<'_, L, STEPS, 
         let (v_e, ne) = if !(SPEC && self.any_specular) {
             ([0; 3], 0)
         } else if local {
-            let v_e = normalize_raw_steps::<STEPS>(fit_i32(p.map(i128::from)).0)
-                .map_or([0; 3], |u| u.map(|c| -c));
+            let v_e =
+                normalize_raw_steps::<STEPS>(fit_i32_i64(p).0).map_or([0; 3], |u| u.map(|c| -c));
             (v_e, round30(dot60(n, v_e)).clamp(-(1 << 31), 1 << 31))
         } else {
             ([0, 0, ONE30], i64::from(n[2]))

@@ -505,3 +505,26 @@ mod specialized {
         }
     }
 }
+
+/// The 64-bit fit is the 128-bit one, at the ends of the range, around the
+/// powers of two where the shift changes, and at random.
+#[cfg(feature = "lighting")]
+#[test]
+fn fit_in_words_is_the_wide_fit() {
+    let mut edges = [0i64, 1, -1, i64::MAX, i64::MIN, i64::MIN + 1].to_vec();
+    for s in [30, 31, 32, 33, 40, 62] {
+        for d in [-1, 0, 1] {
+            edges.push((1i64 << s) + d);
+            edges.push(-(1i64 << s) + d);
+        }
+    }
+    let mut rng = crate::test_rng::Rng(0x243f_6a88_85a3_08d3);
+    for _ in 0..20_000 {
+        let mut c = || (rng.next() as i64) >> (rng.next() % 64);
+        edges.push(c());
+    }
+    for w in edges.windows(3) {
+        let v = [w[0], w[1], w[2]];
+        assert_eq!(fit_i32_i64(v), fit_i32(v.map(i128::from)), "{v:?}");
+    }
+}

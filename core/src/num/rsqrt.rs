@@ -136,7 +136,7 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;
-    Some(v.map(|c| {
+    let unit = |c: i32| {
         // |c| <= 2^31 and r <= 2^31: |c r| <= 2^62 fits an i64; the floor
         // of p 2^(1 - right), plus one, halved, is the rounded quotient
         // without overflow (by words: a variable 64-bit shift is a library
@@ -145,7 +145,10 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
         let p = if c < 0 { -m } else { m };
         let q = (shr_i64(p, right - 1) + 1) >> 1;
         q.clamp(-(1 << 30), 1 << 30) as i32
-    }))
+    };
+    // Written out: an array's `map` is an out-of-line call per component
+    // on a Cortex-M0.
+    Some([unit(v[0]), unit(v[1]), unit(v[2])])
 }
 
 /// The unit vector `v / |v|` of three wide integers (any common scale), as

@@ -181,16 +181,20 @@ impl Transforms {
     /// below `2^-30` of the largest component, then as
     /// [`Transforms::unit_normal`].
     pub fn face_normal(&self, p: &[[i32; 3]; 3]) -> [i32; 3] {
-        let edge = |k: usize| core::array::from_fn(|j| i64::from(p[k][j]) - i64::from(p[0][j]));
-        let (a, b): ([i64; 3], [i64; 3]) = (edge(1), edge(2));
-        // Each edge below 2^32 in magnitude; after the shift below 2^31.
-        let k = bit_length_i64(&[a[0], a[1], a[2], b[0], b[1], b[2]]).saturating_sub(31);
-        // Shifts by words (`shr_i64`: a variable 64-bit shift is a library
-        // call on the M0).
+        // Edges whose every component has a magnitude below 2^31 need no
+        // shift (the wide path's shift is 0 for them): the common case,
+        // in 32-bit words.
+        let (q, r) = (p[1], p[2]);
+        let d = |u: i32, v: i32| u.wrapping_sub(v);
         let (a, b) = (
-            a.map(|c| shr_i64(c, k) as i32),
-            b.map(|c| shr_i64(c, k) as i32),
+            [d(q[0], p[0][0]), d(q[1], p[0][1]), d(q[2], p[0][2])],
+            [d(r[0], p[0][0]), d(r[1], p[0][1]), d(r[2], p[0][2])],
         );
+        // Every component p[k][j] and p[0][j] within ±2^30 (checked on the
+        // six): each difference below 2^31 in magnitude, exact in i32.
+        let small = |c: i32| c.unsigned_abs() < 1 << 30;
+        let fits = p.iter().all(|v| small(v[0]) && small(v[1]) && small(v[2]));
+        let (a, b) = if fits { (a, b) } else { Self::wide_edges(p) };
         let m = mul_i32;
         let c = [
             m(a[1], b[2]) - m(a[2], b[1]),
@@ -199,6 +203,22 @@ impl Transforms {
         ];
         let k = bit_length_i64(&c).saturating_sub(31);
         self.transform_normal(c.map(|c| shr_i64(c, k) as i32), self.mirror)
+    }
+
+    /// The edges from `p[0]` to `p[1]` and `p[2]`, shifted right together
+    /// until every component fits an `i32`: each edge is below `2^32` in
+    /// magnitude, after the shift below `2^31`.
+    #[inline(never)]
+    fn wide_edges(p: &[[i32; 3]; 3]) -> ([i32; 3], [i32; 3]) {
+        let edge = |k: usize| core::array::from_fn(|j| i64::from(p[k][j]) - i64::from(p[0][j]));
+        let (a, b): ([i64; 3], [i64; 3]) = (edge(1), edge(2));
+        let k = bit_length_i64(&[a[0], a[1], a[2], b[0], b[1], b[2]]).saturating_sub(31);
+        // Shifts by words (`shr_i64`: a variable 64-bit shift is a library
+        // call on the M0).
+        (
+            a.map(|c| shr_i64(c, k) as i32),
+            b.map(|c| shr_i64(c, k) as i32),
+        )
     }
 }
 
