@@ -14,8 +14,10 @@
 # What is measured (keys of target/budget/budget.json):
 #
 # Keys PLATFORM.METHOD are the fast mode's frames, PLATFORM_exact.METHOD
-# the exact mode's; the micro:bit's flash holds one mode's code, so
-# m0_banded.METHOD are its exact frames (the ones it draws).
+# the exact mode's. The micro:bit's flash holds one mode's code:
+# m0_banded.METHOD come from its firmware built with `fast-reference`
+# (the fast reference scenes alone, as a product ships), m0_banded_exact
+# from its default build (every scene of the exact mode).
 #
 # - x86_64.METHOD, x86_64_exact.METHOD: valgrind's callgrind over
 #   `fixel-render SCENE --hash --mode fast|exact`, collecting only inside
@@ -29,7 +31,7 @@
 #   instructions of one reference frame under QEMU, counted by the TCG
 #   plugin scripts/qemu-icount/phase.c from the entry of the firmware's
 #   reference::frame_hash_fast or ::frame_hash (full frames) or
-#   reference::banded_hash (bands) to its return: camera and lights, the frame's (or each band's) clear,
+#   reference::banded_hash_fast or ::banded_hash (bands) to its return: camera and lights, the frame's (or each band's) clear,
 #   binning and drawing. The FNV-1a hash the firmware computes of the frame
 #   is left out: the plugin pauses the count from the entry of
 #   scene::Fnv1a::frame and ::pixels (never inlined) until they return,
@@ -48,16 +50,20 @@
 #   self) of m0_full's fast (exact) Gouraud frame,
 #   divided by the frame's covered pixels: those whose Z differs from the
 #   clear value (Z_FAR, 65535) in `fixel-render --depth` of the same frame.
-# - banded_setups_per_triangle: the entries of the rasterizer's triangle
-#   setup (fixel::raster::Rasterizer::setup, never inlined) in the
-#   micro:bit's Gouraud frame, divided by those of m0_full's exact Gouraud
-#   frame (each triangle that reaches the rasterizer set up once).
-# - microbit_stack_bytes: the micro:bit firmware's stack high-water mark
-#   over its whole run: the top of RAM (_stack_start) minus the lowest
-#   address a store instruction wrote between the end of .bss (__sheap) and
-#   the top (the plugin's memory callback; the core's own stacking of an
-#   exception frame is not an instruction, and the firmware takes none).
-#   The log names the function whose store reached it.
+# - banded_setups_per_triangle (banded_exact_setups_per_triangle): the
+#   entries of the rasterizer's triangle setup (fixel::raster::Rasterizer::
+#   setup, never inlined) in the micro:bit's fast (exact) Gouraud frame,
+#   divided by those of m0_full's fast (exact) Gouraud frame (each
+#   triangle that reaches the rasterizer set up once).
+# - microbit_stack_bytes (microbit_exact_stack_bytes): the stack high-water
+#   mark of the micro:bit's firmware built with `fast-reference` (its
+#   default build) over its whole run: the top of RAM (_stack_start) minus
+#   the lowest address a store instruction wrote between the end of .bss
+#   (__sheap) and the top (the plugin's memory callback; the core's own
+#   stacking of an exception frame is not an instruction, and the firmware
+#   takes none). The firmware keeps its band, bins and caches on the
+#   stack: the figure is all the RAM it uses but 8 bytes of .bss. The log
+#   names the function whose store reached it.
 #
 # Each key of scripts/budget.json holds `budget` (the ceiling CI holds,
 # about 1 % above the value measured when it was set, ratcheted down as
@@ -172,6 +178,7 @@ build_firmware() {
 }
 build_firmware m0_full thumbv6m-none-eabi "mps2-an386 specialize"
 build_firmware m0_banded thumbv6m-none-eabi microbit
+build_firmware m0_banded_fast thumbv6m-none-eabi "microbit fast-reference"
 build_firmware m4f_full thumbv7em-none-eabihf "mps2-an386 specialize"
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/phase.so" scripts/qemu-icount/phase.c
 
@@ -240,7 +247,11 @@ EOF
 # "NAME.MODE.METHOD TOTAL", "NAME.MODE.METHOD.hash ...", ".span", ".setups".
 measure_firmware() {
   local name=$1 machine=$2 modes=$3 elf=$out/$1.elf fn=frame_hash
-  [ "$name" != m0_banded ] || fn=banded_hash
+  [ "${name#m0_banded}" = "$name" ] || fn=banded_hash
+  # A build drawing the fast mode alone: its phases start at the fast
+  # mode's entry.
+  local first=$fn
+  [ "$modes" != fast ] || first=${fn}_fast
   local syms=$tmp/$name.syms names=$tmp/$name.names dis=$tmp/$name.dis
   # Functions: address-sorted, one per address (identical code folded by
   # the linker shares one), each ending where the next begins at the
@@ -270,12 +281,12 @@ measure_firmware() {
       }' "$dis"
   }
   local frame_at hash_at frame_ret hash_ret
-  frame_at=$(addrs "fixel_cortex_m::reference::$fn\$")
-  [ "$(wc -w <<<"$frame_at")" = 1 ] || fail "$name: no single reference::$fn in the ELF"
+  frame_at=$(addrs "fixel_cortex_m::reference::$first\$")
+  [ "$(wc -w <<<"$frame_at")" = 1 ] || fail "$name: no single reference::$first in the ELF"
   if [ "$modes" = "exact fast" ]; then
     local fast_at
-    fast_at=$(addrs "fixel_cortex_m::reference::frame_hash_fast\$")
-    [ "$(wc -w <<<"$fast_at")" = 1 ] || fail "$name: no single reference::frame_hash_fast in the ELF"
+    fast_at=$(addrs "fixel_cortex_m::reference::${fn}_fast\$")
+    [ "$(wc -w <<<"$fast_at")" = 1 ] || fail "$name: no single reference::${fn}_fast in the ELF"
     frame_at="$frame_at $fast_at"
   fi
   hash_at=$(addrs 'fixel_cortex_m::scene::Fnv1a>::(frame|pixels)')
@@ -283,7 +294,7 @@ measure_firmware() {
   frame_ret=$(returns "$frame_at")
   hash_ret=$(returns $hash_at)
   ! grep -q tail <<<"$frame_ret $hash_ret" || fail "$name: a tail call to a measured function"
-  [ -n "$frame_ret" ] || fail "$name: no call to reference::$fn"
+  [ -n "$frame_ret" ] || fail "$name: no call to reference::$first"
   local args="out=$tmp/$name.phases,syms=$syms" a
   for a in $frame_at $frame_ret; do args+=",mark=0x$a"; done
   for a in $hash_at; do args+=",pause=0x$a"; done
@@ -353,6 +364,7 @@ measure_firmware() {
 measure_firmware m0_full mps2-an386 "exact fast"
 measure_firmware m4f_full mps2-an386 "exact fast"
 measure_firmware m0_banded microbit exact stack
+measure_firmware m0_banded_fast microbit fast stack
 echo "covered_pixels.gouraud $covered" >>"$results"
 
 # --- Report -----------------------------------------------------------------
@@ -364,33 +376,36 @@ raw = {}
 for line in open(results):
     k, v = line.split()
     raw[k] = int(v)
-# Keys: PLATFORM.METHOD in the fast mode (fixel-render's default), the
-# micro:bit's in the exact mode (its flash holds one mode's code);
-# PLATFORM_exact.METHOD in the exact mode.
+# Keys: PLATFORM.METHOD in the fast mode (fixel-render's default; the
+# micro:bit's from its build with the fast reference scenes alone, whose
+# flash holds one mode's code); PLATFORM_exact.METHOD in the exact mode
+# (the micro:bit's from its default build).
 platforms = ("x86_64", "m0_full", "m0_banded", "m4f_full")
 methods = ("flat", "gouraud", "phong")
 source = {}
 for p in platforms:
     for x in methods:
-        source[f"{p}.{x}"] = f"{p}.{'exact' if p == 'm0_banded' else 'fast'}.{x}"
-        if p != "m0_banded":
-            source[f"{p}_exact.{x}"] = f"{p}.exact.{x}"
+        source[f"{p}.{x}"] = f"{p}{'_fast' if p == 'm0_banded' else ''}.fast.{x}"
+        source[f"{p}_exact.{x}"] = f"{p}.exact.{x}"
 m = {k: raw[v] for k, v in source.items()}
 covered = raw["covered_pixels.gouraud"]
 m["m0_span_gouraud_per_px"] = round(raw["m0_full.fast.gouraud.span"] / covered, 2)
 m["m0_span_exact_gouraud_per_px"] = round(raw["m0_full.exact.gouraud.span"] / covered, 2)
 if raw["m0_full.exact.gouraud.setups"] == 0:
     sys.exit("budget.sh: no triangle setups counted in the full Gouraud frame")
+if raw["m0_full.fast.gouraud.setups"] == 0:
+    sys.exit("budget.sh: no triangle setups counted in the full fast Gouraud frame")
 m["banded_setups_per_triangle"] = round(
+    raw["m0_banded_fast.fast.gouraud.setups"] / raw["m0_full.fast.gouraud.setups"], 3)
+m["banded_exact_setups_per_triangle"] = round(
     raw["m0_banded.exact.gouraud.setups"] / raw["m0_full.exact.gouraud.setups"], 3)
-m["microbit_stack_bytes"] = raw["m0_banded.stack_top"] - raw["m0_banded.stack_lowest"]
+m["microbit_stack_bytes"] = raw["m0_banded_fast.stack_top"] - raw["m0_banded_fast.stack_lowest"]
+m["microbit_exact_stack_bytes"] = raw["m0_banded.stack_top"] - raw["m0_banded.stack_lowest"]
 order = [f"{p}.{x}" for p in platforms for x in methods]
-order += [f"{p}_exact.{x}" for p in platforms if p != "m0_banded" for x in methods]
+order += [f"{p}_exact.{x}" for p in platforms for x in methods]
 order += ["m0_span_gouraud_per_px", "m0_span_exact_gouraud_per_px", "banded_setups_per_triangle",
-          "microbit_stack_bytes"]
-mode_of = {k: ("exact" if k.startswith("m0_banded") or "exact" in k else "fast") for k in order}
-mode_of["banded_setups_per_triangle"] = "exact"
-mode_of["microbit_stack_bytes"] = "-"
+          "banded_exact_setups_per_triangle", "microbit_stack_bytes", "microbit_exact_stack_bytes"]
+mode_of = {k: ("exact" if "exact" in k else "fast") for k in order}
 
 budgets = json.load(open(budgets_path))
 if set_budgets:
@@ -428,7 +443,7 @@ for k in order:
                  "to_goal": None if g is None else round(m[k] / g, 2)})
 
 checks = []
-frames = list(platforms) + [f"{p}_exact" for p in platforms if p != "m0_banded"]
+frames = list(platforms) + [f"{p}_exact" for p in platforms]
 for p in frames:
     f, gr = m[f"{p}.flat"], m[f"{p}.gouraud"]
     checks.append({"check": f"{p}: flat no dearer than Gouraud", "ok": f <= gr,
@@ -464,14 +479,16 @@ for r in rows:
     if r["goal"] is not None:
         print(f"{r['key']}: {fmt(r['measured'])}, goal {fmt(r['goal'])}: {r['to_goal']}x the goal")
 print(f"hash (left out of the frames): m0_full Gouraud {raw['m0_full.fast.gouraud.hash']:,}, "
-      f"m0_banded {raw['m0_banded.exact.gouraud.hash']:,}, m4f_full {raw['m4f_full.fast.gouraud.hash']:,}; "
+      f"m0_banded {raw['m0_banded_fast.fast.gouraud.hash']:,}, m4f_full {raw['m4f_full.fast.gouraud.hash']:,}; "
       f"covered pixels {covered:,}; triangle setups: full "
-      f"{raw['m0_full.exact.gouraud.setups']:,}, bands {raw['m0_banded.exact.gouraud.setups']:,}")
-top = raw["m0_banded.stack_top"]
-print("micro:bit stack a frame (the most below the top of RAM while it is drawn): " + ", ".join(
-    f"{meth} {top - raw[f'm0_banded.exact.{meth}.stack_lowest']:,}"
-    for meth in ("flat", "gouraud", "phong") if f"m0_banded.exact.{meth}.stack_lowest" in raw)
-    + f"; the whole run {m['microbit_stack_bytes']:,}")
+      f"{raw['m0_full.fast.gouraud.setups']:,}, bands {raw['m0_banded_fast.fast.gouraud.setups']:,} "
+      f"(exact: {raw['m0_full.exact.gouraud.setups']:,}, {raw['m0_banded.exact.gouraud.setups']:,})")
+for build, mode in (("m0_banded_fast", "fast"), ("m0_banded", "exact")):
+    top = raw[f"{build}.stack_top"]
+    print(f"micro:bit stack a frame, {mode} build (the most below the top of RAM while it is drawn): " + ", ".join(
+        f"{meth} {top - raw[f'{build}.{mode}.{meth}.stack_lowest']:,}"
+        for meth in ("flat", "gouraud", "phong") if f"{build}.{mode}.{meth}.stack_lowest" in raw)
+        + f"; the whole run {top - raw[f'{build}.stack_lowest']:,}")
 print(f"wrote {os.path.join(out, 'budget.json')} and budget.md", file=sys.stderr)
 if over:
     for k in over:

@@ -7,7 +7,9 @@
 //! shading (hashes pinned in those files), then the 320 x 240 reference
 //! scene of [`reference`] in the three methods in exact mode and, on the
 //! AN386 (the board with the flash for it, [`FAST_ON_BOARD`]), in the three
-//! methods in fast mode too (`reference-gouraud-fast=` and so on), whose hashes
+//! methods in fast mode too (`reference-gouraud-fast=` and so on); built
+//! with the feature `fast-reference` ([`FAST_ONLY`]), the reference scenes
+//! alone in fast mode, on any board. Their hashes
 //! `scripts/firmware.sh` compares with `fixel-render --hash --mode exact`
 //! and `--mode fast` of the same scene files on the host:
 //!
@@ -126,13 +128,21 @@ const REFERENCE_FAST: [bool; 3] = [
 ];
 
 /// Whether the board draws the reference scenes of
-/// [`reference::FAST_SCENES`]: the AN386 alone. The pipeline's code for the
-/// fast mode costs about 70 KB of flash beside the exact mode's (at the
-/// release profile's opt-level 3), which overflows the 256 KiB of the
-/// micro:bit and of the LM3S6965 (by 55,776 and 51,656 bytes), so their
-/// builds leave it out (`reference_hashes` of the banded boards has no
-/// call to it).
-const FAST_ON_BOARD: bool = cfg!(feature = "mps2-an386");
+/// [`reference::FAST_SCENES`]: the AN386, and any board built with
+/// [`FAST_ONLY`]. The pipeline's code for the fast mode costs about 70 KB
+/// of flash beside the exact mode's (at the release profile's opt-level
+/// 3), which overflows the 256 KiB of the micro:bit and of the LM3S6965
+/// (by 55,776 and 51,656 bytes), so their default builds leave it out.
+const FAST_ON_BOARD: bool = cfg!(any(feature = "mps2-an386", feature = "fast-reference"));
+
+/// Whether the build draws the reference scenes alone, in the fast mode
+/// (the firmware's feature `fast-reference`): what a product ships, and
+/// what `scripts/budget.sh` counts on the micro:bit. Without the exact
+/// mode's scenes (the 2D and small 3D scenes and the exact reference
+/// frames) the fast mode's code fits the board's flash. A constant the
+/// optimizer sees, unlike [`has`]: the scenes it leaves out leave the
+/// build.
+const FAST_ONLY: bool = cfg!(feature = "fast-reference");
 
 /// Hashes of the reference scenes: of [`reference::SCENES`] in exact mode
 /// and of [`reference::FAST_SCENES`] in fast mode, each `None` when not
@@ -188,11 +198,15 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
     }
 }
 
-/// Rows of a reference band on the micro:bit: 320 x 1 x 6 = 1,920 bytes of
-/// its 16K, beside the 1,920 bytes of first rows. With two rows (3,840 bytes)
-/// the pipeline's deepest calls overflow the stack (a lockup under QEMU).
+/// Rows of a reference band on the micro:bit: in the exact mode 320 x 1 x 6
+/// = 1,920 bytes of its 16K, beside the 1,920 bytes of first rows (with
+/// two rows, 3,840 bytes, the pipeline's deepest calls overflow the stack:
+/// a lockup under QEMU); with [`FAST_ONLY`], whose active slots are
+/// smaller, two rows (3,840 bytes, about 950 bytes of RAM to spare): half
+/// the bands, so half the walks resumed and Phong's primitives set up
+/// again half as often.
 #[cfg(feature = "microbit")]
-const REFERENCE_ROWS: u16 = 1;
+const REFERENCE_ROWS: u16 = if FAST_ONLY { 2 } else { 1 };
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
 /// of its 64K.
 #[cfg(feature = "lm3s6965evb")]
@@ -211,6 +225,15 @@ const REFERENCE_SLOTS: usize = 28;
 /// probes' build (see above).
 #[cfg(all(feature = "microbit", feature = "probes"))]
 const REFERENCE_SLOTS: usize = 26;
+/// Slots of the reference scene's active list in the fast mode on the
+/// micro:bit: 152 bytes each (the exact mode's 212), 30 of them every
+/// primitive a band crosses (one setup a primitive).
+#[cfg(feature = "microbit")]
+const REFERENCE_FAST_SLOTS: usize = 30;
+/// Slots of the reference scene's active list in the fast mode on the
+/// LM3S6965: as the exact mode's.
+#[cfg(feature = "lm3s6965evb")]
+const REFERENCE_FAST_SLOTS: usize = REFERENCE_SLOTS;
 /// Slots of the reference scene's vertex cache on the micro:bit: 64 of its
 /// 482 vertices (two rings of the sphere's 32), 1,024 bytes, shared by the
 /// first rows and the bands: 675 projections a frame instead of 4,248
@@ -228,12 +251,11 @@ const REFERENCE_CACHE_SLOTS: usize = reference::VERTICES;
 const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
 
 /// The reference scene's hashes, each `drawn` or not, drawn in bands in a
-/// stack frame of their own: the exact scenes alone (`drawn_fast` is all
-/// `false` on these boards, [`FAST_ON_BOARD`]).
+/// stack frame of their own: the exact scenes, or with [`FAST_ONLY`] the
+/// fast ones ([`FAST_ON_BOARD`]).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
-    use fixel::pipeline::Method;
     use fixel::RgbaZ;
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
     let mut firsts = [0; reference::TRIANGLES];
@@ -241,47 +263,86 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         exact: [None; 3],
         fast: [None; 3],
     };
-    let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
-    for ((&(name, method), on), hash) in scenes {
-        if !on {
-            continue;
+    let mut listed = Listed {
+        storage: &mut storage,
+        firsts: &mut firsts,
+    };
+    // FAST_ONLY, a constant, takes the exact mode's code out.
+    if !FAST_ONLY {
+        for ((&(name, method), on), hash) in
+            reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact)
+        {
+            *hash = on.then(|| {
+                let drawn =
+                    listed.hash::<fixel::Exact, REFERENCE_SLOTS>(method, |storage, binning| {
+                        let mesh = flash_mesh::mesh();
+                        reference::banded_hash(mesh, method, REFERENCE_ROWS, storage, binning)
+                    });
+                drawn.unwrap_or_else(|e| panic!("{}: {}", name, e))
+            });
         }
-        let drawn = if method == Method::Phong {
-            // Phong's walks are not paused: no list, and the deepest
-            // calls (Phong's) get its RAM.
-            listed_hash::<0>(method, &mut storage, &mut firsts)
-        } else {
-            listed_hash::<REFERENCE_SLOTS>(method, &mut storage, &mut firsts)
-        };
-        *hash = match drawn {
-            Ok(h) => Some(h),
-            Err(e) => panic!("{}: {}", name, e),
-        };
     }
-    // No fast frames on these boards: see FAST_ON_BOARD.
-    let _ = drawn_fast;
+    if FAST_ON_BOARD {
+        let scenes = reference::FAST_SCENES.iter().zip(drawn_fast);
+        for ((&(name, method), on), hash) in scenes.zip(&mut hashes.fast) {
+            *hash = on.then(|| {
+                let drawn =
+                    listed.hash::<fixel::Fast, REFERENCE_FAST_SLOTS>(method, |storage, binning| {
+                        let mesh = flash_mesh::mesh();
+                        reference::banded_hash_fast(mesh, method, REFERENCE_ROWS, storage, binning)
+                    });
+                drawn.unwrap_or_else(|e| panic!("{} (fast): {}", name, e))
+            });
+        }
+    }
     hashes
 }
 
-/// The reference scene's hash drawn with `method` in bands, with an active
-/// list of `SLOTS` and the vertex cache in a stack frame of their own (one
-/// frame for each list size: Phong's, without a list, has the RAM the list
-/// would take for its deeper calls).
+/// The band and first rows the reference scenes share.
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+struct Listed<'a> {
+    storage: &'a mut [fixel::RgbaZ],
+    firsts: &'a mut [u16],
+}
+
+#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+impl Listed<'_> {
+    /// The hash `draw` (mode `M`'s `reference::banded_hash`) gives with
+    /// an active list of `SLOTS` (none for Phong, whose walks are not
+    /// paused: its deeper calls get the list's RAM).
+    fn hash<M: fixel::Interpolation, const SLOTS: usize>(
+        &mut self,
+        method: fixel::pipeline::Method,
+        draw: impl FnOnce(
+            &mut [fixel::RgbaZ],
+            scene3d::Binning<'_, M>,
+        ) -> Result<u32, scene3d::SceneError>,
+    ) -> Result<u32, scene3d::SceneError> {
+        if method == fixel::pipeline::Method::Phong {
+            listed_hash::<M, 0>(self.storage, self.firsts, draw)
+        } else {
+            listed_hash::<M, SLOTS>(self.storage, self.firsts, draw)
+        }
+    }
+}
+
+/// What `draw` gives with an active list of `SLOTS` and the vertex cache
+/// in a stack frame of their own (one frame for each list size).
 #[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
 #[inline(never)]
-fn listed_hash<const SLOTS: usize>(
-    method: fixel::pipeline::Method,
+fn listed_hash<M: fixel::Interpolation, const SLOTS: usize>(
     storage: &mut [fixel::RgbaZ],
     firsts: &mut [u16],
+    draw: impl FnOnce(&mut [fixel::RgbaZ], scene3d::Binning<'_, M>) -> Result<u32, scene3d::SceneError>,
 ) -> Result<u32, scene3d::SceneError> {
-    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; SLOTS];
+    let mut slots = [fixel::pipeline::ActiveSlot::<M>::EMPTY; SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let binning = scene3d::Binning {
         firsts,
         slots: &mut slots,
         cache: &mut cache,
     };
-    reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
+    draw(storage, binning)
 }
 
 /// The reference scene's hashes, each `drawn` or not (the exact scenes,
@@ -332,7 +393,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
 #[entry]
 fn main() -> ! {
     let mut pinned = true;
-    let sums = has(SCENE_2D).then(scene_2d);
+    let sums = (!FAST_ONLY && has(SCENE_2D)).then(scene_2d);
     if let Some(sums) = sums {
         hprintln!(
             "exact={:08x} fast={:08x} rejected={}",
@@ -342,7 +403,7 @@ fn main() -> ! {
         );
         pinned &= sums.as_expected();
     }
-    let drawn = METHODS_3D.map(|(.., on)| has(on));
+    let drawn = METHODS_3D.map(|(.., on)| !FAST_ONLY && has(on));
     if drawn.contains(&true) {
         let hashes = scene_3d(drawn);
         let mut named = [("", None); 3];
