@@ -43,8 +43,10 @@
 #   AN386's for thumbv7em-none-eabihf. The AN386 builds add the core's
 #   `specialize` feature (a default of the core: one pixel loop per draw
 #   setting), as a board with the flash for it would; the micro:bit's
-#   256 KiB hold the general loop only, which checks the settings at each
-#   pixel. Both give the same pixels.
+#   256 KiB hold the loop of the default settings alone
+#   (`specialize-default`, in its fast build) or the general loop only
+#   (its default build), which checks the settings at each pixel. All give
+#   the same pixels.
 # - m0_span_gouraud_per_px (m0_span_exact_gouraud_per_px): the
 #   instructions inside the span loops (fixel::raster::traverse::span,
 #   self) of m0_full's fast (exact) Gouraud frame,
@@ -178,7 +180,7 @@ build_firmware() {
 }
 build_firmware m0_full thumbv6m-none-eabi "mps2-an386 specialize"
 build_firmware m0_banded thumbv6m-none-eabi microbit
-build_firmware m0_banded_fast thumbv6m-none-eabi "microbit fast-reference"
+build_firmware m0_banded_fast thumbv6m-none-eabi "microbit fast-reference specialize-default"
 build_firmware m4f_full thumbv7em-none-eabihf "mps2-an386 specialize"
 gcc -O2 -shared -fPIC -fvisibility=hidden -o "$tmp/phase.so" scripts/qemu-icount/phase.c
 

@@ -10,8 +10,8 @@
 # (thumbv6m-none-eabi): QEMU runs Armv6-M code on the AN386 unchanged, and
 # its flash holds the fast mode's code, so the M0's instruction set draws
 # the fast frame too. `microbit-fast` is the micro:bit's firmware built
-# with `fast-reference`: the reference scenes alone, in the fast mode, in
-# bands (what scripts/budget.sh counts). Both are built before the
+# with `fast-reference` and the core's `specialize-default`: the reference
+# scenes alone, in the fast mode, in bands (what scripts/budget.sh counts). Both are built before the
 # micro:bit's default build, which shares their output path and so is the
 # one left in target/thumb/thumbv6m-none-eabi.
 #
@@ -59,7 +59,7 @@ declare -A machine=(
   [lm3s6965evb]=lm3s6965evb
 )
 declare -A features=(
-  [microbit-fast]="microbit fast-reference"
+  [microbit-fast]="microbit fast-reference specialize-default"
 )
 
 # shellcheck source=scripts/thumb-cargo.sh
@@ -155,4 +155,4 @@ for board in "${boards[@]}"; do
   fi
 done
 echo
-echo "firmware.sh: ${boards[*]}: every hash equal to the host's (checksum=$checksum)"
+echo "firmware.sh: ${boards[*]}: every hash equal to the host's (checksum=${checksum:-none drawn})"

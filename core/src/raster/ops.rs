@@ -70,6 +70,11 @@ pub enum DepthMode {
 /// entry point and shading: less flash, more instructions a pixel where
 /// the compiler does not hoist the checks (measured on the host: the same
 /// for flat shading, twice as many for `draw_linear` without the test).
+/// With `specialize-default` alone (which `specialize` includes) the
+/// default settings get their specialized loop and every other setting the
+/// general one: two loops an entry point and shading (on the micro:bit's
+/// fast reference build 31 KB more flash, and 19 instructions fewer a
+/// Gouraud pixel of the M0).
 ///
 /// Which to choose: `Off` where depth is never needed (2D, a single convex
 /// object, painter's order), `Write` where a frame's triangles do not
@@ -180,11 +185,11 @@ pub(crate) trait Writer: Copy {
 /// The writer compiled for one setting: the depth test when `TEST`, Z
 /// written when `ZWRITE`, alpha written when `ALPHA` (test and Z write only
 /// with the `depth` feature).
-#[cfg(feature = "specialize")]
+#[cfg(feature = "specialize-default")]
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Fixed<const TEST: bool, const ZWRITE: bool, const ALPHA: bool>;
 
-#[cfg(feature = "specialize")]
+#[cfg(feature = "specialize-default")]
 impl<const TEST: bool, const ZWRITE: bool, const ALPHA: bool> Writer
     for Fixed<TEST, ZWRITE, ALPHA>
 {
@@ -225,12 +230,14 @@ impl Writer for General {
 }
 
 /// The writer of the draws without `_ops` (the contract's pixel stage):
-/// specialized with the `specialize` feature, the general loop without.
-#[cfg(feature = "specialize")]
+/// specialized with the `specialize-default` feature (or `specialize`),
+/// the general loop without.
+#[cfg(feature = "specialize-default")]
 pub(crate) const DEFAULT_WRITER: Fixed<true, true, true> = Fixed;
 /// The writer of the draws without `_ops` (the contract's pixel stage):
-/// specialized with the `specialize` feature, the general loop without.
-#[cfg(not(feature = "specialize"))]
+/// specialized with the `specialize-default` feature (or `specialize`),
+/// the general loop without.
+#[cfg(not(feature = "specialize-default"))]
 pub(crate) const DEFAULT_WRITER: General = General::new(PixelOps::DEFAULT);
 
 /// The pixel stage: the test, then the writes. Constant flags fold away in
@@ -290,6 +297,10 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
             (DepthMode::Off, true) => return pass.run(Fixed::<false, false, true>),
             _ => {}
         }
+    }
+    #[cfg(all(feature = "specialize-default", not(feature = "specialize")))]
+    if ops == PixelOps::DEFAULT {
+        return pass.run(DEFAULT_WRITER);
     }
     pass.run(General::new(ops))
 }
