@@ -63,9 +63,12 @@
 #   the lowest address a store instruction wrote between the end of .bss
 #   (__sheap) and the top (the plugin's memory callback; the core's own
 #   stacking of an exception frame is not an instruction, and the firmware
-#   takes none). The firmware keeps its band, bins and caches on the
-#   stack: the figure is all the RAM it uses but 8 bytes of .bss. The log
-#   names the function whose store reached it.
+#   takes none). The fast build keeps its band, bins and caches in static
+#   RAM, so its stack is the pipeline's calls; the default build keeps
+#   them on the stack. The log names the function whose store reached it.
+# - microbit_ram_bytes (microbit_exact_ram_bytes): the same build's static
+#   RAM (.data and .bss) plus its stack high-water mark: all the RAM it
+#   uses, of the micro:bit's 16,384 bytes.
 #
 # Each key of scripts/budget.json holds `budget` (the ceiling CI holds,
 # about 1 % above the value measured when it was set, ratcheted down as
@@ -308,6 +311,8 @@ measure_firmware() {
     [ -n "$lo" ] && [ -n "$hi" ] || fail "$name: no __sheap or _stack_start in the ELF"
     args+=",stlo=0x$lo,sthi=0x$hi"
     echo "$name.stack_top $((16#$hi))" >>"$results"
+    # Static RAM: .data and .bss.
+    echo "$name.static_ram $(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $2 + $3 }')" >>"$results"
   fi
   log "QEMU $machine: $name.elf with the phase plugin"
   timeout 600 qemu-system-arm -machine "$machine" -nographic -semihosting-config enable=on,target=native \
@@ -403,10 +408,13 @@ m["banded_exact_setups_per_triangle"] = round(
     raw["m0_banded.exact.gouraud.setups"] / raw["m0_full.exact.gouraud.setups"], 3)
 m["microbit_stack_bytes"] = raw["m0_banded_fast.stack_top"] - raw["m0_banded_fast.stack_lowest"]
 m["microbit_exact_stack_bytes"] = raw["m0_banded.stack_top"] - raw["m0_banded.stack_lowest"]
+m["microbit_ram_bytes"] = raw["m0_banded_fast.static_ram"] + m["microbit_stack_bytes"]
+m["microbit_exact_ram_bytes"] = raw["m0_banded.static_ram"] + m["microbit_exact_stack_bytes"]
 order = [f"{p}.{x}" for p in platforms for x in methods]
 order += [f"{p}_exact.{x}" for p in platforms for x in methods]
 order += ["m0_span_gouraud_per_px", "m0_span_exact_gouraud_per_px", "banded_setups_per_triangle",
-          "banded_exact_setups_per_triangle", "microbit_stack_bytes", "microbit_exact_stack_bytes"]
+          "banded_exact_setups_per_triangle", "microbit_stack_bytes", "microbit_exact_stack_bytes",
+          "microbit_ram_bytes", "microbit_exact_ram_bytes"]
 mode_of = {k: ("exact" if "exact" in k else "fast") for k in order}
 
 budgets = json.load(open(budgets_path))

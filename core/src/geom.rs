@@ -276,8 +276,14 @@ impl Affine {
         let row0 = [a(0, 0), a(0, 1), a(0, 2)];
         let (sa, sc) = (width(&row0), width(&c[0]));
         let det: i128 = (0..3).map(|j| (row0[j] >> sa) * (c[0][j] >> sc)).sum();
-        let det_sign = if det < 0 { -1 } else { 1 };
-        (c.map(|row| row.map(|e| e * det_sign)), det < 0)
+        // Negated in place for a negative determinant (no second matrix of
+        // i128 on the stack: this runs deep in a frame's setup).
+        if det < 0 {
+            for e in c.as_flattened_mut() {
+                *e = -*e;
+            }
+        }
+        (c, det < 0)
     }
 }
 

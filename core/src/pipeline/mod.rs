@@ -704,9 +704,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                         *shading = Shading::Flat(self.flat(idx).ok_or(out_of_range)?);
                     }
                     (_, shading) => {
-                        let mut v = corners.unclipped(self, idx).ok_or(out_of_range)?;
-                        let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
-                        *shading = self.vertex_shading(&v, flat);
+                        self.shade_vertices(corners, idx, shading)
+                            .ok_or(out_of_range)?;
                     }
                 }
                 if visit(&prim)? {
@@ -721,6 +720,40 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             self.run_clipped(corners, k, idx, (unclipped, pos), &mut stats, &mut visit)?;
         }
         Ok(stats)
+    }
+
+    /// The shading of the unclipped triangle of mesh vertices `idx` from
+    /// its three vertices' view-space positions, lit (Phong's), into
+    /// `shading`.
+    /// Never inlined: the vertices (80 bytes each) stay out of the
+    /// triangle loop's stack frame, which the band paths keep while the
+    /// primitive is drawn.
+    #[inline(never)]
+    fn shade_vertices(
+        &self,
+        corners: &mut impl Corners<L, STEPS, TABLE>,
+        idx: [usize; 3],
+        shading: &mut Shading,
+    ) -> Option<()> {
+        let views = corners.unclipped(self, idx)?;
+        if self.draw.method == Method::Phong {
+            // The view-space positions and the unit normals (Phong needs
+            // them: Needs::Normal), written where the primitive holds them,
+            // as light_triangle and vertex_shading make them below without
+            // their 240 bytes of clip vertices.
+            *shading = Shading::Phong([PhongVertex::ZERO; 3]);
+            if let Shading::Phong(p) = shading {
+                for k in 0..3 {
+                    p[k].view = views[k];
+                    p[k].normal = self.unit_normal(idx[k]);
+                }
+            }
+            return Some(());
+        }
+        let mut v = views.map(ClipVertex::at_view);
+        let flat = self.light_triangle(&mut v, idx)?;
+        *shading = self.vertex_shading(&v, flat);
+        Some(())
     }
 
     /// [`MeshPass::run_range`]'s triangle `k` (mesh vertices `idx`) that
@@ -837,15 +870,15 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
     ) -> Option<[ClipVertex; 3]> {
         all3(idx.map(|i| pass.project(i)))
     }
-    /// [`Corners::vertices`] for a triangle that needs no clipping: only
-    /// the view-space positions are meaningful (Phong, its only caller,
-    /// reads nothing else), the clip-space ones may be left zero.
+    /// The view-space positions of [`Corners::vertices`], for a triangle
+    /// that needs no clipping (Phong, their only reader, reads nothing
+    /// else of them).
     fn unclipped(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]> {
-        self.vertices(pass, idx)
+    ) -> Option<[[i64; 3]; 3]> {
+        Some(self.vertices(pass, idx)?.map(|v| v.view))
     }
 }
 
@@ -895,8 +928,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         _pass: &MeshPass<'_, L, STEPS, TABLE>,
         _idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]> {
-        Some(self.0?.map(ClipVertex::at_view))
+    ) -> Option<[[i64; 3]; 3]> {
+        self.0
     }
 }
 
@@ -969,10 +1002,9 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<[ClipVertex; 3]> {
+    ) -> Option<[[i64; 3]; 3]> {
         // The view-space positions alone, by the projection's transform.
-        let views = all3(idx.map(|i| pass.tf.view(*pass.draw.mesh.positions().get(i)?)))?;
-        Some(views.map(ClipVertex::at_view))
+        all3(idx.map(|i| pass.tf.view(*pass.draw.mesh.positions().get(i)?)))
     }
 }
 

@@ -232,6 +232,12 @@ pub(crate) struct PhongVertex {
 }
 
 impl PhongVertex {
+    /// Zero position and normal, to fill a primitive's vertices with.
+    pub const ZERO: Self = Self {
+        view: [0; 3],
+        normal: [0; 3],
+    };
+
     pub fn of(v: &ClipVertex) -> Self {
         Self {
             view: v.view,

@@ -416,6 +416,10 @@ where
     /// Always `true`: the triangle was kept.
     type Output = bool;
 
+    // Inlined into the draw: the pass (its setup, planes and shader) is then
+    // not copied into a second stack frame below the draw's, which the
+    // band paths keep while the span loops run.
+    #[inline(always)]
     fn run<W: Writer>(self, w: W) -> bool {
         let Self {
             target,

@@ -202,9 +202,8 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
 /// = 1,920 bytes of its 16K, beside the 1,920 bytes of first rows (with
 /// two rows, 3,840 bytes, the pipeline's deepest calls overflow the stack:
 /// a lockup under QEMU); with [`FAST_ONLY`], whose active slots are
-/// smaller, two rows (3,840 bytes, about 950 bytes of RAM to spare): half
-/// the bands, so half the walks resumed and Phong's primitives set up
-/// again half as often.
+/// smaller, two rows (3,840 bytes): half the bands, so half the walks
+/// resumed and Phong's primitives set up again half as often.
 #[cfg(feature = "microbit")]
 const REFERENCE_ROWS: u16 = if FAST_ONLY { 2 } else { 1 };
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
@@ -219,20 +218,31 @@ const REFERENCE_ROWS: u16 = 16;
 /// band after band: 1.012 setups a primitive with 28). The probes' build
 /// (opt-level `s`, every scene: deeper frames) keeps 26; the frame is the
 /// same with any number.
-#[cfg(all(feature = "microbit", not(feature = "probes")))]
+#[cfg(all(
+    feature = "microbit",
+    not(feature = "probes"),
+    not(feature = "fast-reference")
+))]
 const REFERENCE_SLOTS: usize = 28;
 /// Slots of the reference scene's active list on the micro:bit in the
 /// probes' build (see above).
-#[cfg(all(feature = "microbit", feature = "probes"))]
+#[cfg(all(
+    feature = "microbit",
+    feature = "probes",
+    not(feature = "fast-reference")
+))]
 const REFERENCE_SLOTS: usize = 26;
 /// Slots of the reference scene's active list in the fast mode on the
-/// micro:bit: 152 bytes each (the exact mode's 212), 30 of them every
-/// primitive a band crosses (one setup a primitive).
-#[cfg(feature = "microbit")]
-const REFERENCE_FAST_SLOTS: usize = 30;
+/// micro:bit: 148 bytes each (the exact mode's 212), 28 of them every
+/// primitive a 2-row band crosses (one setup a primitive; 26 set up 386),
+/// in static RAM with the band, the first rows and the cache (11 KB in
+/// all), which leaves the stack about 5.4 KB: Phong's deepest calls take
+/// 5.0 KB.
+#[cfg(all(feature = "microbit", feature = "fast-reference"))]
+const REFERENCE_FAST_SLOTS: usize = 28;
 /// Slots of the reference scene's active list in the fast mode on the
 /// LM3S6965: as the exact mode's.
-#[cfg(feature = "lm3s6965evb")]
+#[cfg(all(feature = "lm3s6965evb", feature = "fast-reference"))]
 const REFERENCE_FAST_SLOTS: usize = REFERENCE_SLOTS;
 /// Slots of the reference scene's vertex cache on the micro:bit: 64 of its
 /// 482 vertices (two rings of the sphere's 32), 1,024 bytes, shared by the
@@ -251,9 +261,12 @@ const REFERENCE_CACHE_SLOTS: usize = reference::VERTICES;
 const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
 
 /// The reference scene's hashes, each `drawn` or not, drawn in bands in a
-/// stack frame of their own: the exact scenes, or with [`FAST_ONLY`] the
-/// fast ones ([`FAST_ON_BOARD`]).
-#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+/// stack frame of their own: the exact scenes (`drawn_fast` is all `false`
+/// on these boards without [`FAST_ONLY`], [`FAST_ON_BOARD`]).
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    not(feature = "fast-reference")
+))]
 #[inline(never)]
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::RgbaZ;
@@ -267,45 +280,114 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         storage: &mut storage,
         firsts: &mut firsts,
     };
-    // FAST_ONLY, a constant, takes the exact mode's code out.
-    if !FAST_ONLY {
-        for ((&(name, method), on), hash) in
-            reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact)
-        {
-            *hash = on.then(|| {
-                let drawn =
-                    listed.hash::<fixel::Exact, REFERENCE_SLOTS>(method, |storage, binning| {
-                        let mesh = flash_mesh::mesh();
-                        reference::banded_hash(mesh, method, REFERENCE_ROWS, storage, binning)
-                    });
-                drawn.unwrap_or_else(|e| panic!("{}: {}", name, e))
+    for ((&(name, method), on), hash) in reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact)
+    {
+        *hash = on.then(|| {
+            let drawn = listed.hash::<fixel::Exact, REFERENCE_SLOTS>(method, |storage, binning| {
+                let mesh = flash_mesh::mesh();
+                reference::banded_hash(mesh, method, REFERENCE_ROWS, storage, binning)
             });
-        }
+            drawn.unwrap_or_else(|e| panic!("{}: {}", name, e))
+        });
     }
-    if FAST_ON_BOARD {
-        let scenes = reference::FAST_SCENES.iter().zip(drawn_fast);
-        for ((&(name, method), on), hash) in scenes.zip(&mut hashes.fast) {
-            *hash = on.then(|| {
-                let drawn =
-                    listed.hash::<fixel::Fast, REFERENCE_FAST_SLOTS>(method, |storage, binning| {
-                        let mesh = flash_mesh::mesh();
-                        reference::banded_hash_fast(mesh, method, REFERENCE_ROWS, storage, binning)
-                    });
-                drawn.unwrap_or_else(|e| panic!("{} (fast): {}", name, e))
-            });
+    // No fast frames in this build: see FAST_ON_BOARD.
+    let _ = drawn_fast;
+    hashes
+}
+
+/// The reference scene's fast hashes, each `drawn_fast` or not, drawn in
+/// bands with [`FAST_ONLY`]: the band, the first rows, the active list and
+/// the vertex cache in static RAM (`.bss`, 11,344 bytes on the micro:bit),
+/// the stack left to the pipeline's calls, as a product lays out its RAM.
+/// Phong's walks are not paused: it draws with an empty list.
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    feature = "fast-reference"
+))]
+#[inline(never)]
+fn reference_hashes(_drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
+    use fixel::pipeline::Method;
+    let (Some(storage), Some(firsts), Some(slots), Some(cache)) = (
+        BAND_STORAGE.try_take(),
+        FIRST_ROWS.try_take(),
+        ACTIVE_SLOTS.try_take(),
+        VERTEX_CACHE.try_take(),
+    ) else {
+        panic!("reference band taken twice");
+    };
+    let mut hashes = ReferenceHashes {
+        exact: [None; 3],
+        fast: [None; 3],
+    };
+    let scenes = reference::FAST_SCENES.iter().zip(drawn_fast);
+    for ((&(name, method), on), hash) in scenes.zip(&mut hashes.fast) {
+        if !on {
+            continue;
         }
+        let listed = if method == Method::Phong {
+            0
+        } else {
+            slots.len()
+        };
+        let binning = scene3d::Binning {
+            firsts: &mut firsts[..],
+            slots: &mut slots[..listed],
+            cache: &mut cache[..],
+        };
+        let mesh = flash_mesh::mesh();
+        *hash = match reference::banded_hash_fast(mesh, method, REFERENCE_ROWS, storage, binning) {
+            Ok(h) => Some(h),
+            Err(e) => panic!("{} (fast): {}", name, e),
+        };
     }
     hashes
 }
 
+/// The fast reference build's band, in static RAM initialized at compile
+/// time (`.bss` where the value is zero, else `.data`): taken in place,
+/// never copied through the stack.
+#[cfg(feature = "fast-reference")]
+static BAND_STORAGE: static_cell::ConstStaticCell<[fixel::RgbaZ; REFERENCE_BAND]> =
+    static_cell::ConstStaticCell::new([fixel::RgbaZ::cleared(fixel::Rgba::BLACK); REFERENCE_BAND]);
+
+/// Its first rows, one a triangle.
+#[cfg(feature = "fast-reference")]
+static FIRST_ROWS: static_cell::ConstStaticCell<[u16; reference::TRIANGLES]> =
+    static_cell::ConstStaticCell::new([0; reference::TRIANGLES]);
+
+/// Its active list.
+#[cfg(feature = "fast-reference")]
+static ACTIVE_SLOTS: static_cell::ConstStaticCell<
+    [fixel::pipeline::ActiveSlot<fixel::Fast>; REFERENCE_FAST_SLOTS],
+> = static_cell::ConstStaticCell::new([fixel::pipeline::ActiveSlot::EMPTY; REFERENCE_FAST_SLOTS]);
+
+/// Its vertex cache.
+#[cfg(feature = "fast-reference")]
+static VERTEX_CACHE: static_cell::ConstStaticCell<
+    [fixel::pipeline::VertexSlot; REFERENCE_CACHE_SLOTS],
+> = static_cell::ConstStaticCell::new([fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS]);
+
+/// Pixels of a reference band.
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    feature = "fast-reference"
+))]
+const REFERENCE_BAND: usize = reference::WIDTH as usize * REFERENCE_ROWS as usize;
+
 /// The band and first rows the reference scenes share.
-#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    not(feature = "fast-reference")
+))]
 struct Listed<'a> {
     storage: &'a mut [fixel::RgbaZ],
     firsts: &'a mut [u16],
 }
 
-#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    not(feature = "fast-reference")
+))]
 impl Listed<'_> {
     /// The hash `draw` (mode `M`'s `reference::banded_hash`) gives with
     /// an active list of `SLOTS` (none for Phong, whose walks are not
@@ -328,7 +410,10 @@ impl Listed<'_> {
 
 /// What `draw` gives with an active list of `SLOTS` and the vertex cache
 /// in a stack frame of their own (one frame for each list size).
-#[cfg(any(feature = "microbit", feature = "lm3s6965evb"))]
+#[cfg(all(
+    any(feature = "microbit", feature = "lm3s6965evb"),
+    not(feature = "fast-reference")
+))]
 #[inline(never)]
 fn listed_hash<M: fixel::Interpolation, const SLOTS: usize>(
     storage: &mut [fixel::RgbaZ],
