@@ -439,6 +439,10 @@ struct Arrivals {
     block: usize,
     /// The next triangle to look at in it.
     from: usize,
+    /// The lowest first row at or after the band's end among the run's
+    /// triangles looked at so far (`u16::MAX` for none): its `pending`
+    /// entry once the run is scanned to its end.
+    later: u16,
 }
 
 impl Arrivals {
@@ -448,6 +452,7 @@ impl Arrivals {
             run: n.div_ceil(BLOCKS).max(1),
             block: 0,
             from: 0,
+            later: u16::MAX,
         }
     }
 
@@ -470,12 +475,25 @@ impl Arrivals {
             }
             let hi = (lo + self.run).min(n);
             if *p < window.1 {
-                if let Some(k) = next_arrival(firsts, self.from.max(lo), hi, window) {
+                let start = if self.from > lo {
+                    // On in this run past the arrival taken last, whose
+                    // first row the band may have moved to the next band's
+                    // (the only entry it changes).
+                    if let Some(&f) = firsts.get(self.from - 1) {
+                        if f >= window.1 {
+                            self.later = self.later.min(f);
+                        }
+                    }
+                    self.from
+                } else {
+                    self.later = u16::MAX;
+                    lo
+                };
+                if let Some(k) = next_arrival(firsts, start, hi, window, &mut self.later) {
                     self.from = k + 1;
                     return Some(k);
                 }
-                let later = firsts.get(lo..hi).unwrap_or(&[]).iter();
-                *p = later.fold(u16::MAX, |m, &f| if f >= window.1 { m.min(f) } else { m });
+                *p = self.later;
             }
             self.block += 1;
         }
@@ -485,16 +503,32 @@ impl Arrivals {
 
 /// The first triangle from `from` on, before `to`, whose first row lies in
 /// `window` (`first .. end`): the band's arrivals, found by one comparison
-/// a triangle. Never inlined: the scan has the registers to itself.
+/// a triangle; `later` lowered to each first row at or after `end` passed
+/// on the way (one scan of the run for both). Never inlined: the scan has
+/// the registers to itself.
 #[inline(never)]
-fn next_arrival(firsts: &[u16], from: usize, to: usize, window: (u16, u16)) -> Option<usize> {
+fn next_arrival(
+    firsts: &[u16],
+    from: usize,
+    to: usize,
+    window: (u16, u16),
+    later: &mut u16,
+) -> Option<usize> {
     let rows = window.1.wrapping_sub(window.0);
-    // f - first wraps past `rows` for every f below `first`.
-    let k = firsts
-        .get(from..to)?
-        .iter()
-        .position(|&f| f.wrapping_sub(window.0) < rows)?;
-    Some(from + k)
+    let mut low = *later;
+    let mut found = None;
+    for (j, &f) in firsts.get(from..to).unwrap_or(&[]).iter().enumerate() {
+        // f - first wraps past `rows` for every f below `first`.
+        if f.wrapping_sub(window.0) < rows {
+            found = Some(from + j);
+            break;
+        }
+        if f >= window.1 {
+            low = low.min(f);
+        }
+    }
+    *later = low;
+    found
 }
 
 /// Adds `b`'s counts to `a`'s.
