@@ -265,12 +265,22 @@ impl RowWindow for Band<'_> {
         (self.y0, self.y0 + self.rows)
     }
 
+    // Inlined (a call a row of every span otherwise: 25 instructions a
+    // row on the M0), its panic out of line.
+    #[inline(always)]
     fn frame_row_mut(&mut self, y: u16) -> &mut [RgbaZ] {
         match self.span(y) {
             Some(span) => &mut self.pixels[span],
-            None => panic!("row {y} outside the band"),
+            None => outside(y),
         }
     }
+}
+
+/// The panic of a row asked outside the band.
+#[cold]
+#[inline(never)]
+fn outside(y: u16) -> ! {
+    panic!("row {y} outside the band")
 }
 
 /// A [`Band`] seen as a [`Target`] of its own rows: `width x rows` pixels,
