@@ -435,6 +435,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
 /// run ([`BLOCKS`] runs of `run` triangles, the last one shorter).
 struct Arrivals {
     run: usize,
+    /// The runs that hold triangles: `ceil(n / run)`, at most [`BLOCKS`].
+    runs: usize,
     /// The run being scanned.
     block: usize,
     /// The next triangle to look at in it.
@@ -448,8 +450,10 @@ struct Arrivals {
 impl Arrivals {
     /// The scan of a frame of `n` triangles, from the first.
     fn new(n: usize) -> Self {
+        let run = n.div_ceil(BLOCKS).max(1);
         Self {
-            run: n.div_ceil(BLOCKS).max(1),
+            run,
+            runs: n.div_ceil(run).min(BLOCKS),
             block: 0,
             from: 0,
             later: u16::MAX,
@@ -468,13 +472,20 @@ impl Arrivals {
         window: (u16, u16),
     ) -> Option<usize> {
         let n = firsts.len();
-        while let Some(p) = pending.get_mut(self.block) {
-            let lo = self.block * self.run;
-            if lo >= n {
-                return None;
+        // The runs with no arrival in this band passed over in a loop of
+        // locals.
+        let mut block = self.block;
+        while block < self.runs {
+            let Some(p) = pending.get_mut(block) else {
+                break;
+            };
+            if *p >= window.1 {
+                block += 1;
+                continue;
             }
+            let lo = block * self.run;
             let hi = (lo + self.run).min(n);
-            if *p < window.1 {
+            {
                 let start = if self.from > lo {
                     // On in this run past the arrival taken last, whose
                     // first row the band may have moved to the next band's
@@ -490,13 +501,15 @@ impl Arrivals {
                     lo
                 };
                 if let Some(k) = next_arrival(firsts, start, hi, window, &mut self.later) {
+                    self.block = block;
                     self.from = k + 1;
                     return Some(k);
                 }
                 *p = self.later;
             }
-            self.block += 1;
+            block += 1;
         }
+        self.block = block;
         None
     }
 }
