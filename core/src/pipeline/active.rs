@@ -485,28 +485,26 @@ impl Arrivals {
             }
             let lo = block * self.run;
             let hi = (lo + self.run).min(n);
-            {
-                let start = if self.from > lo {
-                    // On in this run past the arrival taken last, whose
-                    // first row the band may have moved to the next band's
-                    // (the only entry it changes).
-                    if let Some(&f) = firsts.get(self.from - 1) {
-                        if f >= window.1 {
-                            self.later = self.later.min(f);
-                        }
+            let start = if self.from > lo {
+                // On in this run past the arrival taken last, whose
+                // first row the band may have moved to the next band's
+                // (the only entry it changes).
+                if let Some(&f) = firsts.get(self.from - 1) {
+                    if f >= window.1 {
+                        self.later = self.later.min(f);
                     }
-                    self.from
-                } else {
-                    self.later = u16::MAX;
-                    lo
-                };
-                if let Some(k) = next_arrival(firsts, start, hi, window, &mut self.later) {
-                    self.block = block;
-                    self.from = k + 1;
-                    return Some(k);
                 }
-                *p = self.later;
+                self.from
+            } else {
+                self.later = u16::MAX;
+                lo
+            };
+            if let Some(k) = next_arrival(firsts, start, hi, window, &mut self.later) {
+                self.block = block;
+                self.from = k + 1;
+                return Some(k);
             }
+            *p = self.later;
             block += 1;
         }
         self.block = block;
