@@ -396,6 +396,7 @@ mod tests {
         for l in 0..63u32 {
             let edge = 1i64 << (62 - l);
             let mut values = [
+                0,
                 i64::MIN,
                 i64::MIN + 1,
                 -1,

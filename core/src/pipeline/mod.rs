@@ -703,8 +703,10 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     (Method::Flat, shading) => {
                         *shading = Shading::Flat(self.flat(idx).ok_or(out_of_range)?);
                     }
+                    // Phong, the remaining method (a Gouraud primitive
+                    // starts with its Gouraud shading).
                     (_, shading) => {
-                        self.shade_vertices(corners, idx, shading)
+                        self.phong_vertices(corners, idx, shading)
                             .ok_or(out_of_range)?;
                     }
                 }
@@ -722,37 +724,27 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         Ok(stats)
     }
 
-    /// The shading of the unclipped triangle of mesh vertices `idx` from
-    /// its three vertices' view-space positions, lit (Phong's), into
-    /// `shading`.
-    /// Never inlined: the vertices (80 bytes each) stay out of the
-    /// triangle loop's stack frame, which the band paths keep while the
-    /// primitive is drawn.
+    /// Phong's shading of the unclipped triangle of mesh vertices `idx`,
+    /// into `shading`: the vertices' view-space positions and unit normals
+    /// (as `light_triangle` and `vertex_shading` make them for a clipped
+    /// piece), written where the primitive holds them. Never inlined: the
+    /// vertices stay out of the triangle loop's stack frame, which the band
+    /// paths keep while the primitive is drawn.
     #[inline(never)]
-    fn shade_vertices(
+    fn phong_vertices(
         &self,
         corners: &mut impl Corners<L, STEPS, TABLE>,
         idx: [usize; 3],
         shading: &mut Shading,
     ) -> Option<()> {
         let views = corners.unclipped(self, idx)?;
-        if self.draw.method == Method::Phong {
-            // The view-space positions and the unit normals (Phong needs
-            // them: Needs::Normal), written where the primitive holds them,
-            // as light_triangle and vertex_shading make them below without
-            // their 240 bytes of clip vertices.
-            *shading = Shading::Phong([PhongVertex::ZERO; 3]);
-            if let Shading::Phong(p) = shading {
-                for k in 0..3 {
-                    p[k].view = views[k];
-                    p[k].normal = self.unit_normal(idx[k]);
-                }
+        *shading = Shading::Phong([PhongVertex::ZERO; 3]);
+        if let Shading::Phong(p) = shading {
+            for k in 0..3 {
+                p[k].view = views[k];
+                p[k].normal = self.unit_normal(idx[k]);
             }
-            return Some(());
         }
-        let mut v = views.map(ClipVertex::at_view);
-        let flat = self.light_triangle(&mut v, idx)?;
-        *shading = self.vertex_shading(&v, flat);
         Some(())
     }
 

@@ -34,18 +34,6 @@ fn lerp(a: i64, b: i64, t: i64) -> i64 {
 }
 
 impl ClipVertex {
-    /// A vertex of a triangle that needs no clipping, as Phong reads it:
-    /// the view-space position alone (clip space, normal and intensity
-    /// zero).
-    pub fn at_view(view: [i64; 3]) -> Self {
-        Self {
-            clip: [0; 4],
-            view,
-            normal: [0; 3],
-            intensity: [0; 3],
-        }
-    }
-
     /// `self + t (other - self)` field by field, `t` in `0..=2^32` (a
     /// `U0F32`-scaled fraction, 2^32 = 1).
     pub fn lerp(&self, other: &Self, t: i64) -> Self {

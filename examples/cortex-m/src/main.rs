@@ -276,19 +276,22 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
         exact: [None; 3],
         fast: [None; 3],
     };
-    let mut listed = Listed {
-        storage: &mut storage,
-        firsts: &mut firsts,
-    };
-    for ((&(name, method), on), hash) in reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact)
-    {
-        *hash = on.then(|| {
-            let drawn = listed.hash::<fixel::Exact, REFERENCE_SLOTS>(method, |storage, binning| {
-                let mesh = flash_mesh::mesh();
-                reference::banded_hash(mesh, method, REFERENCE_ROWS, storage, binning)
-            });
-            drawn.unwrap_or_else(|e| panic!("{}: {}", name, e))
-        });
+    let scenes = reference::SCENES.iter().zip(drawn).zip(&mut hashes.exact);
+    for ((&(name, method), on), hash) in scenes {
+        if !on {
+            continue;
+        }
+        let drawn = if method == fixel::pipeline::Method::Phong {
+            // Phong's walks are not paused: no list, and the deepest
+            // calls (Phong's) get its RAM.
+            listed_hash::<0>(method, &mut storage, &mut firsts)
+        } else {
+            listed_hash::<REFERENCE_SLOTS>(method, &mut storage, &mut firsts)
+        };
+        *hash = match drawn {
+            Ok(h) => Some(h),
+            Err(e) => panic!("{}: {}", name, e),
+        };
     }
     // No fast frames in this build: see FAST_ON_BOARD.
     let _ = drawn_fast;
@@ -297,7 +300,8 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
 
 /// The reference scene's fast hashes, each `drawn_fast` or not, drawn in
 /// bands with [`FAST_ONLY`]: the band, the first rows, the active list and
-/// the vertex cache in static RAM (`.bss`, 11,344 bytes on the micro:bit),
+/// the vertex cache in static RAM (`.data` and `.bss`, 10,948 bytes on the
+/// micro:bit),
 /// the stack left to the pipeline's calls, as a product lays out its RAM.
 /// Phong's walks are not paused: it draws with an empty list.
 #[cfg(all(
@@ -374,60 +378,28 @@ static VERTEX_CACHE: static_cell::ConstStaticCell<
 ))]
 const REFERENCE_BAND: usize = reference::WIDTH as usize * REFERENCE_ROWS as usize;
 
-/// The band and first rows the reference scenes share.
-#[cfg(all(
-    any(feature = "microbit", feature = "lm3s6965evb"),
-    not(feature = "fast-reference")
-))]
-struct Listed<'a> {
-    storage: &'a mut [fixel::RgbaZ],
-    firsts: &'a mut [u16],
-}
-
-#[cfg(all(
-    any(feature = "microbit", feature = "lm3s6965evb"),
-    not(feature = "fast-reference")
-))]
-impl Listed<'_> {
-    /// The hash `draw` (mode `M`'s `reference::banded_hash`) gives with
-    /// an active list of `SLOTS` (none for Phong, whose walks are not
-    /// paused: its deeper calls get the list's RAM).
-    fn hash<M: fixel::Interpolation, const SLOTS: usize>(
-        &mut self,
-        method: fixel::pipeline::Method,
-        draw: impl FnOnce(
-            &mut [fixel::RgbaZ],
-            scene3d::Binning<'_, M>,
-        ) -> Result<u32, scene3d::SceneError>,
-    ) -> Result<u32, scene3d::SceneError> {
-        if method == fixel::pipeline::Method::Phong {
-            listed_hash::<M, 0>(self.storage, self.firsts, draw)
-        } else {
-            listed_hash::<M, SLOTS>(self.storage, self.firsts, draw)
-        }
-    }
-}
-
-/// What `draw` gives with an active list of `SLOTS` and the vertex cache
-/// in a stack frame of their own (one frame for each list size).
+/// The reference scene's hash drawn with `method` in bands, with an active
+/// list of `SLOTS` and the vertex cache in a stack frame of their own (one
+/// frame for each list size: Phong's, without a list, has the RAM the list
+/// would take for its deeper calls).
 #[cfg(all(
     any(feature = "microbit", feature = "lm3s6965evb"),
     not(feature = "fast-reference")
 ))]
 #[inline(never)]
-fn listed_hash<M: fixel::Interpolation, const SLOTS: usize>(
+fn listed_hash<const SLOTS: usize>(
+    method: fixel::pipeline::Method,
     storage: &mut [fixel::RgbaZ],
     firsts: &mut [u16],
-    draw: impl FnOnce(&mut [fixel::RgbaZ], scene3d::Binning<'_, M>) -> Result<u32, scene3d::SceneError>,
 ) -> Result<u32, scene3d::SceneError> {
-    let mut slots = [fixel::pipeline::ActiveSlot::<M>::EMPTY; SLOTS];
+    let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let binning = scene3d::Binning {
         firsts,
         slots: &mut slots,
         cache: &mut cache,
     };
-    draw(storage, binning)
+    reference::banded_hash(flash_mesh::mesh(), method, REFERENCE_ROWS, storage, binning)
 }
 
 /// The reference scene's hashes, each `drawn` or not (the exact scenes,
