@@ -125,7 +125,7 @@ fn draw_default<M: Interpolation, const S: u32>(frame: &mut FrameBuf<'_>, t: &Tr
                 .unwrap();
         }
         Entry::Linear => {
-            r.draw_linear(frame, &pos, t.cull, t.linear, linear_shader)
+            r.draw_linear(frame, &pos, t.cull, &t.linear, linear_shader)
                 .unwrap();
         }
     }
@@ -175,7 +175,7 @@ fn draw_ops<M: Interpolation, const S: u32>(
                 .unwrap();
         }
         Entry::Linear => {
-            r.draw_linear_ops(frame, &pos, t.cull, t.linear, linear_shader, ops)
+            r.draw_linear_ops(frame, &pos, t.cull, &t.linear, linear_shader, ops)
                 .unwrap();
         }
     }

@@ -33,7 +33,7 @@ fn to_8_8(acc: [u64; 3]) -> [u16; 3] {
 /// view-space `I32F32` raw), `I2F30` raw, and `f_att` in `U1F31`; `None`
 /// when the light is at `p` or fully attenuated.
 #[cfg(feature = "lighting")]
-#[inline]
+#[inline(never)]
 fn towards_point<const STEPS: u32>(
     position: [i64; 3],
     attenuation: Attenuation,

@@ -313,7 +313,6 @@ pub struct MeshPass<'a, const L: usize, const STEPS: u32 = 3, const TABLE: usize
     /// The 32-bit path from mesh positions to snapped corners, where the
     /// transform allows it (else `None`: the 64-bit path, `Corner::set`).
     map: Option<ScreenMap>,
-    planes: [clip::Plane; 4],
     width: u16,
     height: u16,
     subpixel_bits: u32,
@@ -389,7 +388,6 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             needs,
             map: ScreenMap::new(&model_view, &clip_map, width, height, S),
             tf: Transforms::new(model_view, clip_map),
-            planes: guard_band_planes(width, height, S),
             width,
             height,
             subpixel_bits: S,
@@ -486,6 +484,13 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         }
     }
 
+    /// The guard band's four planes, which the 64-bit path's outcodes test
+    /// and the clipper cuts by: a few shifts, formed where needed rather
+    /// than kept in the pass (128 bytes of every band loop's stack).
+    fn planes(&self) -> [clip::Plane; 4] {
+        guard_band_planes(self.width, self.height, self.subpixel_bits)
+    }
+
     /// Mesh vertex `i` projected, unlit (normal and intensity zero).
     fn project(&self, i: usize) -> Option<ClipVertex> {
         self.tf.project(*self.draw.mesh.positions().get(i)?)
@@ -534,7 +539,13 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 &projected
             }
         };
-        c.set(v, &self.planes, self.width, self.height, self.subpixel_bits);
+        c.set(
+            v,
+            &self.planes(),
+            self.width,
+            self.height,
+            self.subpixel_bits,
+        );
         Some(())
     }
 
@@ -770,7 +781,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         let mut v = corners.vertices(self, idx).ok_or(out_of_range)?;
         let flat = self.light_triangle(&mut v, idx).ok_or(out_of_range)?;
         let original = v.map(|v| v.clip);
-        let poly = clip_polygon_to(v, &self.planes);
+        let poly = clip_polygon_to(v, &self.planes());
         let snap = |c: &ClipVertex| {
             // A piece's vertex with the clip coordinates of a vertex of the
             // triangle is that vertex (the clipper copies the ones it keeps).

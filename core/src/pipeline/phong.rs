@@ -40,7 +40,7 @@ where
                 target,
                 pos,
                 cull,
-                values,
+                &values,
                 |_| {
                     move |l: &[i64; 3]| {
                         let n = normalize_i64_steps::<STEPS>(*l).unwrap_or([0; 3]);
@@ -59,7 +59,7 @@ where
                 target,
                 pos,
                 cull,
-                values,
+                &values,
                 |d| {
                     // Per primitive: the reciprocal of D and the shift that
                     // turn the offsets' numerators into view-space positions.

@@ -165,6 +165,15 @@ pub trait Attributes: Copy {
     /// The exact steppers' loop spills either way and runs faster
     /// unrolled.
     const UNROLL: bool = true;
+    /// Whether the span loop steps a copy of the cursor (kept in registers
+    /// where it fits; the cursor stays at the span's first sample) or the
+    /// cursor itself, which then ends one past the span's last sample. The
+    /// latter for a state too large for the registers, whose copy would
+    /// only be a second one on the stack and a copy a span; the move to
+    /// the next span is then longer by the span's width (one product a
+    /// 64-bit numerator; an exact depth stepper steps back one sample at a
+    /// time, a few additions a sample beside the shader's work).
+    const STEPS_COPY: bool = true;
     /// One sample right.
     fn step_x(&mut self);
     /// One sample down.

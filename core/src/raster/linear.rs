@@ -33,10 +33,21 @@ pub(crate) struct Linear<const N: usize> {
 }
 
 impl<const N: usize> Linear<N> {
-    /// The numerators of `values` (one `[i32; N]` a vertex, in the caller's
-    /// order), each component clipped to `±LINEAR_MAX`, at the first sample
-    /// of `setup`'s traversal.
-    pub fn new(setup: &Setup, values: &[[i32; N]; 3]) -> Self {
+    /// Zero numerators with zero steps, for [`Linear::set`] to write over.
+    pub const ZERO: Self = Self {
+        v: [0; N],
+        dx: [0; N],
+        dy: [0; N],
+    };
+
+    /// Sets these to the numerators of `values` (one `[i32; N]` a vertex,
+    /// in the caller's order), each component clipped to `±LINEAR_MAX`,
+    /// at the first sample of `setup`'s traversal. In place: the pixel
+    /// loops step them where they lie, with no copy of their `24 N` bytes
+    /// on the stack (returned by value, they would be one). Never inlined:
+    /// once a triangle, one copy in flash for each `N`.
+    #[inline(never)]
+    pub fn set(&mut self, setup: &Setup, values: &[[i32; N]; 3]) {
         // Winding position k holds the caller's vertex order[k], whose weight
         // is the edge function opposite position k.
         let a = setup
@@ -48,22 +59,33 @@ impl<const N: usize> Linear<N> {
         // |e0| < 2^31, |a| < 2^30: each product below 2^61, their sum below
         // 3 * 2^61 < 2^63 (and below 2^62 by the module's bounds). Steps are
         // below 2^23 * 2^30 each.
-        let combine = |e: [i32; 3], i: usize| {
-            mul_i32(e[0], a[0][i]) + mul_i32(e[1], a[1][i]) + mul_i32(e[2], a[2][i])
-        };
+        let combine = |e: [i32; 3], i: usize| dot3(e, [a[0][i], a[1][i], a[2][i]]);
         // Moved down to the first visited row: `skip * dy` is the difference
         // of two numerators inside the rectangle, below 2^63 (module docs),
         // and exact, so the numerators are the full frame's.
         let skip = i64::from(setup.skip);
-        Self {
-            v: core::array::from_fn(|i| combine(e0, i) + skip * combine(ey, i)),
-            dx: core::array::from_fn(|i| combine(ex, i)),
-            dy: core::array::from_fn(|i| combine(ey, i)),
+        for i in 0..N {
+            let dy = combine(ey, i);
+            self.v[i] = combine(e0, i) + skip * dy;
+            self.dx[i] = combine(ex, i);
+            self.dy[i] = dy;
         }
     }
 }
 
+/// `e . a` for edge values or steps `e` (below `2^31`) and values `a`
+/// (within `LINEAR_MAX`): each product below `2^61`, the sum below `3 *
+/// 2^61 < 2^63`. Never inlined: three 32 x 32 -> 64-bit products, a dozen
+/// instructions each on a Cortex-M0, called `3 N` times a triangle.
+#[inline(never)]
+fn dot3(e: [i32; 3], a: [i32; 3]) -> i64 {
+    mul_i32(e[0], a[0]) + mul_i32(e[1], a[1]) + mul_i32(e[2], a[2])
+}
+
 impl<Z: Stepper, const N: usize> Attributes for (Z, Linear<N>) {
+    /// `N` numerators and their steps in 64-bit words: on the stack either
+    /// way, and moved back by one product each.
+    const STEPS_COPY: bool = false;
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();

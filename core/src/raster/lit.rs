@@ -282,7 +282,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     ///     &mut frame,
     ///     &[p(0, 0), p(0, 8), p(8, 0)],
     ///     Cull::Back,
-    ///     [[0], [255], [255]],
+    ///     &[[0], [255], [255]],
     ///     |d| move |l: &[i64; 1]| Rgba::new((l[0] / d) as u8, 0, 0, 255),
     /// );
     /// assert_eq!(drawn, Ok(true));
@@ -294,7 +294,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        values: [[i32; N]; 3],
+        values: &[[i32; N]; 3],
         shader: impl FnOnce(i64) -> F,
     ) -> Result<bool, RasterError>
     where
@@ -302,7 +302,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         F: FnMut(&[i64; N]) -> Rgba,
     {
         Ok(
-            match Self::linear_pass(target, pos, cull, &values, shader)? {
+            match Self::linear_pass(target, pos, cull, values, shader)? {
                 Ok(pass) => pass.run(DEFAULT_WRITER),
                 Err(kept) => kept,
             },
@@ -320,7 +320,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        values: [[i32; N]; 3],
+        values: &[[i32; N]; 3],
         shader: impl FnOnce(i64) -> F,
         ops: PixelOps,
     ) -> Result<bool, RasterError>
@@ -329,7 +329,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         F: FnMut(&[i64; N]) -> Rgba,
     {
         Ok(
-            match Self::linear_pass(target, pos, cull, &values, shader)? {
+            match Self::linear_pass(target, pos, cull, values, shader)? {
                 Ok(pass) => dispatch(ops, pass),
                 Err(kept) => kept,
             },
@@ -344,7 +344,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &'a mut T,
         pos: &[Position; 3],
         cull: Cull,
-        values: &[[i32; N]; 3],
+        values: &'a [[i32; N]; 3],
         shader: impl FnOnce(i64) -> F,
     ) -> Result<Result<LinearPass<'a, M, T, F, N>, bool>, RasterError>
     where
@@ -353,7 +353,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
     {
         Ok(Self::prepare(target, pos, cull)?.map(|setup| LinearPass {
             z: pos.map(|p| p.z),
-            lin: Linear::new(&setup, values),
+            values,
             shade: shader(setup.d()),
             setup,
             target,
@@ -402,7 +402,11 @@ pub(super) struct LinearPass<'a, M, T: ?Sized, F, const N: usize> {
     target: &'a mut T,
     setup: Setup,
     z: [u16; 3],
-    lin: Linear<N>,
+    /// The vertices' values (the caller's), made into numerators only
+    /// where the walk starts: the numerators are twice their size, and each
+    /// move of the pass is a copy on the stack the band paths keep while
+    /// the span loops run.
+    values: &'a [[i32; N]; 3],
     shade: F,
     mode: PhantomData<M>,
 }
@@ -425,20 +429,22 @@ where
             target,
             setup,
             z,
-            lin,
+            values,
             mut shade,
             ..
         } = self;
         // The writer calls the shader only for the fragments it writes:
         // with the depth test, hidden samples cost no lighting.
         if let Some((z, [])) = M::narrow::<8, 0>(&setup, z, &[]) {
-            let attrs = (z, lin);
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+            let mut attrs = (z, Linear::ZERO);
+            attrs.1.set(&setup, values);
+            traverse(target, setup.rect, setup.edges, &mut attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });
         } else {
-            let attrs = (setup.wide::<M, 8, 0>(z, &[]).0, lin);
-            traverse(target, setup.rect, setup.edges, attrs, |px, a| {
+            let mut attrs = (setup.wide::<M, 8, 0>(z, &[]).0, Linear::ZERO);
+            attrs.1.set(&setup, values);
+            traverse(target, setup.rect, setup.edges, &mut attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });
         }

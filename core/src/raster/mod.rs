@@ -534,13 +534,13 @@ fn run<M, T, P, W, const N: usize, const CB: u32>(
     // flat color, an alpha, the general writer's flags) then lies in the
     // closure the span loop borrows, loaded once per span instead of
     // through a second reference at every pixel.
-    if let Some(attrs) = M::narrow::<CB, N>(setup, z, &colors) {
-        traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
+    if let Some(mut attrs) = M::narrow::<CB, N>(setup, z, &colors) {
+        traverse(target, setup.rect, setup.edges, &mut attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     } else {
-        let attrs = setup.wide::<M, CB, N>(z, &colors);
-        traverse(target, setup.rect, setup.edges, attrs, move |px, a| {
+        let mut attrs = setup.wide::<M, CB, N>(z, &colors);
+        traverse(target, setup.rect, setup.edges, &mut attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     }

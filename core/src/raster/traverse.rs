@@ -183,13 +183,13 @@ pub(crate) fn traverse<T, A>(
     target: &mut T,
     rect: Rect,
     edges: [Edge; 3],
-    mut cursor: A,
+    cursor: &mut A,
     shade: impl FnMut(&mut RgbaZ, &A),
 ) where
     T: RowWindow + ?Sized,
     A: Attributes,
 {
-    Traversal::<i32>::new(rect, edges).rows(target, &mut cursor, rect.y1, shade);
+    Traversal::<i32>::new(rect, edges).rows(target, cursor, rect.y1, shade);
 }
 
 /// A triangle's walk down the rows of its rectangle, which can stop after
@@ -336,13 +336,15 @@ impl<C: Column> Traversal<C> {
                     }
                     cursor.advance(first - self.cursor_x.get());
                 }
-                self.cursor_x = C::of(first);
-                // first..=last lies in x0..=x1, inside the row.
+                // first..=last lies in x0..=x1, inside the row. A span that
+                // steps the cursor itself leaves it one past its last
+                // sample, in x0..=x1 + 1.
                 span(
                     &mut target.frame_row_mut(y)[first as usize..=last as usize],
                     cursor,
                     &mut shade,
                 );
+                self.cursor_x = C::of(if A::STEPS_COPY { first } else { last + 1 });
             }
             if y >= stop {
                 break;
@@ -376,21 +378,33 @@ impl<C> Traversal<C> {
 // 84 bytes with 16-bit columns on every target: no pointer or `usize`.
 const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 84);
 
-/// Shades one span of covered samples, the attributes starting at its first.
+/// Shades one span of covered samples, the attributes starting at its first:
+/// on a copy of `cursor`, which stays where it is, or on `cursor` itself,
+/// which ends one past the span's last sample ([`Attributes::STEPS_COPY`]).
 ///
 /// Kept out of line: alone, the loop's accumulators and increments get the
 /// registers to themselves instead of competing with the row setup's state.
 #[inline(never)]
-fn span<A: Attributes>(row: &mut [RgbaZ], start: &A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
-    // By reference, then copied here: the state goes straight into registers
-    // instead of through a copy on the stack at every call.
-    let mut a = *start;
+fn span<A: Attributes>(row: &mut [RgbaZ], cursor: &mut A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
+    if A::STEPS_COPY {
+        // A copy made here: the state goes straight into registers instead
+        // of through a copy on the stack at every call.
+        let mut a = *cursor;
+        steps(row, &mut a, shade);
+    } else {
+        steps(row, cursor, shade);
+    }
+}
+
+/// The loop of [`span`].
+#[inline(always)]
+fn steps<A: Attributes>(row: &mut [RgbaZ], a: &mut A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
     // Counted by index, not by a slice iterator: the iterator's trip count is
     // a pointer difference divided by the 6-byte pixel size, a library call
     // per span on a Cortex-M0, which has no divider.
     #[allow(clippy::needless_range_loop)]
     for i in 0..row.len() {
-        shade(&mut row[i], &a);
+        shade(&mut row[i], a);
         a.step_x();
         // A loop that must not be unrolled (Attributes::UNROLL) holds an
         // empty barrier: LLVM's unroller for the Cortex-M cores leaves a

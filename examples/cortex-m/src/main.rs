@@ -489,21 +489,27 @@ fn main() -> ! {
     let drawn = REFERENCE.map(has);
     let drawn_fast = REFERENCE_FAST.map(has);
     if drawn.contains(&true) || drawn_fast.contains(&true) {
-        let hashes = reference_hashes(drawn, drawn_fast);
-        for ((name, _), hash) in reference::SCENES.iter().zip(hashes.exact) {
-            if let Some(hash) = hash {
-                hprintln!("{}={:08x}", name, hash);
-            }
-        }
-        for ((name, _), hash) in reference::FAST_SCENES.iter().zip(hashes.fast) {
-            if let Some(hash) = hash {
-                hprintln!("{}-fast={:08x}", name, hash);
-            }
-        }
+        print_reference(&reference_hashes(drawn, drawn_fast));
     }
     #[cfg(feature = "probes")]
     probe::run();
     finish()
+}
+
+/// Prints the reference hashes drawn. Never inlined: the formatting's
+/// arguments stay out of `main`'s frame, which the frames are drawn below.
+#[inline(never)]
+fn print_reference(hashes: &ReferenceHashes) {
+    for ((name, _), hash) in reference::SCENES.iter().zip(hashes.exact) {
+        if let Some(hash) = hash {
+            hprintln!("{}={:08x}", name, hash);
+        }
+    }
+    for ((name, _), hash) in reference::FAST_SCENES.iter().zip(hashes.fast) {
+        if let Some(hash) = hash {
+            hprintln!("{}-fast={:08x}", name, hash);
+        }
+    }
 }
 
 /// Exits QEMU with success; on the LM3S6965, shows the OLED scene first

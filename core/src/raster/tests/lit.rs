@@ -117,7 +117,7 @@ fn cull_rules_on_both_windings() {
                 let lit = r.draw_intensity(&mut b, &tri, cull, &[[INTENSITY_MAX, 0, 0]; 3], 255);
                 assert_eq!(lit, Ok(kept));
                 let mut calls = 0;
-                let lin = r.draw_linear(&mut c, &tri, cull, [[0i32; 3]; 3], |_| {
+                let lin = r.draw_linear(&mut c, &tri, cull, &[[0i32; 3]; 3], |_| {
                     |_: &[i64; 3]| {
                         calls += 1;
                         red
@@ -158,7 +158,7 @@ fn culling_uses_the_snapped_triangle() {
                 assert_eq!(r.draw_flat(&mut f, &tri, cull, white), Ok(false));
                 let i = r.draw_intensity(&mut f, &tri, cull, &[[1, 2, 3]; 3], 9);
                 assert_eq!(i, Ok(false));
-                let l = r.draw_linear(&mut f, &tri, cull, [[1]; 3], |_| |_: &[i64; 1]| white);
+                let l = r.draw_linear(&mut f, &tri, cull, &[[1]; 3], |_| |_: &[i64; 1]| white);
                 assert_eq!(l, Ok(false));
                 assert_eq!(f, Frame::new(BG));
             }
@@ -198,7 +198,7 @@ fn errors_are_those_of_draw() {
         let e = Err(RasterError::OutsideGuardBand);
         assert_eq!(r.draw_flat(&mut f, &far, cull, WHITE), e);
         assert_eq!(r.draw_intensity(&mut f, &far, cull, &[[0; 3]; 3], 0), e);
-        let l = r.draw_linear(&mut f, &far, cull, [[0]; 3], |_| |_: &[i64; 1]| BG);
+        let l = r.draw_linear(&mut f, &far, cull, &[[0]; 3], |_| |_: &[i64; 1]| BG);
         assert_eq!(l, e);
     }
     let mut big = [RgbaZ::cleared(BG); 130];
@@ -231,7 +231,9 @@ fn coverage_as_draw<M: Interpolation, const S: u32>(seed: u64) -> u32 {
             assert_eq!(r.draw_flat(&mut flat, &pos, cull, color), Ok(kept));
             let i = [[100, 200, 300]; 3];
             assert_eq!(r.draw_intensity(&mut lit, &pos, cull, &i, 7), Ok(kept));
-            let l = r.draw_linear(&mut lin, &pos, cull, [[5, -5]; 3], |_| |_: &[i64; 2]| color);
+            let l = r.draw_linear(&mut lin, &pos, cull, &[[5, -5]; 3], |_| {
+                |_: &[i64; 2]| color
+            });
             assert_eq!(l, Ok(kept));
             for j in 0..12 {
                 for i in 0..16 {
@@ -415,7 +417,7 @@ fn numerators<M: Interpolation, const S: u32, const N: usize>(seed: u64, big: bo
         let mut calls = 0usize;
         let mut denominator = 0;
         let mut f = Frame::<16, 12>::new(BG);
-        let kept = r.draw_linear(&mut f, &pos, Cull::None, values, |d| {
+        let kept = r.draw_linear(&mut f, &pos, Cull::None, &values, |d| {
             denominator = d;
             |l: &[i64; N]| {
                 seen[calls] = *l;
@@ -473,7 +475,7 @@ fn numerators_follow_the_callers_vertices() {
         let mut f = Frame::<1, 1>::new(BG);
         let mut got = None;
         let drawn =
-            Rasterizer::<Exact, 4>::new().draw_linear(&mut f, &pos, Cull::None, values, |d| {
+            Rasterizer::<Exact, 4>::new().draw_linear(&mut f, &pos, Cull::None, &values, |d| {
                 assert_eq!(d, 64 * 256);
                 |l: &[i64; 1]| {
                     got = Some(l[0]);
@@ -502,7 +504,7 @@ fn hidden_samples_are_not_shaded() {
     ];
     let mut calls = 0;
     let far = Rgba::new(2, 2, 2, 255);
-    r.draw_linear(&mut f, &all, Cull::Back, [[0]; 3], |_| {
+    r.draw_linear(&mut f, &all, Cull::Back, &[[0]; 3], |_| {
         |_: &[i64; 1]| {
             calls += 1;
             far
@@ -519,7 +521,7 @@ fn hidden_samples_are_not_shaded() {
     let ramp = [at16(0, -128, 0), at16(0, 512, 0), at16(256, -128, 4000)];
     let mut calls = 0;
     let ramp_color = Rgba::new(3, 3, 3, 255);
-    r.draw_linear(&mut f, &ramp, Cull::Back, [[0]; 3], |_| {
+    r.draw_linear(&mut f, &ramp, Cull::Back, &[[0]; 3], |_| {
         |_: &[i64; 1]| {
             calls += 1;
             ramp_color
