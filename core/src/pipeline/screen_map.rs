@@ -258,42 +258,55 @@ impl ScreenMap {
         if z < NEAR_MARGIN {
             return None;
         }
-        let unit = |v: i16| i64::from(v) << 16;
-        let mut out = 0;
+        // Every threshold below lies within 2^31 units of 2^-16 of the
+        // centre (the view volume's sides within 2^15 units, the guard
+        // band's edges at 2^14): X and Y clamped to `i32` are on the same
+        // side of each as their values, and the tests are 32-bit compares.
+        let narrow = |v: i64| v.clamp(i32::MIN.into(), i32::MAX.into()) as i32;
+        let (x, y) = (narrow(x), narrow(y));
+        // An i16 times 2^16 fits an i32.
+        let unit = |v: i16| i32::from(v) << 16;
         // The view volume's sides and the far plane, on the unrounded
-        // values (as exact as the 64-bit path's tests, to `2^-16` units).
-        let view = [
-            x < unit(self.x_lo),
-            x > unit(self.x_hi),
-            y > unit(self.y_hi),
-            y < unit(self.y_lo),
-            false,
-            z > 65535 << 16,
-        ];
-        for (k, outside) in view.into_iter().enumerate() {
-            out |= u16::from(outside) << k;
+        // values (as exact as the 64-bit path's tests, to `2^-16` units);
+        // bit 4, the near plane, is never set here.
+        let mut out = u16::from(x < unit(self.x_lo))
+            | u16::from(x > unit(self.x_hi)) << 1
+            | u16::from(y > unit(self.y_hi)) << 2
+            | u16::from(y < unit(self.y_lo)) << 3
+            | u16::from(z > 65535 << 16) << 5;
+        // The guard band's planes, a unit inside its edges: the position
+        // rounded, `floor((v + 2^15) 2^-16)`, at most `-2^14` or at least
+        // `2^14 - 1`, tested on `v` itself: `v < (1 - 2^14) 2^16 - 2^15`
+        // or `v >= (2^14 - 1) 2^16 - 2^15`.
+        let (low, high) = (
+            (1 - (1 << 14)) * (1 << 16) - (1 << 15),
+            ((1 << 14) - 1) * (1 << 16) - (1 << 15),
+        );
+        out |= (u16::from(x < low)
+            | u16::from(x >= high) << 1
+            | u16::from(y < low) << 2
+            | u16::from(y >= high) << 3)
+            << GUARD_SHIFT;
+        if out & (0xf << GUARD_SHIFT) != 0 {
+            return Some(Snapped {
+                out,
+                x: 0,
+                y: 0,
+                z: 0,
+            });
         }
-        // The guard band's planes, a unit inside its edges: -2^14 + 1
-        // ..= 2^14 - 2 relative to the centre, rounded.
-        let (x, y) = ((x + (1 << 15)) >> 16, (y + (1 << 15)) >> 16);
-        let g = 1 << 14;
-        let guard = [x <= -g, x >= g - 1, y <= -g, y >= g - 1];
-        for (k, outside) in guard.into_iter().enumerate() {
-            out |= u16::from(outside) << (GUARD_SHIFT + k as u32);
-        }
-        let inside = out & (0xf << GUARD_SHIFT) == 0;
-        // Inside the band: |x|, |y| < 2^14, an i16; Z rounded to the grid of
-        // 1 and clamped at the far plane (the near one is at least 2^-8
-        // away).
+        // Inside the band: |x|, |y| < 2^30 units, so the rounding does not
+        // overflow, and the rounded values lie in -2^14 + 1..2^14 - 1, an
+        // i16; Z rounded to the grid of 1 and clamped at the far plane (the
+        // near one is at least 2^-8 away): below 2^32 units after the
+        // clamp and the half, a u32.
+        let round = |v: i32| ((v + (1 << 15)) >> 16) as i16;
+        let z = (z.min(65535 << 16) as u32 + (1 << 15)) >> 16;
         Some(Snapped {
             out,
-            x: if inside { x as i16 } else { 0 },
-            y: if inside { y as i16 } else { 0 },
-            z: if inside {
-                ((z + (1 << 15)) >> 16).min(65535) as u16
-            } else {
-                0
-            },
+            x: round(x),
+            y: round(y),
+            z: z as u16,
         })
     }
 }
