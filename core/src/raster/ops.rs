@@ -58,11 +58,12 @@ pub enum DepthMode {
 /// | `Test` | yes | specialized (the default of every draw) |
 /// | `Test` | no | specialized |
 /// | `Write` | yes | specialized |
+/// | `Write` | no | specialized (a convex mesh drawn alone, opaque) |
 /// | `Off` | yes | specialized |
-/// | `Write`, `Off` | no | general |
+/// | `Off` | no | general |
 ///
-/// four specialized loops and the general one (for `specialized: false`
-/// and the last row). The screen-space Gouraud draw has each of the four
+/// five specialized loops and the general one (for `specialized: false`
+/// and the last row). The screen-space Gouraud draw has each of the five
 /// twice, with four channels stepped and with three (one alpha at all three
 /// vertices, or alpha not written). The draws without `_ops` carry their
 /// default loop alone (and [`Rasterizer::draw`] its three-channel twin).
@@ -294,6 +295,8 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
             (DepthMode::Test, false) => return pass.run(Fixed::<true, true, false>),
             #[cfg(feature = "depth")]
             (DepthMode::Write, true) => return pass.run(Fixed::<false, true, true>),
+            #[cfg(feature = "depth")]
+            (DepthMode::Write, false) => return pass.run(Fixed::<false, true, false>),
             (DepthMode::Off, true) => return pass.run(Fixed::<false, false, true>),
             _ => {}
         }
@@ -307,7 +310,7 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
 
 /// Runs `pass` with the specialized writer of the contract's operations
 /// ([`PixelOps::DEFAULT`]) when `ops` are those, the general one otherwise:
-/// two copies of a loop instead of [`dispatch`]'s five, for the paths where
+/// two copies of a loop instead of [`dispatch`]'s six, for the paths where
 /// flash counts more than the other settings' speed.
 #[inline(always)]
 pub(crate) fn dispatch_lean<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
