@@ -52,5 +52,5 @@ pub use rsqrt::{
 pub use trig::{sin_cos, sin_cos_frac, turn_fraction, HALF_TURN, QUARTER_TURN};
 pub(crate) use wide::{
     mul_i32, mul_i32_s16, mul_i32_u16, mul_i64, mul_i64_i32, mul_i64_u32, mul_u32, mul_u32_i32,
-    shl_i64_checked, shr_i64,
+    shl_i64_checked, shl_u64, shr_i64,
 };

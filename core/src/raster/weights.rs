@@ -65,7 +65,7 @@
 //!
 //! [`Word::FRAC_BASE`]: super::interp::Word::FRAC_BASE
 
-use crate::num::{mul_i32_s16, mul_i32_u16, mul_u32, shr_i64, Divisor};
+use crate::num::{mul_i32_s16, mul_i32_u16, mul_u32, shl_u64, shr_i64, Divisor};
 
 /// `Σ |λk|` at most this at the corners of the extended rectangle.
 const SPREAD: u32 = 5;
@@ -97,7 +97,8 @@ impl Pair {
     /// unchecked triangle, for `g` in `MIN_EXPONENT..=62` and `n < 2^12`
     /// (below `2^53`); a shift, not a 64-bit product.
     fn units(self, n: u16) -> u64 {
-        u64::from(n) << (62 - self.g)
+        // 62 - g in 0..=41: by words on the M0.
+        shl_u64(u64::from(n), (62 - self.g) as u32)
     }
 
     /// `round(2^F (Δ1 w1 + Δ2 w2) / 2^g)` for `|Δk| < 2^16`: the
@@ -178,7 +179,9 @@ impl Weights {
         // The bound from the exponents: each unit below 2^41, times at
         // most 2^11 steps: below 2^54, ten of it below 2^58.
         let t = weights.start.units(1) + weights.x.units(cols - 1) + weights.y.units(rows - 1);
-        (10 * t <= u64::from(room) << 36).then_some(Self {
+        // 10 t as 8 t + 2 t: shifts, not a 64-bit product (a library
+        // call on the M0).
+        ((t << 3) + (t << 1) <= u64::from(room) << 36).then_some(Self {
             spread: false,
             ..weights
         })
@@ -214,7 +217,9 @@ impl Weights {
         };
         let (x, y) = (step(dx)?, step(dy)?);
         // |start| < 2^28 + 2^47 / 2^1: an i64 sum with every corner below.
-        let first = start + (1 << (frac - 1));
+        // frac <= 20: the half is an i32 (a variable 64-bit shift is a
+        // library call on the M0).
+        let first = start + i64::from(1i32 << (frac - 1));
         let (right, down) = (mul_i32_u16(x, self.cols), mul_i32_u16(y, self.rows));
         let limit = (1i64 << 30) - (1 << 21);
         let inside = [first, first + right, first + down, first + right + down]
