@@ -174,18 +174,21 @@ impl Corner {
     /// The snapped position on the `width x height` target with `s`
     /// subpixel bits, as [`snap`] made it; meaningful when
     /// `out() & CLIP_MASK == 0`.
+    #[cfg(test)]
     pub fn position(&self, width: u16, height: u16, s: u32) -> Position {
-        // Below 2^14 + 2^23 units, times 2^(16 - s) <= 2^12: below 2^31.
-        let bits =
-            |v: i16, side: u16| I16F16::from_bits((i32::from(v) + centre(side, s)) << (16 - s));
-        Position::new(bits(self.x, width), bits(self.y, height), self.z)
+        grid_position([self.x, self.y], self.z, width, height, s)
     }
 
     /// The snapped position relative to the target's centre, in subpixel
-    /// units, `[x, y]`: [`Corner::position`] less the centre, in
+    /// units, `[x, y]`: its position ([`grid_position`]) less the centre, in
     /// `-2^14..2^14` (zero for a corner that needs clipping).
     pub fn grid(&self) -> [i16; 2] {
         [self.x, self.y]
+    }
+
+    /// The snapped depth, meaningful as the position is.
+    pub fn z(&self) -> u16 {
+        self.z
     }
 
     /// The Gouraud intensity, if computed.
@@ -197,6 +200,40 @@ impl Corner {
     pub fn set_rgb(&mut self, rgb: [u16; 3]) {
         self.rgb = rgb;
         self.out |= LIT;
+    }
+}
+
+/// The position of the grid point `[x, y]` (relative to the centre of the
+/// `width x height` target, [`Corner::grid`]) at depth `z`, with `s`
+/// subpixel bits.
+#[inline]
+fn grid_position([x, y]: [i16; 2], z: u16, width: u16, height: u16, s: u32) -> Position {
+    // Below 2^14 + 2^23 units, times 2^(16 - s) <= 2^12: below 2^31.
+    let bits = |v: i16, side: u16| I16F16::from_bits((i32::from(v) + centre(side, s)) << (16 - s));
+    Position::new(bits(x, width), bits(y, height), z)
+}
+
+/// A triangle's three corners on the grid ([`Corner::grid`]) and their
+/// depths: made into [`Position`]s only for a triangle that is not culled
+/// (most of a closed mesh's triangles are), and 18 bytes to hand on
+/// instead of 36.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct GridCorners {
+    pub grid: [[i16; 2]; 3],
+    pub z: [u16; 3],
+}
+
+impl GridCorners {
+    /// The corners' positions on the `width x height` target with `s`
+    /// subpixel bits ([`grid_position`]).
+    pub fn positions(&self, width: u16, height: u16, s: u32) -> [Position; 3] {
+        let at = |k: usize| grid_position(self.grid[k], self.z[k], width, height, s);
+        [at(0), at(1), at(2)]
+    }
+
+    /// Twice their signed area ([`area2_grid`]).
+    pub fn area2(&self) -> i32 {
+        area2_grid(&self.grid)
     }
 }
 

@@ -83,7 +83,7 @@ pub use active::{ActiveList, ActiveSlot, BAND_CACHE};
 pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
-use corner::{area2_grid, Corner, CLIP_MASK, VIEW_MASK};
+use corner::{Corner, GridCorners, CLIP_MASK, VIEW_MASK};
 pub use options::{DrawOptions, Skips};
 use screen::snap_in_band;
 use screen_map::ScreenMap;
@@ -673,7 +673,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             stats.triangles += 1;
             let out_of_range = DrawError::OutOfRange { triangle: k };
             let idx = idx.map(usize::from);
-            let (out, pos, area) = corners.screen(self, idx).ok_or(out_of_range)?;
+            let (out, grid) = corners.screen(self, idx).ok_or(out_of_range)?;
             let [a, b, c] = out;
             let early = self.options.skips.early_reject;
             if early && a & b & c & VIEW_MASK != 0 {
@@ -684,14 +684,17 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
             // through the clipper, which leaves nothing of it.
             let clipped = (a | b | c) & CLIP_MASK != 0 || (!early && a & b & c & VIEW_MASK != 0);
             if !clipped {
+                let area = grid.area2();
                 if early && (area == 0 || self.draw.cull.drops(area)) {
                     stats.culled += 1;
                     continue;
                 }
-                if !wanted(k, &pos) {
-                    stats.drawn += 1;
-                    continue;
-                }
+            }
+            // Positions for the triangles kept alone.
+            let pos = grid.positions(self.width, self.height, self.subpixel_bits);
+            if !clipped && !wanted(k, &pos) {
+                stats.drawn += 1;
+                continue;
             }
             if !clipped {
                 // The common path: Gouraud from the corners' intensities,
@@ -844,15 +847,13 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
 
 /// Where [`MeshPass::run`] gets a triangle's vertices from.
 trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
-    /// The outcodes and snapped positions of mesh vertices `idx`, and
-    /// twice the signed area of the positions ([`corner::area2`], from the
-    /// corners: [`corner::area2_grid`]), meaningful when no outcode has a
-    /// clipping bit.
+    /// The outcodes and snapped corners of mesh vertices `idx`, meaningful
+    /// when no outcode has a clipping bit.
     fn screen(
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<([u16; 3], [Position; 3], i32)>;
+    ) -> Option<([u16; 3], GridCorners)>;
     /// The Gouraud intensities of the same vertices, into `rgb` (where
     /// the caller's primitive holds them: an 18-byte, 2-aligned value
     /// returned is a call of `memcpy` on the M0); called after
@@ -898,21 +899,22 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<([u16; 3], [Position; 3], i32)> {
+    ) -> Option<([u16; 3], GridCorners)> {
         self.0 = None;
-        let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
         let mut views = [[0; 3]; 3];
         let mut out = [0; 3];
-        let mut pos = [Position::new(I16F16::ZERO, I16F16::ZERO, 0); 3];
-        let mut grid = [[0; 2]; 3];
+        let mut corners = GridCorners {
+            grid: [[0; 2]; 3],
+            z: [0; 3],
+        };
         for k in 0..3 {
             let v = pass.project(idx[k])?;
             let c = pass.corner(idx[k], &v)?;
-            (views[k], out[k], pos[k]) = (v.view, c.out(), c.position(w, h, s));
-            grid[k] = c.grid();
+            (views[k], out[k]) = (v.view, c.out());
+            (corners.grid[k], corners.z[k]) = (c.grid(), c.z());
         }
         self.0 = Some(views);
-        Some((out, pos, area2_grid(&grid)))
+        Some((out, corners))
     }
 
     fn intensities(
@@ -956,11 +958,12 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-    ) -> Option<([u16; 3], [Position; 3], i32)> {
-        let (w, h, s) = (pass.width, pass.height, pass.subpixel_bits);
+    ) -> Option<([u16; 3], GridCorners)> {
         let mut out = [0; 3];
-        let mut pos = [Position::new(I16F16::ZERO, I16F16::ZERO, 0); 3];
-        let mut grid = [[0; 2]; 3];
+        let mut corners = GridCorners {
+            grid: [[0; 2]; 3],
+            z: [0; 3],
+        };
         // A loop, not a closure a corner: each is read where it lies, not
         // copied out.
         for k in 0..3 {
@@ -969,10 +972,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
             if !slot.holds(i) {
                 pass.fill(slot, i)?;
             }
-            (out[k], pos[k]) = (slot.corner.out(), slot.corner.position(w, h, s));
-            grid[k] = slot.corner.grid();
+            out[k] = slot.corner.out();
+            (corners.grid[k], corners.z[k]) = (slot.corner.grid(), slot.corner.z());
         }
-        Some((out, pos, area2_grid(&grid)))
+        Some((out, corners))
     }
 
     fn intensities(
