@@ -125,7 +125,7 @@ impl<M: Interpolation> ActiveSlot<M> {
 /// of the mesh's triangles have some still to arrive, so that a band looks
 /// only at those runs' first rows.
 ///
-/// A slot takes 212 bytes in the exact mode on a 32-bit target, fewer in
+/// A slot takes 204 bytes in the exact mode on a 32-bit target, fewer in
 /// the fast mode, whose steppers are smaller
 /// (`core::mem::size_of::<ActiveSlot<M>>()` gives it). One list serves one
 /// mesh pass at a time: empty it with [`ActiveList::clear`] before the first

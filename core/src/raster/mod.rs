@@ -383,16 +383,25 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         // The target's rows clip the rows once per triangle; a triangle
         // outside them costs no traversal.
         let (r0, r1) = rows;
-        let (ry0, ry1) = (y0.max(i32::from(r0)), y1.min(i32::from(r1) - 1));
-        if ry0 > ry1 {
-            return Ok(Prepared::Empty);
-        }
+        let (mut ry0, mut ry1) = (y0.max(i32::from(r0)), y1.min(i32::from(r1) - 1));
         let at = |y: i32| SubPoint {
             x: (x0 << S) + half - cx,
             y: (y << S) + half - cy,
         };
         // Edge k runs between the two vertices other than k, opposite it.
         let [a, b, c] = v;
+        // A horizontal edge (at most one: the area is not zero) opens or
+        // closes whole rows by the sign of its biased function, which is
+        // affine in the row: the rows it keeps are a prefix or a suffix of
+        // the rectangle's, and the others are dropped here, so the walk
+        // never tests it. Its vertices bound the rectangle's rows, so at
+        // most the row through them is dropped.
+        if a.y == b.y || b.y == c.y || c.y == a.y {
+            (ry0, ry1) = horizontal_rows::<S>(v, (ry0, ry1), at(0));
+        }
+        if ry0 > ry1 {
+            return Ok(Prepared::Empty);
+        }
         let e0 = edge_values(v, at(y0));
         // Edge functions are exact integers: set up at the first visited
         // row, the walkers settle exactly where the full frame's walk gets.
@@ -437,6 +446,36 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             room: ((w - (x1 - x0 + 1)) + (h - (y1 - y0 + 1))) as u16,
         }))
     }
+}
+
+/// The rows `ry0..=ry1` of triangle `v` (wound as the setup winds it) that
+/// its horizontal edge keeps, the samples of row `y` lying at `at0 + (0, y
+/// 2^S)`: the first and last rows dropped while the edge's biased
+/// function is negative there (empty as `ry0 > ry1`). Out of line: a
+/// triangle with a horizontal edge is the rare one.
+#[inline(never)]
+fn horizontal_rows<const S: u32>(
+    v: [SubPoint; 3],
+    (mut ry0, mut ry1): (i32, i32),
+    at0: SubPoint,
+) -> (i32, i32) {
+    let [a, b, c] = v;
+    for (p, q) in [(b, c), (c, a), (a, b)] {
+        if p.y == q.y {
+            let at = |y: i32| SubPoint {
+                x: at0.x,
+                y: at0.y + (y << S),
+            };
+            let inside = |y: i32| Edge::new(p, q, eval(p, q, at(y)), S).value >= 0;
+            while ry0 <= ry1 && !inside(ry0) {
+                ry0 += 1;
+            }
+            while ry0 <= ry1 && !inside(ry1) {
+                ry1 -= 1;
+            }
+        }
+    }
+    (ry0, ry1)
 }
 
 /// The three edge functions of the triangle `v` at `p`, edge `k` running

@@ -16,7 +16,7 @@
 //! rows (its columns in 16 bits, the walk stepped where it lies, never
 //! copied). The contract's pixel operations get their specialized loop, the
 //! others share the general one. Only steppers in 32-bit words are paused
-//! (a [`Paused`] is then at most 204 bytes); a triangle whose planes need
+//! (a [`Paused`] is then at most 196 bytes); a triangle whose planes need
 //! 64-bit words gets
 //! [`Started::Wide`] and is drawn band by band as before.
 

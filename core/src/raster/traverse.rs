@@ -195,7 +195,7 @@ pub(crate) fn traverse<T, A>(
 /// A triangle's walk down the rows of its rectangle, which can stop after
 /// any row and go on later: strip rendering draws each band's rows of a
 /// triangle set up once a frame ([`super::resume`]), and keeps the walk as
-/// it is between bands (84 bytes with columns in 16 bits, `C = i16`; see
+/// it is between bands (76 bytes with columns in 16 bits, `C = i16`; see
 /// [`Column`]).
 ///
 /// The steppers travel with a cursor: down one row, then along the row to
@@ -210,11 +210,6 @@ pub(crate) struct Traversal<C> {
     /// each side (the horizontal edge's idle walker counts as a left one).
     walkers: [Walker<C>; 3],
     mid_left: bool,
-    /// The horizontal edge's function on the current row, if any.
-    flat_e: i32,
-    /// Its change per row.
-    flat_dy: i32,
-    has_flat: bool,
     /// The rectangle's columns.
     x0: C,
     x1: C,
@@ -234,10 +229,11 @@ impl<C: Column> Traversal<C> {
     #[inline(always)]
     pub(crate) fn new(rect: Rect, edges: [Edge; 3]) -> Self {
         // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
-        // closes whole rows, by the sign of its function, and gets a walker
-        // that never moves nor bounds the span (column x0 on the left,
-        // v = 0), so the row loop always handles three. A triangle of
-        // positive area has at most one horizontal edge.
+        // closes whole rows, by the sign of its function, which the setup
+        // has clipped the rectangle's rows to: it gets a walker that never
+        // moves nor bounds the span (column x0 on the left, v = 0), so the
+        // row loop always handles three. A triangle of positive area has at
+        // most one horizontal edge.
         let (x0, x1) = (C::of(i32::from(rect.x0)), C::of(i32::from(rect.x1)));
         let idle = Walker {
             v: 0,
@@ -247,10 +243,8 @@ impl<C: Column> Traversal<C> {
             limit: C::of(0),
             dir: C::of(1),
         };
-        let mut flat = (0, 0, false);
-        let mut walker = |e: Edge| {
+        let walker = |e: Edge| {
             if e.step_x == 0 {
-                flat = (e.value, e.step_y, true);
                 (idle, true)
             } else {
                 Walker::new(&e, &rect)
@@ -276,13 +270,9 @@ impl<C: Column> Traversal<C> {
             (true, true, true) => ([a, b, c], true),
             (false, false, false) => ([a, b, c], false),
         };
-        let (flat_e, flat_dy, has_flat) = flat;
         Self {
             walkers,
             mid_left,
-            flat_e,
-            flat_dy,
-            has_flat,
             x0,
             x1,
             cursor_x: x0,
@@ -321,7 +311,7 @@ impl<C: Column> Traversal<C> {
             } else {
                 last = last.min(m.col.get());
             }
-            if (!self.has_flat || self.flat_e >= 0) && first <= last {
+            if first <= last {
                 // Down to this row (the cursor never lies below it), then
                 // along it: in one go for steppers that can, else a row at
                 // a time (a counted loop there is unrolled into more
@@ -350,7 +340,6 @@ impl<C: Column> Traversal<C> {
                 break;
             }
             y += 1;
-            self.flat_e += self.flat_dy;
             for w in &mut self.walkers {
                 w.next_row();
             }
@@ -360,7 +349,6 @@ impl<C: Column> Traversal<C> {
         // (they would leave the range their bounds cover).
         self.y = y + 1;
         if y < self.y1 {
-            self.flat_e += self.flat_dy;
             for w in &mut self.walkers {
                 w.next_row();
             }
@@ -375,8 +363,8 @@ impl<C> Traversal<C> {
     }
 }
 
-// 84 bytes with 16-bit columns on every target: no pointer or `usize`.
-const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 84);
+// 76 bytes with 16-bit columns on every target: no pointer or `usize`.
+const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 76);
 
 /// Shades one span of covered samples, the attributes starting at its first:
 /// on a copy of `cursor`, which stays where it is, or on `cursor` itself,

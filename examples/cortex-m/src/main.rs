@@ -233,11 +233,11 @@ const REFERENCE_SLOTS: usize = 28;
 ))]
 const REFERENCE_SLOTS: usize = 26;
 /// Slots of the reference scene's active list in the fast mode on the
-/// micro:bit: 148 bytes each (the exact mode's 212), 28 of them every
+/// micro:bit: 140 bytes each (the exact mode's 204), 28 of them every
 /// primitive a 2-row band crosses (one setup a primitive; 26 set up 386),
-/// in static RAM with the band, the first rows and the cache (11 KB in
-/// all), which leaves the stack about 5.4 KB: Phong's deepest calls take
-/// 5.0 KB.
+/// in static RAM with the band, the first rows and the cache (10.7 KB in
+/// all), which leaves the stack about 5.6 KB: Phong's deepest calls take
+/// 4.1 KB.
 #[cfg(all(feature = "microbit", feature = "fast-reference"))]
 const REFERENCE_FAST_SLOTS: usize = 28;
 /// Slots of the reference scene's active list in the fast mode on the
