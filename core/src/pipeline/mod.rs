@@ -690,7 +690,8 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                     continue;
                 }
             }
-            // Positions for the triangles kept alone.
+            // Positions only for the triangles not culled (most of a closed
+            // mesh's are).
             let pos = grid.positions(self.width, self.height, self.subpixel_bits);
             if !clipped && !wanted(k, &pos) {
                 stats.drawn += 1;
