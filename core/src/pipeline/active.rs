@@ -334,26 +334,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
             .ok_or(DrawError::BinsTooSmall { needed: n })?;
         match cache {
             Some(cache) => self.band_active(raster, band, firsts, active, &mut self.cached(cache)?),
-            None => self.band_active_own(raster, band, firsts, active),
+            None => {
+                self.with_own_cache(|cached| self.band_active(raster, band, firsts, active, cached))
+            }
         }
-    }
-
-    /// [`MeshPass::band_active`] with a cache of [`BAND_CACHE`] slots of its
-    /// own. Never inlined: the slots are not in the frame of a band given a
-    /// cache, below which the span loops run.
-    #[inline(never)]
-    fn band_active_own<M, const S: u32>(
-        &self,
-        raster: &Rasterizer<M, S>,
-        band: &mut Band<'_>,
-        firsts: &mut [u16],
-        active: &mut ActiveList<'_, M>,
-    ) -> Result<BandStats, DrawError>
-    where
-        M: Interpolation,
-    {
-        let mut own = [VertexSlot::EMPTY; BAND_CACHE];
-        self.band_active(raster, band, firsts, active, &mut self.cached(&mut own)?)
     }
 
     /// [`MeshPass::draw_band_active`] with the vertices from `corners`.

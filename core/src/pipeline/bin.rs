@@ -179,9 +179,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ) -> Result<DrawStats, DrawError> {
         let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
         let cells = self.bin_cells(firsts, u16::MAX)?;
-        let mut own = None;
-        let mut cached = self.cached_or_own(cache, &mut own)?;
-        self.bin_into(cells, first, &mut cached)
+        match cache {
+            Some(cache) => self.bin_into(cells, first, &mut self.cached(cache)?),
+            None => self.with_own_cache(|cached| self.bin_into(cells, first, cached)),
+        }
     }
 
     /// The first entry of `out` for every mesh triangle, set to `empty`, as

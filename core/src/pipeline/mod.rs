@@ -469,19 +469,17 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
         Ok(Cached { slots: cache, mask })
     }
 
-    /// [`MeshPass::cached`] of `cache`, or of [`BAND_CACHE`] slots put in
-    /// `own` (the caller's stack) for none: the band loop and the first
-    /// rows with one kind of corners, a single copy of each in the
-    /// firmware's flash.
-    fn cached_or_own<'c>(
+    /// `run` with the corners of [`BAND_CACHE`] slots of its own, for a
+    /// band loop or first rows given no cache. Never inlined: the slots are
+    /// in this call's frame, not in that of a caller given a cache, below
+    /// which the span loops run.
+    #[inline(never)]
+    fn with_own_cache<R>(
         &self,
-        cache: Option<&'c mut [VertexSlot]>,
-        own: &'c mut Option<[VertexSlot; BAND_CACHE]>,
-    ) -> Result<Cached<'c>, DrawError> {
-        match cache {
-            Some(cache) => self.cached(cache),
-            None => self.cached(own.insert([VertexSlot::EMPTY; BAND_CACHE])),
-        }
+        run: impl FnOnce(&mut Cached<'_>) -> Result<R, DrawError>,
+    ) -> Result<R, DrawError> {
+        let mut own = [VertexSlot::EMPTY; BAND_CACHE];
+        run(&mut self.cached(&mut own)?)
     }
 
     /// The guard band's four planes, which the 64-bit path's outcodes test
