@@ -402,5 +402,16 @@ fn steps<A: Attributes>(row: &mut [RgbaZ], a: &mut A, shade: &mut impl FnMut(&mu
         if !A::UNROLL && cfg!(target_arch = "arm") {
             core::hint::black_box(());
         }
+        // Numerators stepped in place (not Attributes::STEPS_COPY) are
+        // stepped in memory on the Cortex-M cores: a barrier that may read
+        // and write them (it emits no instruction) keeps LLVM from holding
+        // all of them and their steps in registers across the shader's
+        // call, where, too many for the registers, they spilled to the
+        // stack beside their own copy in memory (about 19 instructions a
+        // pixel more in the M4F's exact Phong span). x86-64 has the
+        // registers: there the barrier cost 0.3 %.
+        if !A::STEPS_COPY && cfg!(target_arch = "arm") {
+            core::hint::black_box(&mut *a);
+        }
     }
 }
