@@ -397,13 +397,16 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     }
 
     /// The pass drawing with `options` instead of [`DrawOptions::DEFAULT`].
-    pub fn with_options(self, options: DrawOptions) -> Self {
-        let kernel = shade::kernel(&self.shader, options.skips.kernels);
-        Self {
-            options,
-            kernel,
-            ..self
-        }
+    pub fn with_options(mut self, options: DrawOptions) -> Self {
+        self.set_options(options);
+        self
+    }
+
+    /// Draws from now on with `options`: [`MeshPass::with_options`] in
+    /// place, for a pass borrowed where it was made.
+    pub fn set_options(&mut self, options: DrawOptions) {
+        self.kernel = shade::kernel(&self.shader, options.skips.kernels);
+        self.options = options;
     }
 
     /// The options the pass draws with.

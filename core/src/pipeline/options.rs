@@ -6,6 +6,7 @@
 //! Phong error bound; each can be turned off, so tests compare a draw with
 //! and without it and the benchmarks time the difference.
 
+use super::Method;
 use crate::raster::{DepthMode, PixelOps};
 
 /// The skips a pass may take where the scene allows them: the exact ones
@@ -103,6 +104,50 @@ impl DrawOptions {
         write_alpha: true,
         skips: Skips::EXACT,
     };
+
+    /// The cheapest options that draw the image [`DrawOptions::DEFAULT`]
+    /// draws, bit for bit, for one mesh shaded with `method`:
+    ///
+    /// - no depth test ([`DepthMode::Write`]) when the mesh is `alone`:
+    ///   convex, its back faces culled and the only mesh drawn into a
+    ///   cleared frame. Its kept triangles do not overlap, so each sample
+    ///   is written once, as the test would write it;
+    /// - no alpha writes when the frame's background and the material are
+    ///   `opaque` (255 would be written over 255), except for
+    ///   [`Method::Flat`], whose span stores a pixel's four channels in one
+    ///   write (leaving alpha out would make that three).
+    ///
+    /// Every skip of [`Skips::EXACT`] is kept. A build with the feature
+    /// `specialize-default` but not `specialize` carries the specialized
+    /// loop of the default operations alone and would run any other by the
+    /// general loop: there these are [`DrawOptions::DEFAULT`].
+    ///
+    /// ```
+    /// use fixel::pipeline::{DrawOptions, Method};
+    /// use fixel::raster::DepthMode;
+    ///
+    /// let o = DrawOptions::for_mesh(true, true, Method::Gouraud);
+    /// assert_eq!((o.depth, o.write_alpha), (DepthMode::Write, false));
+    /// assert_eq!(DrawOptions::for_mesh(true, true, Method::Flat).write_alpha, true);
+    /// assert_eq!(DrawOptions::for_mesh(false, false, Method::Phong), DrawOptions::DEFAULT);
+    /// ```
+    pub const fn for_mesh(alone: bool, opaque: bool, method: Method) -> Self {
+        if cfg!(all(
+            feature = "specialize-default",
+            not(feature = "specialize")
+        )) {
+            return Self::DEFAULT;
+        }
+        Self {
+            depth: if alone {
+                DepthMode::Write
+            } else {
+                DepthMode::Test
+            },
+            write_alpha: !opaque || matches!(method, Method::Flat),
+            skips: Skips::EXACT,
+        }
+    }
 
     /// The pixel operations for one primitive whose vertex depths are `z`.
     pub(super) fn pixel_ops(&self, z: [u16; 3]) -> PixelOps {

@@ -204,6 +204,7 @@ fn sphere(method: Method, lit: bool) -> Result<u32, SceneError> {
         lights: lights(ambient, light, Viewer::Infinite, lit, &camera)?,
         camera,
         draw: scene3d::mesh_draw(mesh, method),
+        options: fixel::pipeline::DrawOptions::DEFAULT,
         background: scene3d::BACKGROUND,
         size: (scene3d::WIDTH, scene3d::HEIGHT),
     };
@@ -247,6 +248,7 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
         lights: reference_lights(lit, &camera)?,
         camera,
         draw: reference::mesh_draw(flash_mesh::mesh(), method),
+        options: fixel::pipeline::DrawOptions::DEFAULT,
         background: reference::BACKGROUND,
         size: SIZE,
     };

@@ -26,7 +26,7 @@ use fixel::camera::{look_at, Projection};
 use fixel::fixed::types::{I16F16, I32F32};
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
-use fixel::pipeline::{draw_mesh_cached, Camera, MeshDraw, Method, VertexSlot};
+use fixel::pipeline::{Camera, DrawOptions, MeshDraw, MeshPass, Method, VertexSlot};
 use fixel::{Exact, Fast, FrameBuf, Interpolation, Rasterizer, Rgba, RgbaZ, Target};
 
 use crate::scene::Fnv1a;
@@ -141,6 +141,16 @@ pub fn mesh_draw(mesh: Mesh<'_>, method: Method) -> MeshDraw<'_> {
     sphere_draw(mesh, MATERIAL, method)
 }
 
+/// The pixel operations of the sphere drawn with `method`: those
+/// `fixel-render` picks for the scene file ([`DrawOptions::for_mesh`]: a
+/// convex mesh alone, its back faces culled, over an opaque background,
+/// so no depth test and, but for flat shading, no alpha writes; the
+/// default operations in a build whose one specialized loop is theirs).
+/// The frame is the same.
+pub const fn options(method: Method) -> DrawOptions {
+    DrawOptions::for_mesh(true, BACKGROUND.a == 255 && MATERIAL.alpha == 255, method)
+}
+
 /// The `width x height` frame (the aspect ratio follows) drawn with
 /// `method`, for [`BandedScene::draw_bands`] and
 /// [`BandedScene::hash_bands`].
@@ -162,6 +172,7 @@ pub fn banded_scene(
         lights: lights(&camera)?,
         camera,
         draw: mesh_draw(mesh, method),
+        options: options(method),
         background: BACKGROUND,
         size,
     })
@@ -270,7 +281,10 @@ fn frame_hash_with<M: Interpolation>(
     let storage = storage.get_mut(..pixels).ok_or(SceneError::Storage)?;
     let mut frame = FrameBuf::new(storage, WIDTH, HEIGHT).map_err(|_| SceneError::Storage)?;
     frame.clear(BACKGROUND);
-    draw_mesh_cached(raster, &mut frame, &camera, &lights, &draw, cache)
+    let mut pass =
+        MeshPass::new(raster, &camera, &lights, &draw, WIDTH, HEIGHT).map_err(SceneError::Draw)?;
+    pass.set_options(options(method));
+    pass.for_each_cached(cache, |prim| pass.draw(raster, &mut frame, prim))
         .map_err(SceneError::Draw)?;
     let mut hash = Fnv1a::new();
     hash.frame(&frame);

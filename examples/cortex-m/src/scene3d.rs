@@ -37,7 +37,7 @@ use fixel::geom::Affine;
 use fixel::light::{Light, Lights, Material, Viewer};
 use fixel::mesh::Mesh;
 use fixel::pipeline::{
-    ActiveList, ActiveSlot, Camera, DrawError, MeshDraw, MeshPass, Method, VertexSlot,
+    ActiveList, ActiveSlot, Camera, DrawError, DrawOptions, MeshDraw, MeshPass, Method, VertexSlot,
 };
 use fixel::surface::{uv_sphere, uv_sphere_counts, Counts, MeshBuf};
 use fixel::target::band::Band;
@@ -287,6 +287,8 @@ pub struct BandedScene<'a, const L: usize> {
     pub lights: Lights<L>,
     /// The mesh, its material and method.
     pub draw: MeshDraw<'a>,
+    /// The pixel operations the mesh is drawn with.
+    pub options: DrawOptions,
     /// The color every band is cleared to.
     pub background: Rgba,
     /// The frame's width and height in pixels.
@@ -329,7 +331,7 @@ impl<const L: usize> BandedScene<'_, L> {
         mut each: impl FnMut(&mut Band<'_>),
     ) -> Result<(), SceneError> {
         let (width, height) = self.size;
-        let made = MeshPass::new(
+        let mut made = MeshPass::new(
             raster,
             &self.camera,
             &self.lights,
@@ -339,8 +341,11 @@ impl<const L: usize> BandedScene<'_, L> {
         );
         // Borrowed where it was made: moving it out of the `Result` would
         // put a second copy of its 600-odd bytes on the stack.
-        let pass = match &made {
-            Ok(pass) => pass,
+        let pass = match &mut made {
+            Ok(pass) => {
+                pass.set_options(self.options);
+                &*pass
+            }
             Err(e) => return Err(SceneError::Draw(*e)),
         };
         let Binning {
@@ -415,6 +420,7 @@ pub fn banded_scene(mesh: Mesh<'_>, method: Method) -> Result<BandedScene<'_, 1>
         lights: lights(&camera)?,
         camera,
         draw: mesh_draw(mesh, method),
+        options: DrawOptions::DEFAULT,
         background: BACKGROUND,
         size: (WIDTH, HEIGHT),
     })

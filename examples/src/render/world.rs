@@ -1,37 +1,24 @@
 //! Rendering a checked [`World`] with the core's 3D pipeline.
 
 use fixel::pipeline::{DrawOptions, MeshDraw, MeshPass, VertexSlot};
-use fixel::raster::DepthMode;
 use fixel::{Cull, FrameBuf, Interpolation, Rasterizer, RgbaZ, Target};
 use zerocopy::FromZeros;
 
 use super::{Rendered, SUBPIXEL_BITS};
-use crate::scene::{MethodSpec, SceneError, World};
+use crate::scene::{SceneError, World};
 
-/// The pixel operations mesh `i` of `world` needs, chosen from the scene:
-/// no depth test for a convex mesh drawn alone with its back faces culled
-/// (its kept triangles do not overlap, so each sample is written once,
-/// as the test would), no alpha writes for Gouraud and Phong meshes where
-/// the background and the material are opaque (255 would be written over
-/// 255). The image is the one [`DrawOptions::DEFAULT`] draws, bit for bit.
+/// The pixel operations mesh `i` of `world` needs, chosen from the scene
+/// ([`DrawOptions::for_mesh`]): no depth test for a convex mesh drawn
+/// alone with its back faces culled, no alpha writes for Gouraud and Phong
+/// meshes where the background and the material are opaque. The image is
+/// the one [`DrawOptions::DEFAULT`] draws, bit for bit.
 pub fn draw_options(world: &World, i: usize) -> DrawOptions {
     let Some(m) = world.meshes.get(i) else {
         return DrawOptions::DEFAULT;
     };
     let alone = world.meshes.len() == 1 && m.convex && m.cull == Cull::Back;
-    DrawOptions {
-        depth: if alone {
-            DepthMode::Write
-        } else {
-            DepthMode::Test
-        },
-        // A flat span stores each pixel's color in one write; leaving A out
-        // makes that three, so flat meshes write it (255 over 255).
-        write_alpha: !(world.background.a == 255
-            && m.material.core().alpha == 255
-            && m.method != MethodSpec::Flat),
-        ..DrawOptions::DEFAULT
-    }
+    let opaque = world.background.a == 255 && m.material.core().alpha == 255;
+    DrawOptions::for_mesh(alone, opaque, m.method.core())
 }
 
 /// Draws every mesh of `world`, in order, with the depth test, into a frame
