@@ -113,26 +113,15 @@ impl<C: Column> Walker<C> {
             // |step_x| (x1 - x0) = |dy| * (x1 - x0) * 2^S < 2^15 * 2^15.
             e += (hi - lo) * step_x;
         }
-        // Settle on the first row. The half-plane meets the row in a
-        // half-line, so walking towards it while the test says so is exact.
-        if step_x > 0 {
-            while col > lo && e - step_x >= 0 {
-                col -= 1;
-                e -= step_x;
-            }
-            while col <= hi && e < 0 {
-                col += 1;
-                e += step_x;
-            }
-        } else {
-            while col < hi && e + step_x >= 0 {
-                col += 1;
-                e += step_x;
-            }
-            while col >= lo && e < 0 {
-                col -= 1;
-                e -= step_x;
-            }
+        // Settle on the first row: from the rectangle's side where the
+        // edge starts (its value `e` there), the first column inside the
+        // half-plane, or one past the other side. The half-plane meets the
+        // row in a half-line, so the walk is exact.
+        if e < 0 {
+            let k = settle(e, step_x.abs(), hi - lo + 1);
+            col += if step_x > 0 { k } else { -k };
+            // k |step_x| <= (x1 - x0 + 1) |step_x| < 2^15 * 2^15 + 2^15.
+            e += k * step_x.abs();
         }
         let left = step_x > 0;
         // Rows move a rising edge's first column left and a falling edge's
@@ -173,6 +162,29 @@ impl<C: Column> Walker<C> {
             self.col = C::of(self.col.get() + self.dir.get());
             self.v += self.vx;
         }
+    }
+}
+
+/// The columns from an edge value `e < 0` to the first non-negative one,
+/// `step > 0` a column, at most `max`: `min(ceil(-e / step), max)`.
+///
+/// By one division where the core has a divider (x86-64, ARMv7-M); on a
+/// Cortex-M0, which has none (a division is a library call of about 50
+/// instructions), column by column: most edges start a few columns from
+/// their first sample.
+#[inline(always)]
+fn settle(e: i32, step: i32, max: i32) -> i32 {
+    if cfg!(all(target_arch = "arm", not(target_has_atomic = "32"))) {
+        let (mut k, mut e) = (0, e);
+        while k < max && e < 0 {
+            k += 1;
+            e += step;
+        }
+        k
+    } else {
+        // -e <= 2^31 fits a u32, and step > 0: the quotient is at most 2^31.
+        let k = e.unsigned_abs().div_ceil(step as u32);
+        k.min(max as u32) as i32
     }
 }
 
