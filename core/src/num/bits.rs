@@ -7,20 +7,14 @@
 //! length of the largest of several magnitudes is that of their bitwise or,
 //! one count instead of one each.
 
-#![cfg_attr(
-    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
-    allow(dead_code)
-)]
+use super::ARMV6M;
 
 /// `x.leading_zeros()`.
 #[inline(always)]
 pub(crate) const fn lz32(x: u32) -> u32 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         lz32_split(x)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         x.leading_zeros()
     }
 }

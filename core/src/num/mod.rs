@@ -31,6 +31,16 @@
 //! has no 64-bit multiply). None panics: out-of-range inputs are clipped by
 //! the rule each function states or give `None`.
 
+/// Whether the target is ARMv6-M (Cortex-M0 and M0+): no `UMULL`, `CLZ`
+/// or divider, so the 64-bit products and shifts, the leading zeros and
+/// some loops take their word forms there. Told apart by
+/// `target_has_atomic = "32"`, which ARMv6-M lacks (no compare-and-swap)
+/// and ARMv7-M has: ARM's target features, such as `thumb2`, are not
+/// visible to `cfg` on a stable compiler. Tested as a constant, so both
+/// forms are compiled on every target and the host's tests check the
+/// Cortex-M0's arithmetic.
+pub(crate) const ARMV6M: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
+
 mod bits;
 mod divisor;
 mod pow;

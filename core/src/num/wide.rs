@@ -11,27 +11,19 @@
 //! every target, so that the host's tests check the Cortex-M0's arithmetic;
 //! off ARMv6-M only the tests call them.
 
-#![cfg_attr(
-    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
-    allow(dead_code)
-)]
+use super::ARMV6M;
 
 /// `a b` exactly, as a `u64` (at most `(2^32 - 1)^2 = 2^64 - 2^33 + 1`).
 ///
 /// On a Cortex-M0 (ARMv6-M: no `UMULL`, and a `u64` product is a call of
 /// the full 64 x 64-bit `__aeabi_lmul`) by [`mul_u32_split`]; elsewhere the
 /// native widening multiply (one `UMULL` on ARMv7-M, one `MUL` on 64-bit
-/// hosts). ARMv6-M is told apart by `target_has_atomic = "32"`, which it
-/// lacks (no compare-and-swap) and ARMv7-M has: ARM's target features, such
-/// as `thumb2`, are not visible to `cfg` on a stable compiler.
+/// hosts); see [`ARMV6M`].
 #[inline(always)]
 pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_u32_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         // Lossless widenings (`From` is not callable in a `const fn`).
         (a as u64) * (b as u64)
     }
@@ -41,12 +33,9 @@ pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
 /// [`mul_i32_split`], elsewhere natively (`SMULL`, `IMUL`).
 #[inline(always)]
 pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i32_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         i64::from(a) * i64::from(b)
     }
 }
@@ -72,12 +61,9 @@ pub(crate) fn mul_u32_i32(a: u32, b: i32) -> i64 {
 /// handling (the setup's planes: edge values times vertex attributes).
 #[inline(always)]
 pub(crate) fn mul_i32_u16(a: i32, b: u16) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i32_u16_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         i64::from(a) * i64::from(b)
     }
 }
@@ -87,12 +73,9 @@ pub(crate) fn mul_i32_u16(a: i32, b: u16) -> i64 {
 /// differences times its weights), elsewhere natively.
 #[inline(always)]
 pub(crate) fn mul_i32_s16(a: i32, b: i32) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i32_s16_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         i64::from(a) * i64::from(b)
     }
 }
@@ -135,12 +118,9 @@ fn mul_i32_u16_split(a: i32, b: u16) -> i64 {
 /// `__aeabi_lasr` there), elsewhere natively.
 #[inline(always)]
 pub(crate) fn shr_i64(v: i64, s: u32) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         shr_i64_split(v, s)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         v >> s
     }
 }
@@ -166,12 +146,9 @@ fn shr_i64_split(v: i64, s: u32) -> i64 {
 /// elsewhere natively.
 #[inline(always)]
 pub(crate) fn shl_u64(v: u64, l: u32) -> u64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         shl_u64_split(v, l)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         v << l
     }
 }
@@ -211,12 +188,9 @@ pub(crate) fn shl_i64_checked(v: i64, l: u32) -> Option<i64> {
 /// natively.
 #[inline(always)]
 pub(crate) fn shr_u64_low(v: u64, s: u32) -> u32 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         shr_u64_low_split(v, s)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         (v >> s) as u32
     }
 }
@@ -242,12 +216,9 @@ fn shr_u64_low_split(v: u64, s: u32) -> u32 {
 /// below `2^31`, since `|a| b < 2^63`), elsewhere natively.
 #[inline(always)]
 pub(crate) fn mul_i64_u32(a: i64, b: u32) -> i64 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i64_u32_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         a * i64::from(b)
     }
 }
@@ -271,12 +242,9 @@ fn mul_i64_u32_split(a: i64, b: u32) -> i64 {
 /// [`mul_i64_split`], elsewhere natively.
 #[inline(always)]
 pub(crate) fn mul_i64(a: i64, b: i64) -> i128 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i64_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         i128::from(a) * i128::from(b)
     }
 }
@@ -286,12 +254,9 @@ pub(crate) fn mul_i64(a: i64, b: i64) -> i128 {
 /// of `a`'s halves, elsewhere natively.
 #[inline(always)]
 pub(crate) fn mul_i64_i32(a: i64, b: i32) -> i128 {
-    #[cfg(all(target_arch = "arm", not(target_has_atomic = "32")))]
-    {
+    if ARMV6M {
         mul_i64_i32_split(a, b)
-    }
-    #[cfg(not(all(target_arch = "arm", not(target_has_atomic = "32"))))]
-    {
+    } else {
         i128::from(a) * i128::from(b)
     }
 }

@@ -11,6 +11,7 @@
 
 use super::edge::Edge;
 use super::interp::Attributes;
+use crate::num::ARMV6M;
 use crate::target::band::RowWindow;
 use crate::target::RgbaZ;
 
@@ -174,7 +175,7 @@ impl<C: Column> Walker<C> {
 /// their first sample.
 #[inline(always)]
 fn settle(e: i32, step: i32, max: i32) -> i32 {
-    if cfg!(all(target_arch = "arm", not(target_has_atomic = "32"))) {
+    if ARMV6M {
         let (mut k, mut e) = (0, e);
         while k < max && e < 0 {
             k += 1;
