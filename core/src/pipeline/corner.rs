@@ -26,8 +26,10 @@ pub(crate) const CLIP_MASK: u16 = NEAR_BIT | (0xf << GUARD_SHIFT) | UNSNAPPED;
 const OUT_MASK: u16 = VIEW_MASK | CLIP_MASK;
 /// Flag: `rgb` holds the vertex's Gouraud intensity.
 const LIT: u16 = 1 << 14;
-/// Flag: the slot holds no vertex.
-const EMPTY: u16 = 1 << 15;
+/// Flag: the slot holds a vertex. Clear in an empty slot, so that an
+/// empty slot is all zero bits (a static cache of them lies in `.bss`, not
+/// in flash).
+const FILLED: u16 = 1 << 15;
 
 /// A mesh vertex through projection, and its Gouraud intensity once it
 /// is needed: 14 bytes. Everything else a vertex has (its clip-space and
@@ -45,7 +47,7 @@ pub(crate) struct Corner {
     y: i16,
     /// The snapped depth.
     z: u16,
-    /// The outcode (bits 0..=10), [`LIT`] and [`EMPTY`].
+    /// The outcode (bits 0..=10), [`LIT`] and [`FILLED`].
     out: u16,
     /// Gouraud: the clamped intensities R, G, B in 8.8 when `out & LIT`.
     rgb: [u16; 3],
@@ -114,7 +116,7 @@ impl Corner {
         x: 0,
         y: 0,
         z: 0,
-        out: EMPTY,
+        out: 0,
         rgb: [0; 3],
     };
 
@@ -135,7 +137,7 @@ impl Corner {
     pub fn set(&mut self, v: &ClipVertex, guard: &[Plane; 4], width: u16, height: u16, s: u32) {
         let c = self;
         (c.x, c.y, c.z) = (0, 0, 0);
-        c.out = outcode(&v.clip, guard);
+        c.out = outcode(&v.clip, guard) | FILLED;
         c.rgb = [0; 3];
         if c.out & CLIP_MASK == 0 {
             // Grid values: the I16F16 bits are whole subpixel units, `2^(16
@@ -157,13 +159,13 @@ impl Corner {
     /// found, in place as [`Corner::set`].
     pub fn set_snapped(&mut self, s: &Snapped) {
         let c = self;
-        (c.x, c.y, c.z, c.out) = (s.x, s.y, s.z, s.out);
+        (c.x, c.y, c.z, c.out) = (s.x, s.y, s.z, s.out | FILLED);
         c.rgb = [0; 3];
     }
 
     /// Whether the slot holds no vertex.
     pub fn is_empty(&self) -> bool {
-        self.out & EMPTY != 0
+        self.out & FILLED == 0
     }
 
     /// The outcode.
@@ -289,7 +291,8 @@ pub struct VertexSlot {
 }
 
 impl VertexSlot {
-    /// An empty slot.
+    /// An empty slot: all zero bits, so that an array of them in a
+    /// `static` is zero-initialized (`.bss`, no flash).
     pub const EMPTY: Self = Self {
         corner: Corner::EMPTY,
         vertex: 0,
@@ -301,13 +304,13 @@ impl VertexSlot {
     /// on the M0).
     pub(crate) fn clear(slots: &mut [VertexSlot]) {
         for s in slots {
-            s.corner.out = EMPTY;
+            s.corner.out = 0;
         }
     }
 
     /// Whether the slot holds mesh vertex `i`.
     pub(crate) fn holds(&self, i: usize) -> bool {
-        !self.corner.is_empty() && usize::from(self.vertex) == i
+        usize::from(self.vertex) == i && !self.corner.is_empty()
     }
 }
 
@@ -324,6 +327,30 @@ impl Default for VertexSlot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An empty slot is all zero bits (a static cache of them needs no
+    /// flash), holds no vertex, and one filled and cleared again is empty.
+    #[test]
+    fn empty_slots_are_zero_bits() {
+        let e = VertexSlot::EMPTY;
+        let c = e.corner;
+        assert_eq!(
+            (c.x, c.y, c.z, c.out, c.rgb, e.vertex),
+            (0, 0, 0, 0, [0; 3], 0)
+        );
+        assert!(!e.holds(0));
+        let mut slots = [e; 2];
+        slots[1].corner.set_snapped(&Snapped {
+            out: 0,
+            x: 3,
+            y: -4,
+            z: 7,
+        });
+        assert!(slots[1].holds(0) && !slots[0].holds(0));
+        assert_eq!(slots[1].corner.out(), 0);
+        VertexSlot::clear(&mut slots);
+        assert!(!slots[1].holds(0));
+    }
 
     #[test]
     fn signs_of_sums_and_differences_are_exact() {

@@ -311,7 +311,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
 #[inline(never)]
 fn reference_hashes(_drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::pipeline::Method;
-    let (Some(storage), Some(firsts), Some(slots), Some(cache)) = (
+    let (Some(Aligned(storage)), Some(firsts), Some(slots), Some(cache)) = (
         BAND_STORAGE.try_take(),
         FIRST_ROWS.try_take(),
         ACTIVE_SLOTS.try_take(),
@@ -348,11 +348,25 @@ fn reference_hashes(_drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes
 }
 
 /// The fast reference build's band, in static RAM initialized at compile
-/// time (`.bss` where the value is zero, else `.data`): taken in place,
-/// never copied through the stack.
+/// time (`.bss` where the value is zero, else `.data`, whose initial
+/// values take flash): taken in place, never copied through the stack.
+/// Zero pixels: every band is cleared before it is drawn.
+/// Word-aligned, so that the clear's word stores start at its first pixel.
 #[cfg(feature = "fast-reference")]
-static BAND_STORAGE: static_cell::ConstStaticCell<[fixel::RgbaZ; REFERENCE_BAND]> =
-    static_cell::ConstStaticCell::new([fixel::RgbaZ::cleared(fixel::Rgba::BLACK); REFERENCE_BAND]);
+static BAND_STORAGE: static_cell::ConstStaticCell<Aligned<[fixel::RgbaZ; REFERENCE_BAND]>> =
+    static_cell::ConstStaticCell::new(Aligned([ZERO_PIXEL; REFERENCE_BAND]));
+
+/// A value aligned to a 32-bit word.
+#[cfg(feature = "fast-reference")]
+#[repr(C, align(4))]
+struct Aligned<T>(T);
+
+/// A pixel of zero bits, for arrays in `.bss`.
+#[cfg(feature = "fast-reference")]
+const ZERO_PIXEL: fixel::RgbaZ = fixel::RgbaZ {
+    color: fixel::Rgba::new(0, 0, 0, 0),
+    z: 0,
+};
 
 /// Its first rows, one a triangle.
 #[cfg(feature = "fast-reference")]
