@@ -3,6 +3,14 @@
 #
 #   scripts/fuzz.sh [SECONDS]     (default 60 seconds a target)
 #
+# FUZZ_RUNS=N runs each target N executions instead of SECONDS;
+# FUZZ_SANITIZER=none builds without AddressSanitizer (cargo-fuzz's
+# default, `address`): the core has no unsafe code, and the targets run
+# about five times as fast, e.g. ten million executions a target with
+# `FUZZ_RUNS=10000000 FUZZ_SANITIZER=none scripts/fuzz.sh` (about 30 min
+# for raster, 10 for pipeline on one core here). Overflow checks are on
+# either way (cargo-fuzz builds with debug assertions).
+#
 # Needs rustup's nightly toolchain (cargo-fuzz builds with sanitizer flags
 # only nightly accepts) and fails loudly when it is missing; installs
 # cargo-fuzz from crates.io when it is absent. Each target starts from its
@@ -18,6 +26,22 @@ seconds=${1:-60}
 case $seconds in
   '' | *[!0-9]*) echo "fuzz.sh: SECONDS must be a whole number, not '$seconds'" >&2; exit 2 ;;
 esac
+runs=${FUZZ_RUNS:-}
+case $runs in
+  *[!0-9]*) echo "fuzz.sh: FUZZ_RUNS must be a whole number, not '$runs'" >&2; exit 2 ;;
+esac
+sanitizer=${FUZZ_SANITIZER:-address}
+case $sanitizer in
+  address | none) ;;
+  *) echo "fuzz.sh: FUZZ_SANITIZER must be address or none, not '$sanitizer'" >&2; exit 2 ;;
+esac
+if [ -n "$runs" ]; then
+  budget=(-runs="$runs")
+  each="$runs executions"
+else
+  budget=(-max_total_time="$seconds")
+  each="$seconds s"
+fi
 
 if [ -d "${HOME:-/root}/.cargo/bin" ]; then
   export PATH="${HOME:-/root}/.cargo/bin:$PATH"
@@ -40,24 +64,24 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 cd "$root/fuzz"
-cargo +nightly fuzz build 2>&1 | sed '/^ *Compiling /d' | tail -n 40 || {
+cargo +nightly fuzz build -s "$sanitizer" 2>&1 | sed '/^ *Compiling /d' | tail -n 40 || {
   echo "fuzz.sh: FAILED: the fuzz targets do not build" >&2
   exit 1
 }
 for t in "${targets[@]}"; do
   mkdir -p "$work/$t" "artifacts/$t"
-  echo "=== fuzz $t for $seconds s"
+  echo "=== fuzz $t for $each (sanitizer: $sanitizer)"
   log=$work/$t.log
-  if ! cargo +nightly fuzz run "$t" "$work/$t" "corpus/$t" -- \
-    -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 >"$log" 2>&1; then
+  if ! cargo +nightly fuzz run -s "$sanitizer" "$t" "$work/$t" "corpus/$t" -- \
+    "${budget[@]}" -rss_limit_mb=2048 -timeout=10 >"$log" 2>&1; then
     tail -n 60 "$log"
     crash=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
     # libFuzzer names the reproducer with cargo-fuzz's absolute artifact prefix.
     crash=${crash:-$root/fuzz/artifacts/$t/}
     echo "fuzz.sh: FAILED: target $t crashed; reproducer: $crash" >&2
-    echo "fuzz.sh: replay with: (cd fuzz && cargo +nightly fuzz run $t $crash)" >&2
+    echo "fuzz.sh: replay with: (cd fuzz && cargo +nightly fuzz run -s $sanitizer $t $crash)" >&2
     exit 1
   fi
   grep -E '^Done [0-9]+ runs' "$log" || tail -n 2 "$log"
 done
-echo "fuzz.sh: ${#targets[@]} targets fuzzed for $seconds s each, no crash"
+echo "fuzz.sh: ${#targets[@]} targets fuzzed for $each each, no crash"
