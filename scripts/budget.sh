@@ -43,8 +43,9 @@
 #   AN386's for thumbv7em-none-eabihf. The AN386 builds add the core's
 #   `specialize` feature (a default of the core: one pixel loop per draw
 #   setting), as a board with the flash for it would; the micro:bit's
-#   256 KiB hold the loop of the default settings alone
-#   (`specialize-default`, in its fast build) or the general loop only
+#   256 KiB hold the loops of the default settings and of a shaded mesh
+#   drawn alone, opaque, alone (`specialize-default`, in its fast build)
+#   or the general loop only
 #   (its default build), which checks the settings at each pixel. All give
 #   the same pixels.
 # - m0_span_gouraud_per_px (m0_span_exact_gouraud_per_px): the

@@ -119,8 +119,9 @@ impl DrawOptions {
     ///
     /// Every skip of [`Skips::EXACT`] is kept. A build with the feature
     /// `specialize-default` but not `specialize` carries the specialized
-    /// loop of the default operations alone and would run any other by the
-    /// general loop: there these are [`DrawOptions::DEFAULT`].
+    /// loops of the default operations and of a shaded mesh drawn alone,
+    /// opaque ([`PixelOps::SOLE_OPAQUE`]), and would run any other by the
+    /// general loop: there the others are [`DrawOptions::DEFAULT`].
     ///
     /// ```
     /// use fixel::pipeline::{DrawOptions, Method};
@@ -132,10 +133,13 @@ impl DrawOptions {
     /// assert_eq!(DrawOptions::for_mesh(false, false, Method::Phong), DrawOptions::DEFAULT);
     /// ```
     pub const fn for_mesh(alone: bool, opaque: bool, method: Method) -> Self {
+        let flat = matches!(method, Method::Flat);
+        let sole_opaque = alone && opaque && !flat;
         if cfg!(all(
             feature = "specialize-default",
             not(feature = "specialize")
-        )) {
+        )) && !sole_opaque
+        {
             return Self::DEFAULT;
         }
         Self {
@@ -144,7 +148,7 @@ impl DrawOptions {
             } else {
                 DepthMode::Test
             },
-            write_alpha: !opaque || matches!(method, Method::Flat),
+            write_alpha: !opaque || flat,
             skips: Skips::EXACT,
         }
     }

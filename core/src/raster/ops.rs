@@ -72,10 +72,14 @@ pub enum DepthMode {
 /// the compiler does not hoist the checks (measured on the host: the same
 /// for flat shading, twice as many for `draw_linear` without the test).
 /// With `specialize-default` alone (which `specialize` includes) the
-/// default settings get their specialized loop and every other setting the
-/// general one: two loops an entry point and shading (on the micro:bit's
-/// fast reference build 31 KB more flash, and 19 instructions fewer a
-/// Gouraud pixel of the M0).
+/// default settings get their specialized loop, and so do those of
+/// [`PixelOps::SOLE_OPAQUE`] (`Write`, alpha not written: what
+/// [`DrawOptions::for_mesh`] gives a shaded mesh drawn alone, opaque), and
+/// every other setting the general one: three loops an entry point and
+/// shading (on the micro:bit's fast reference build the default's took 31
+/// KB more flash, and 19 instructions fewer a Gouraud pixel of the M0).
+///
+/// [`DrawOptions::for_mesh`]: crate::pipeline::DrawOptions::for_mesh
 ///
 /// Which to choose: `Off` where depth is never needed (2D, a single convex
 /// object, painter's order), `Write` where a frame's triangles do not
@@ -135,6 +139,18 @@ impl PixelOps {
     pub const DEFAULT: Self = Self {
         depth: DepthMode::Test,
         write_alpha: true,
+        specialized: true,
+    };
+
+    /// The operations [`DrawOptions::for_mesh`] gives a shaded mesh drawn
+    /// alone into a cleared frame, all opaque: Z written without the test,
+    /// alpha not written, specialized. The second loop that
+    /// `specialize-default` compiles (see above).
+    ///
+    /// [`DrawOptions::for_mesh`]: crate::pipeline::DrawOptions::for_mesh
+    pub const SOLE_OPAQUE: Self = Self {
+        depth: DepthMode::Write,
+        write_alpha: false,
         specialized: true,
     };
 
@@ -302,23 +318,33 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
         }
     }
     #[cfg(all(feature = "specialize-default", not(feature = "specialize")))]
-    if ops == PixelOps::DEFAULT {
-        return pass.run(DEFAULT_WRITER);
+    {
+        if ops == PixelOps::DEFAULT {
+            return pass.run(DEFAULT_WRITER);
+        }
+        #[cfg(feature = "depth")]
+        if ops == PixelOps::SOLE_OPAQUE {
+            return pass.run(Fixed::<false, true, false>);
+        }
     }
     pass.run(General::new(ops))
 }
 
 /// Runs `pass` with the specialized writer of the contract's operations
-/// ([`PixelOps::DEFAULT`]) when `ops` are those, the general one otherwise:
-/// two copies of a loop instead of [`dispatch`]'s six, for the paths where
-/// flash counts more than the other settings' speed.
+/// ([`PixelOps::DEFAULT`]) or, with `specialize-default` (and `depth`), of
+/// [`PixelOps::SOLE_OPAQUE`] when `ops` are those, the general one
+/// otherwise: two or three copies of a loop instead of [`dispatch`]'s six,
+/// for the paths where flash counts more than the other settings' speed.
 #[inline(always)]
 pub(crate) fn dispatch_lean<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
     if ops == PixelOps::DEFAULT {
-        pass.run(DEFAULT_WRITER)
-    } else {
-        pass.run(General::new(ops))
+        return pass.run(DEFAULT_WRITER);
     }
+    #[cfg(all(feature = "specialize-default", feature = "depth"))]
+    if ops == PixelOps::SOLE_OPAQUE {
+        return pass.run(Fixed::<false, true, false>);
+    }
+    pass.run(General::new(ops))
 }
 
 #[cfg(test)]
