@@ -119,9 +119,13 @@ impl DrawOptions {
     ///
     /// Every skip of [`Skips::EXACT`] is kept. A build with the feature
     /// `specialize-default` but not `specialize` carries the specialized
-    /// loops of the default operations and of a shaded mesh drawn alone,
-    /// opaque ([`PixelOps::SOLE_OPAQUE`]), and would run any other by the
-    /// general loop: there the others are [`DrawOptions::DEFAULT`].
+    /// loops of the default operations and of [`PixelOps::SOLE_OPAQUE`]
+    /// (no test, alpha not written) alone, and would run any other by the
+    /// general loop: there a mesh `alone` and `opaque` gets the latter
+    /// whatever its method (a flat one too: on the Cortex-M0 its loop
+    /// without the test costs less than the default's, although its
+    /// pixels take three stores; the micro:bit's flat frame 5.11 M -> 4.99
+    /// M instructions), any other [`DrawOptions::DEFAULT`].
     ///
     /// ```
     /// use fixel::pipeline::{DrawOptions, Method};
@@ -134,13 +138,20 @@ impl DrawOptions {
     /// ```
     pub const fn for_mesh(alone: bool, opaque: bool, method: Method) -> Self {
         let flat = matches!(method, Method::Flat);
-        let sole_opaque = alone && opaque && !flat;
         if cfg!(all(
             feature = "specialize-default",
             not(feature = "specialize")
-        )) && !sole_opaque
-        {
-            return Self::DEFAULT;
+        )) {
+            // The two specialized loops of this build.
+            return if alone && opaque {
+                Self {
+                    depth: DepthMode::Write,
+                    write_alpha: false,
+                    skips: Skips::EXACT,
+                }
+            } else {
+                Self::DEFAULT
+            };
         }
         Self {
             depth: if alone {

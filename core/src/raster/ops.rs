@@ -143,9 +143,10 @@ impl PixelOps {
     };
 
     /// The operations [`DrawOptions::for_mesh`] gives a shaded mesh drawn
-    /// alone into a cleared frame, all opaque: Z written without the test,
-    /// alpha not written, specialized. The second loop that
-    /// `specialize-default` compiles (see above).
+    /// alone into a cleared frame, all opaque (and a flat one too in a
+    /// build with `specialize-default` but not `specialize`): Z written
+    /// without the test, alpha not written, specialized. The second loop
+    /// that `specialize-default` compiles (see above).
     ///
     /// [`DrawOptions::for_mesh`]: crate::pipeline::DrawOptions::for_mesh
     pub const SOLE_OPAQUE: Self = Self {
