@@ -7,6 +7,7 @@
 //! and without it and the benchmarks time the difference.
 
 use super::Method;
+use crate::num::ARMV6M;
 use crate::raster::{DepthMode, PixelOps};
 
 /// The skips a pass may take where the scene allows them: the exact ones
@@ -115,7 +116,10 @@ impl DrawOptions {
     /// - no alpha writes when the frame's background and the material are
     ///   `opaque` (255 would be written over 255), except for
     ///   [`Method::Flat`], whose span stores a pixel's four channels in one
-    ///   write (leaving alpha out would make that three).
+    ///   write (leaving alpha out would make that three), but on the
+    ///   Cortex-M0, which stores the four bytes of the 2-aligned pixel apart
+    ///   anyway (its full flat frame 3.82 M -> 3.77 M instructions; on the
+    ///   M4F it would cost 2 % more, on x86-64 1.3 instructions a pixel).
     ///
     /// Every skip of [`Skips::EXACT`] is kept. A build with the feature
     /// `specialize-default` but not `specialize` carries the specialized
@@ -159,7 +163,7 @@ impl DrawOptions {
             } else {
                 DepthMode::Test
             },
-            write_alpha: !opaque || flat,
+            write_alpha: !opaque || (flat && !ARMV6M),
             skips: Skips::EXACT,
         }
     }
