@@ -112,7 +112,7 @@ fn bands_and_full_frames_hash_as_fixel_render() {
         let whole = reference::frame_hash(sphere.mesh(), method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
-        let mut firsts = vec![0; reference::TRIANGLES];
+        let mut firsts = vec![0u8; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         // Caches of the micro:bit's 64 slots, one slot and 3 (most vertices
         // computed again), one slot a vertex.
@@ -149,7 +149,7 @@ fn fast_bands_and_full_frames_hash_as_fixel_render_fast() {
         let whole = reference::frame_hash_fast(mesh, method, &mut storage, &mut cache).unwrap();
         assert_eq!(whole, host, "{name}: full frame, fast");
         // 1 and 16 are the firmware's band heights; 7 does not divide 240.
-        let mut firsts = vec![0; reference::TRIANGLES];
+        let mut firsts = vec![0u8; reference::TRIANGLES];
         let mut active = vec![ActiveSlot::<Fast>::EMPTY; scene3d::ACTIVE_SLOTS];
         for (rows, slots) in [(1, 64), (7, 1), (16, 3), (240, 482)] {
             let binning = Binning {
@@ -210,7 +210,7 @@ fn the_active_list_never_fills() {
         let mut full = vec![RgbaZ::default(); 320 * 240];
         let mut frame = FrameBuf::new(&mut full, 320, 240).unwrap();
         let drawn = draw_mesh(&scene3d::RASTER, &mut frame, camera, lights, draw).unwrap();
-        let mut firsts = vec![0; reference::TRIANGLES];
+        let mut firsts = vec![0u8; reference::TRIANGLES];
         pass.first_rows(&mut firsts, None).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; scene3d::ACTIVE_SLOTS];
         let mut active = ActiveList::new(&mut slots);

@@ -194,7 +194,7 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
     }
     let pass = MeshPass::new(raster, camera, lights, draw, w, h).expect("the full frame's pass");
     for rows in 1..=3u16 {
-        let mut firsts = vec![0; draw.mesh.len()];
+        let mut firsts = vec![0u16; draw.mesh.len()];
         let mut cache = vec![VertexSlot::EMPTY; usize::from(rows)];
         pass.first_rows(&mut firsts, Some(&mut cache))
             .expect("the full frame's bin pass");
@@ -257,7 +257,9 @@ fn run<M: Interpolation, const S: u32>(
             assert!(draw.mesh.normals().is_none() && draw.method != Method::Flat)
         }
         Err(DrawError::OutOfRange { triangle }) => assert!(triangle < draw.mesh.len()),
-        Err(DrawError::CacheTooSmall { .. }) | Err(DrawError::BinsTooSmall { .. }) => {
+        Err(DrawError::CacheTooSmall { .. })
+        | Err(DrawError::BinsTooSmall { .. })
+        | Err(DrawError::RowsTooMany { .. }) => {
             panic!("{result:?} from a draw without bins and a full cache")
         }
         Err(DrawError::MethodDisabled(m)) => {

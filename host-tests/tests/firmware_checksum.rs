@@ -181,7 +181,7 @@ fn the_3d_scenes_bands_hold_nine_primitives_at_once() {
         let mut frame = Box::new(Frame::<64, 48>::new(scene3d::BACKGROUND));
         let drawn = draw_mesh(&scene3d::RASTER, &mut *frame, &camera, &lights, &draw).unwrap();
         let pass = MeshPass::new(&scene3d::RASTER, &camera, &lights, &draw, w, h).unwrap();
-        let mut firsts = vec![0; scene3d::COUNTS.triangles];
+        let mut firsts = vec![0u8; scene3d::COUNTS.triangles];
         pass.first_rows(&mut firsts, None).unwrap();
         let mut slots = vec![ActiveSlot::<Exact>::EMPTY; 9];
         let mut active = ActiveList::new(&mut slots);

@@ -219,8 +219,9 @@ enum Vertices {
     /// the bands.
     Active,
     /// [`Vertices::Active`] with a list of two entries, so that most
-    /// primitives find it full and are taken up again band after band, and
-    /// a cache kept between the bands.
+    /// primitives find it full and are taken up again band after band, a
+    /// cache kept between the bands, and first rows in a byte where the
+    /// frame has at most 254 rows.
     ActiveTight,
     /// [`Vertices::Active`] with no slot at all: every primitive that goes
     /// on below its first band is taken up again in each band; no cache.
@@ -367,7 +368,7 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
             .zip(&bins)
             .zip(&mut small)
             .map(|((p, b), small)| {
-                let mut firsts = vec![0; b.len()];
+                let mut firsts = vec![0u16; b.len()];
                 let cache = (vertices == Vertices::Active).then_some(&mut small[..]);
                 p.first_rows(&mut firsts, cache).unwrap();
                 let from_bins: Vec<u16> = b
@@ -378,6 +379,25 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                 firsts
             })
             .collect();
+        // The same in one byte a triangle, for a frame of at most 254 rows
+        // ([`Vertices::ActiveTight`] draws with them): the rows saturated
+        // at `u8::MAX`, none (a triangle below the frame) too.
+        let mut active_bytes: Option<Vec<Vec<u8>>> = (h < 255).then(|| {
+            passes
+                .iter()
+                .zip(&active_bins)
+                .map(|(p, wide)| {
+                    let mut firsts = vec![0u8; wide.len()];
+                    p.first_rows(&mut firsts, None).unwrap();
+                    let narrowed: Vec<u8> = wide
+                        .iter()
+                        .map(|&r| u8::try_from(r).unwrap_or(u8::MAX))
+                        .collect();
+                    assert_eq!(firsts, narrowed, "first rows in a byte");
+                    firsts
+                })
+                .collect()
+        });
         let mut slots = vec![vec![ActiveSlot::<M>::EMPTY; ACTIVE]; passes.len()];
         let mut tight_slots = vec![[ActiveSlot::<M>::EMPTY; 2]; passes.len()];
         let mut lists: Vec<ActiveList<M>> = slots.iter_mut().map(|s| ActiveList::new(s)).collect();
@@ -410,13 +430,22 @@ fn bands_equal_frame<M: Interpolation, const S: u32>(
                         &mut lists[k],
                         Some(&mut small[k]),
                     ),
-                    Vertices::ActiveTight => pass.draw_band_active(
-                        &raster,
-                        &mut band,
-                        &mut active_bins[k],
-                        &mut tight[k],
-                        Some(&mut caches[k]),
-                    ),
+                    Vertices::ActiveTight => match &mut active_bytes {
+                        Some(bytes) => pass.draw_band_active(
+                            &raster,
+                            &mut band,
+                            &mut bytes[k],
+                            &mut tight[k],
+                            Some(&mut caches[k]),
+                        ),
+                        None => pass.draw_band_active(
+                            &raster,
+                            &mut band,
+                            &mut active_bins[k],
+                            &mut tight[k],
+                            Some(&mut caches[k]),
+                        ),
+                    },
                     Vertices::ActiveNone => pass.draw_band_active(
                         &raster,
                         &mut band,
@@ -555,6 +584,48 @@ fn random_scenes_bands_equal_the_frame() {
         let vertices = ALL_VERTICES[(i / 3) % ALL_VERTICES.len()];
         bands_equal_frame_any::<Exact>(&s, vertices, &heights);
         bands_equal_frame_any::<Fast>(&s, vertices, &heights);
+    }
+}
+
+/// First rows in a byte hold a frame of 254 rows and refuse one of 255,
+/// in the bin pass and in the bands, with nothing drawn.
+#[test]
+fn first_rows_in_a_byte_refuse_a_frame_of_255_rows() {
+    let s = design_scene();
+    let raster = Rasterizer::<Exact, 4>::new();
+    let camera = s.camera().unwrap();
+    let lights = s.lights(&camera).unwrap();
+    let storage = s.meshes[0].storage();
+    let draw = s.draw(0, &storage).unwrap();
+    let triangles = draw.mesh.indices().len();
+    let w = s.scene.width;
+    for (h, fits) in [(254u16, true), (255, false), (2000, false)] {
+        let pass = MeshPass::new(&raster, &camera, &lights, &draw, w, h).unwrap();
+        let mut firsts = vec![7u8; triangles];
+        let got = pass.first_rows(&mut firsts, None);
+        let mut pixels = vec![RgbaZ::cleared(BACKGROUND); usize::from(w) * 2];
+        let mut band = Band::new(&mut pixels, w, h, 0, 2).unwrap();
+        let mut slots = vec![ActiveSlot::<Exact>::EMPTY; 8];
+        let drawn = pass.draw_band_active(
+            &raster,
+            &mut band,
+            &mut firsts,
+            &mut ActiveList::new(&mut slots),
+            None,
+        );
+        if fits {
+            got.unwrap();
+            drawn.unwrap();
+        } else {
+            let refused = fixel::pipeline::DrawError::RowsTooMany { height: h };
+            assert_eq!(got.unwrap_err(), refused);
+            assert_eq!(drawn.unwrap_err(), refused);
+            assert!(firsts.iter().all(|&f| f == 7), "first rows left alone");
+            assert!(
+                pixels.iter().all(|&p| p == RgbaZ::cleared(BACKGROUND)),
+                "nothing drawn"
+            );
+        }
     }
 }
 

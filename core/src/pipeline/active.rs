@@ -3,11 +3,11 @@
 //! [`MeshPass::draw_band_binned`] sets a triangle up again in every band
 //! it crosses: in 1-row bands, as many times as it has rows.
 //! [`MeshPass::draw_band_active`] sets each primitive up once, in the band
-//! where its triangle's first row lies (from [`MeshPass::first_rows`], 2
-//! bytes a triangle), for that band's rows and every row below, draws the
-//! band's rows, and keeps the walk paused in an [`ActiveList`]; each later
-//! band resumes the walks it holds. Vertices are projected and lit once a
-//! frame too, when their triangle arrives.
+//! where its triangle's first row lies (from [`MeshPass::first_rows`], 1
+//! or 2 bytes a triangle, [`super::FirstRow`]), for that band's rows and
+//! every row below, draws the band's rows, and keeps the walk paused in an
+//! [`ActiveList`]; each later band resumes the walks it holds. Vertices
+//! are projected and lit once a frame too, when their triangle arrives.
 //!
 //! The frame is the same, bit for bit: each primitive covers the samples
 //! with the values of its one-shot draw ([`crate::raster::Paused`]), and
@@ -60,7 +60,7 @@
 //! // Once a frame: the triangles' first rows, the list emptied (a new list
 //! // is empty); then the bands, top to bottom.
 //! let pass = MeshPass::new(&raster, &camera, &lights, &draw, 32, 24).unwrap();
-//! let mut firsts = [0; 2];
+//! let mut firsts = [0u8; 2]; // a u8 a triangle: frames of up to 254 rows
 //! pass.first_rows(&mut firsts, None).unwrap();
 //! let mut slots = [ActiveSlot::<Fast>::EMPTY; 4];
 //! let mut active = ActiveList::new(&mut slots);
@@ -81,7 +81,7 @@
 use super::shade::start_primitive;
 use super::strip::{sample_rows, BandStats};
 use super::VertexSlot;
-use super::{Corners, DrawError, DrawStats, MeshPass, Primitive};
+use super::{Corners, DrawError, DrawStats, FirstRow, MeshPass, Primitive};
 use crate::raster::{Interpolation, Paused, Rasterizer, Start};
 use crate::target::band::{Band, RowWindow};
 
@@ -315,19 +315,22 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     /// # Errors
     ///
     /// [`DrawError::BinsTooSmall`] when `firsts` has fewer entries than the
-    /// mesh has triangles, [`DrawError::CacheTooSmall`]; else as
-    /// [`MeshPass::draw_band`].
-    pub fn draw_band_active<M, const S: u32>(
+    /// mesh has triangles, [`DrawError::CacheTooSmall`],
+    /// [`DrawError::RowsTooMany`] for a frame whose rows `F` does not hold;
+    /// else as [`MeshPass::draw_band`].
+    pub fn draw_band_active<M, F, const S: u32>(
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
-        firsts: &mut [u16],
+        firsts: &mut [F],
         active: &mut ActiveList<'_, M>,
         cache: Option<&mut [VertexSlot]>,
     ) -> Result<BandStats, DrawError>
     where
         M: Interpolation,
+        F: FirstRow,
     {
+        self.first_rows_fit::<F>()?;
         let n = self.draw.mesh.indices().len();
         let firsts = firsts
             .get_mut(..n)
@@ -341,11 +344,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     }
 
     /// [`MeshPass::draw_band_active`] with the vertices from `corners`.
-    fn band_active<M, const S: u32>(
+    fn band_active<M, F: FirstRow, const S: u32>(
         &self,
         raster: &Rasterizer<M, S>,
         band: &mut Band<'_>,
-        firsts: &mut [u16],
+        firsts: &mut [F],
         active: &mut ActiveList<'_, M>,
         corners: &mut impl Corners<L, STEPS, TABLE>,
     ) -> Result<BandStats, DrawError>
@@ -425,7 +428,8 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
                 // (the frame's height after the last band: never again).
                 if last >= i32::from(window.1) {
                     stats.again += 1;
-                    *first = window.1;
+                    // At most the frame's height, which F holds.
+                    *first = F::of(window.1);
                 }
             }
         }
@@ -468,9 +472,9 @@ impl Arrivals {
     /// band's) lies past the window is passed over unscanned; one scanned
     /// to its end gets its entry for the next band, once its arrivals are
     /// taken up (a triangle moved to the next band's first row counts).
-    fn next(
+    fn next<F: FirstRow>(
         &mut self,
-        firsts: &[u16],
+        firsts: &[F],
         pending: &mut [u16; BLOCKS],
         window: (u16, u16),
     ) -> Option<usize> {
@@ -492,7 +496,7 @@ impl Arrivals {
                 // On in this run past the arrival taken last, whose
                 // first row the band may have moved to the next band's
                 // (the only entry it changes).
-                if let Some(&f) = firsts.get(self.from - 1) {
+                if let Some(f) = firsts.get(self.from - 1).map(|f| f.get()) {
                     if f >= window.1 {
                         self.later = self.later.min(f);
                     }
@@ -521,8 +525,8 @@ impl Arrivals {
 /// on the way (one scan of the run for both). Never inlined: the scan has
 /// the registers to itself.
 #[inline(never)]
-fn next_arrival(
-    firsts: &[u16],
+fn next_arrival<F: FirstRow>(
+    firsts: &[F],
     from: usize,
     to: usize,
     window: (u16, u16),
@@ -531,7 +535,8 @@ fn next_arrival(
     let rows = window.1.wrapping_sub(window.0);
     let mut low = *later;
     let mut found = None;
-    for (j, &f) in firsts.get(from..to).unwrap_or(&[]).iter().enumerate() {
+    for (j, f) in firsts.get(from..to).unwrap_or(&[]).iter().enumerate() {
+        let f = f.get();
         // f - first wraps past `rows` for every f below `first`.
         if f.wrapping_sub(window.0) < rows {
             found = Some(from + j);

@@ -70,7 +70,7 @@ use core::cell::Cell;
 
 use super::corner::area2;
 use super::strip::{sample_rows, BandStats};
-use super::{Corners, DrawError, DrawStats, MeshPass, Uncached, VertexSlot};
+use super::{Corners, DrawError, DrawStats, FirstRow, MeshPass, Uncached, VertexSlot};
 use crate::raster::{Interpolation, Position, Rasterizer};
 use crate::target::band::{Band, RowWindow};
 
@@ -157,9 +157,11 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
         self.bin_into(cells, RowSpan::union, &mut Uncached(None))
     }
 
-    /// [`MeshPass::bin`] keeping each triangle's first row alone (2 bytes a
-    /// triangle, `u16::MAX` for none), what [`MeshPass::draw_band_active`]
-    /// reads: 1,920 bytes for the 960 triangles of the reference sphere.
+    /// [`MeshPass::bin`] keeping each triangle's first row alone, what
+    /// [`MeshPass::draw_band_active`] reads, in a [`FirstRow`] word: 2
+    /// bytes a triangle (`u16`, `u16::MAX` for none), or one (`u8`, for a
+    /// frame of at most 254 rows): 1,920 or 960 bytes for the 960 triangles
+    /// of the reference sphere.
     ///
     /// With `Some(cache)` the vertices are projected into the cache the
     /// bands then read (clear it with [`MeshPass::clear_cache`] first, once
@@ -170,18 +172,32 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'_, L, STEPS
     ///
     /// # Errors
     ///
-    /// As [`MeshPass::bin`], and [`DrawError::CacheTooSmall`] for an empty
-    /// cache.
-    pub fn first_rows(
+    /// As [`MeshPass::bin`], [`DrawError::CacheTooSmall`] for an empty
+    /// cache, and [`DrawError::RowsTooMany`] for a frame whose rows `F`
+    /// does not hold.
+    pub fn first_rows<F: FirstRow>(
         &self,
-        firsts: &mut [u16],
+        firsts: &mut [F],
         cache: Option<&mut [VertexSlot]>,
     ) -> Result<DrawStats, DrawError> {
-        let first = |f: u16, span: RowSpan| span.rows().map_or(f, |(a, _)| f.min(a));
-        let cells = self.bin_cells(firsts, u16::MAX)?;
+        self.first_rows_fit::<F>()?;
+        let first = |f: F, span: RowSpan| span.rows().map_or(f, |(a, _)| F::of(f.get().min(a)));
+        let cells = self.bin_cells(firsts, F::NONE)?;
         match cache {
             Some(cache) => self.bin_into(cells, first, &mut self.cached(cache)?),
             None => self.with_own_cache(|cached| self.bin_into(cells, first, cached)),
+        }
+    }
+
+    /// `Err(`[`DrawError::RowsTooMany`]`)` when `F` does not hold this
+    /// pass's rows.
+    pub(super) fn first_rows_fit<F: FirstRow>(&self) -> Result<(), DrawError> {
+        if super::first_row::holds::<F>(self.height) {
+            Ok(())
+        } else {
+            Err(DrawError::RowsTooMany {
+                height: self.height,
+            })
         }
     }
 

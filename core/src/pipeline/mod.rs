@@ -56,6 +56,7 @@ mod active;
 mod bin;
 mod clip;
 mod corner;
+mod first_row;
 mod options;
 #[cfg(feature = "phong")]
 mod phong;
@@ -84,6 +85,7 @@ pub use bin::RowSpan;
 use clip::{clip_polygon_to, guard_band_planes};
 pub use corner::VertexSlot;
 use corner::{Corner, GridCorners, CLIP_MASK, VIEW_MASK};
+pub use first_row::FirstRow;
 pub use options::{DrawOptions, Skips};
 use screen::snap_in_band;
 use screen_map::ScreenMap;
@@ -169,6 +171,12 @@ pub enum DrawError {
         /// The entries needed.
         needed: usize,
     },
+    /// The first rows' word ([`FirstRow`]) does not hold every row of the
+    /// frame (a `u8` holds frames of at most 254 rows).
+    RowsTooMany {
+        /// The frame's height.
+        height: u16,
+    },
     /// A transformed coordinate left `I32F32` (the triangles before it
     /// were drawn).
     OutOfRange {
@@ -190,6 +198,9 @@ impl core::fmt::Display for DrawError {
             }
             Self::BinsTooSmall { needed } => {
                 write!(f, "the row bins need {needed} entries")
+            }
+            Self::RowsTooMany { height } => {
+                write!(f, "the first rows' word does not hold {height} rows")
             }
             Self::OutOfRange { triangle } => {
                 write!(f, "triangle {triangle} leaves the I32F32 range")

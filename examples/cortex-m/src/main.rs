@@ -271,7 +271,7 @@ const REFERENCE_SLOTS: usize = scene3d::ACTIVE_SLOTS;
 fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes {
     use fixel::RgbaZ;
     let mut storage = [RgbaZ::default(); reference::WIDTH as usize * REFERENCE_ROWS as usize];
-    let mut firsts = [0; reference::TRIANGLES];
+    let mut firsts = [0u8; reference::TRIANGLES];
     let mut hashes = ReferenceHashes {
         exact: [None; 3],
         fast: [None; 3],
@@ -368,9 +368,9 @@ const ZERO_PIXEL: fixel::RgbaZ = fixel::RgbaZ {
     z: 0,
 };
 
-/// Its first rows, one a triangle.
+/// Its first rows, one byte a triangle.
 #[cfg(feature = "fast-reference")]
-static FIRST_ROWS: static_cell::ConstStaticCell<[u16; reference::TRIANGLES]> =
+static FIRST_ROWS: static_cell::ConstStaticCell<[u8; reference::TRIANGLES]> =
     static_cell::ConstStaticCell::new([0; reference::TRIANGLES]);
 
 /// Its active list.
@@ -404,7 +404,7 @@ const REFERENCE_BAND: usize = reference::WIDTH as usize * REFERENCE_ROWS as usiz
 fn listed_hash<const SLOTS: usize>(
     method: fixel::pipeline::Method,
     storage: &mut [fixel::RgbaZ],
-    firsts: &mut [u16],
+    firsts: &mut [u8],
 ) -> Result<u32, scene3d::SceneError> {
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
@@ -561,7 +561,7 @@ fn show_oled() -> ! {
 
     let mut display = oled::Oled::new();
     let mut storage = [RgbaZ::default(); OLED_WIDTH as usize * OLED_ROWS as usize];
-    let mut firsts = [0; reference::TRIANGLES];
+    let mut firsts = [0u8; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::ACTIVE_SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; REFERENCE_CACHE_SLOTS];
     let size = (OLED_WIDTH, OLED_HEIGHT);

@@ -209,7 +209,7 @@ fn sphere(method: Method, lit: bool) -> Result<u32, SceneError> {
         size: (scene3d::WIDTH, scene3d::HEIGHT),
     };
     let mut storage = [RgbaZ::default(); scene3d::BAND_PIXELS];
-    let mut firsts = [0; scene3d::COUNTS.triangles];
+    let mut firsts = [0u8; scene3d::COUNTS.triangles];
     let mut slots = [fixel::pipeline::ActiveSlot::EMPTY; scene3d::SPHERE_ACTIVE_SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; scene3d::SPHERE_CACHE_SLOTS];
     let binning = Binning {
@@ -254,7 +254,7 @@ fn reference_frame(method: Method, lit: bool) -> Result<u32, SceneError> {
     };
     let rows = crate::REFERENCE_ROWS;
     let mut storage = [RgbaZ::default(); SIZE.0 as usize * crate::REFERENCE_ROWS as usize];
-    let mut firsts = [0; reference::TRIANGLES];
+    let mut firsts = [0u8; reference::TRIANGLES];
     let mut active = [fixel::pipeline::ActiveSlot::EMPTY; PROBE_SLOTS];
     let mut cache = [fixel::pipeline::VertexSlot::EMPTY; crate::REFERENCE_CACHE_SLOTS];
     let mut hash = Fnv1a::new();

@@ -269,8 +269,9 @@ pub const SPHERE_CACHE_SLOTS: usize = 32;
 /// one. The host tests draw every path.
 #[derive(Debug)]
 pub struct Binning<'b, M: Interpolation> {
-    /// One a triangle of the mesh (`MeshPass::first_rows`).
-    pub firsts: &'b mut [u16],
+    /// One a triangle of the mesh (`MeshPass::first_rows`), a byte each:
+    /// every frame here has fewer than 255 rows.
+    pub firsts: &'b mut [u8],
     /// The active list's storage.
     pub slots: &'b mut [ActiveSlot<M>],
     /// The vertex cache's storage, at least one slot.
@@ -437,7 +438,7 @@ pub fn banded_hash(
     method: Method,
     storage: &mut [RgbaZ],
 ) -> Result<u32, SceneError> {
-    let mut firsts = [0; COUNTS.triangles];
+    let mut firsts = [0u8; COUNTS.triangles];
     let mut slots = [ActiveSlot::EMPTY; SPHERE_ACTIVE_SLOTS];
     let mut cache = [VertexSlot::EMPTY; SPHERE_CACHE_SLOTS];
     let binning = Binning {
