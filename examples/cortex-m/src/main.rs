@@ -15,9 +15,9 @@
 //!
 //! | feature | board (QEMU machine) | core | reference scene |
 //! |---|---|---|---|
-//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 1-row bands (1,920 bytes), triangles binned by rows (3,840 bytes) |
+//! | `microbit` | BBC micro:bit | Cortex-M0, 16K RAM | in 2-row bands (3,840 bytes; 3-row with `fast-reference`), each triangle's first row (960 bytes), an active list |
 //! | `mps2-an386` | Arm MPS2 AN386 | Cortex-M4F, 4M RAM | full frame (460,800 bytes) with a vertex cache |
-//! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands, binned, then shown on the 128 x 64 OLED |
+//! | `lm3s6965evb` | TI LM3S6965 EVB | Cortex-M3, 64K RAM | in 16-row bands with an active list, then shown on the 128 x 64 OLED |
 //!
 //! Build and run (rustup, with `rustup target add thumbv6m-none-eabi`):
 //! `cargo run --release --target thumbv6m-none-eabi --features microbit`.
@@ -198,14 +198,16 @@ fn scene_3d(drawn: [bool; 3]) -> [Option<u32>; 3] {
     }
 }
 
-/// Rows of a reference band on the micro:bit: in the exact mode 320 x 1 x 6
-/// = 1,920 bytes of its 16K, beside the 1,920 bytes of first rows (with
-/// two rows, 3,840 bytes, the pipeline's deepest calls overflow the stack:
-/// a lockup under QEMU); with [`FAST_ONLY`], whose active slots are
-/// smaller, two rows (3,840 bytes): half the bands, so half the walks
-/// resumed and Phong's primitives set up again half as often.
+/// Rows of a reference band on the micro:bit: in the exact mode 320 x 2 x 6
+/// = 3,840 bytes of its 16K, beside the 960 bytes of first rows (with
+/// first rows of 2 bytes, 1,920, the 2-row band left the pipeline's deepest
+/// calls too little stack: a lockup under QEMU; 15,352 bytes of RAM are
+/// used at the deepest now); with [`FAST_ONLY`], whose active slots are
+/// smaller, three rows (5,760 bytes): a third of the 1-row bands, so a
+/// third of the walks resumed and Phong's primitives set up again a third
+/// as often (15,664 bytes of RAM used at the deepest).
 #[cfg(feature = "microbit")]
-const REFERENCE_ROWS: u16 = if FAST_ONLY { 2 } else { 1 };
+const REFERENCE_ROWS: u16 = if FAST_ONLY { 3 } else { 2 };
 /// Rows of a reference band on the LM3S6965: 320 x 16 x 6 = 30,720 bytes
 /// of its 64K.
 #[cfg(feature = "lm3s6965evb")]
@@ -213,9 +215,9 @@ const REFERENCE_ROWS: u16 = 16;
 
 /// Slots of the reference scene's active list on the micro:bit: what its
 /// RAM holds beside the band, the first rows, the vertex cache and the
-/// pipeline's stack, with about 700 bytes to spare (30 would hold every
-/// primitive a row crosses; one the list has no room for is set up again
-/// band after band: 1.012 setups a primitive with 28). The probes' build
+/// pipeline's stack, with about 1,000 bytes to spare: every primitive a
+/// 2-row band crosses, one setup a primitive (one the list has no room for
+/// is set up again band after band). The probes' build
 /// (opt-level `s`, every scene: deeper frames) keeps 26; the frame is the
 /// same with any number.
 #[cfg(all(
@@ -234,10 +236,10 @@ const REFERENCE_SLOTS: usize = 28;
 const REFERENCE_SLOTS: usize = 26;
 /// Slots of the reference scene's active list in the fast mode on the
 /// micro:bit: 140 bytes each (the exact mode's 204), 28 of them every
-/// primitive a 2-row band crosses (one setup a primitive; 26 set up 386),
-/// in static RAM with the band, the first rows and the cache (10.7 KB in
-/// all), which leaves the stack about 5.6 KB: Phong's deepest calls take
-/// 4.1 KB.
+/// primitive a 3-row band crosses (one setup a primitive),
+/// in static RAM with the band, the first rows and the cache (11.7 KB in
+/// all), which leaves the stack about 4.7 KB: Phong's deepest calls take
+/// 4.0 KB.
 #[cfg(all(feature = "microbit", feature = "fast-reference"))]
 const REFERENCE_FAST_SLOTS: usize = 28;
 /// Slots of the reference scene's active list in the fast mode on the
@@ -300,7 +302,7 @@ fn reference_hashes(drawn: [bool; 3], drawn_fast: [bool; 3]) -> ReferenceHashes 
 
 /// The reference scene's fast hashes, each `drawn_fast` or not, drawn in
 /// bands with [`FAST_ONLY`]: the band, the first rows, the active list and
-/// the vertex cache in static RAM (`.data` and `.bss`, 10,948 bytes on the
+/// the vertex cache in static RAM (`.data` and `.bss`, 11,688 bytes on the
 /// micro:bit),
 /// the stack left to the pipeline's calls, as a product lays out its RAM.
 /// Phong's walks are not paused: it draws with an empty list.
