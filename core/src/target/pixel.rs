@@ -1,6 +1,7 @@
 //! One stored pixel: color, alpha and depth in 48 bits.
 
 use crate::color::Rgba;
+use crate::num::ARMV6M;
 
 /// The depth value of the far plane and of a cleared frame.
 pub const Z_FAR: u16 = u16::MAX;
@@ -39,6 +40,16 @@ impl RgbaZ {
 /// slice (all but at most one pixel at each end), where a pixel by pixel
 /// fill stores three half-words a pixel. The clear of every frame and band.
 pub(crate) fn fill(pixels: &mut [RgbaZ], value: RgbaZ) {
+    fill_with(pixels, value, ARMV6M);
+}
+
+/// [`fill`], the groups of eight pixels copied from twelve words in memory
+/// when `copied` (on the Cortex-M0: three pairs of four-register loads and
+/// stores a group, where the twelve stores from registers that LLVM emits
+/// otherwise take their registers in an order no multiple store can; the
+/// full frame's clear 129,701 -> 98,524 instructions), stored from
+/// registers otherwise (three 16-byte stores on x86-64).
+fn fill_with(pixels: &mut [RgbaZ], value: RgbaZ, copied: bool) {
     use zerocopy::{FromBytes, IntoBytes};
     // Pixels are 2-aligned and 6 bytes long: when the slice starts half a
     // word in, the pixel after its first starts on a word.
@@ -57,8 +68,18 @@ pub(crate) fn fill(pixels: &mut [RgbaZ], value: RgbaZ) {
     let (eights, rest) = body.split_at_mut(8 * (pairs / 4));
     match <[[u32; 12]]>::mut_from_prefix_with_elems(eights.as_mut_bytes(), pairs / 4) {
         Ok((groups, _)) => {
-            for g in groups {
-                *g = [a, b, c, a, b, c, a, b, c, a, b, c];
+            let pattern = [a, b, c, a, b, c, a, b, c, a, b, c];
+            if copied {
+                // In memory, its values unknown to the optimizer: copied,
+                // not stored again from registers.
+                let pattern = core::hint::black_box(pattern);
+                for g in groups {
+                    g.copy_from_slice(&pattern);
+                }
+            } else {
+                for g in groups {
+                    *g = pattern;
+                }
             }
         }
         // Not reached (the body is word-aligned and holds the groups);
@@ -95,7 +116,8 @@ mod tests {
     use super::*;
 
     /// The word fill sets exactly the slice's pixels, whichever half-word
-    /// it starts on and whatever its length.
+    /// it starts on, whatever its length (groups of eight among them), and
+    /// whether the groups are copied or stored from registers.
     #[test]
     fn fill_sets_the_slice_and_nothing_else() {
         let old = RgbaZ {
@@ -106,17 +128,20 @@ mod tests {
             color: Rgba::new(0xa1, 0xb2, 0xc3, 0xd4),
             z: 0xe5f6,
         };
-        for start in 0..2 {
-            for len in 0..10 {
-                let mut pixels = [old; 12];
-                fill(&mut pixels[start..start + len], value);
+        for (start, copied) in (0..2).flat_map(|s| [(s, false), (s, true)]) {
+            for len in 0..30 {
+                let mut pixels = [old; 32];
+                fill_with(&mut pixels[start..start + len], value, copied);
                 for (k, p) in pixels.iter().enumerate() {
                     let want = if (start..start + len).contains(&k) {
                         value
                     } else {
                         old
                     };
-                    assert_eq!(*p, want, "start {start}, length {len}, pixel {k}");
+                    assert_eq!(
+                        *p, want,
+                        "start {start}, length {len}, copied {copied}, pixel {k}"
+                    );
                 }
             }
         }
