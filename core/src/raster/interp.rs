@@ -18,7 +18,7 @@
 
 use super::setup::{Setup, Steppers};
 use super::weights::Weights;
-use crate::num::{mul_i32, mul_i64, mul_i64_u32, mul_u32, Divisor};
+use crate::num::{mul_i32, mul_i64, mul_i64_u32, mul_u32, Divisor, ARMV6M};
 
 mod private {
     pub trait Sealed {}
@@ -572,8 +572,19 @@ impl Interpolation for Fast {
         // Written in place over placeholders (`from_fn` is an out-of-line
         // call a channel); a channel out of range leaves its placeholder
         // and takes the whole triangle to the planes, so a placeholder is
-        // never used.
-        let mut channels = [Self::placeholder::<i32, CB>(); N];
+        // never used. On the Cortex-M0 the placeholders are copies of the
+        // depth stepper's words, which it holds in registers (zeros there
+        // are a call of `__aeabi_memclr4` a triangle); elsewhere zeros
+        // cost less.
+        let placeholder = match depth {
+            Some(d) if ARMV6M => FastStep {
+                acc: d.acc,
+                dx: d.dx,
+                dy: d.dy,
+            },
+            _ => Self::placeholder::<i32, CB>(),
+        };
+        let mut channels = [placeholder; N];
         for (channel, &values) in channels.iter_mut().zip(colors) {
             match FastStep::weighted(&w, Setup::wind(swapped, values), skip) {
                 Some(stepper) => *channel = stepper,
