@@ -44,7 +44,7 @@
 #   `specialize` feature (a default of the core: one pixel loop per draw
 #   setting), as a board with the flash for it would; the micro:bit's
 #   256 KiB hold the loops of the default settings and of a shaded mesh
-#   drawn alone, opaque, alone (`specialize-default`, in its fast build)
+#   drawn alone and opaque (`specialize-default`, in its fast build)
 #   or the general loop only
 #   (its default build), which checks the settings at each pixel. All give
 #   the same pixels.

@@ -142,20 +142,15 @@ impl DrawOptions {
     /// ```
     pub const fn for_mesh(alone: bool, opaque: bool, method: Method) -> Self {
         let flat = matches!(method, Method::Flat);
-        if cfg!(all(
+        // A build with the two specialized loops of `specialize-default`
+        // alone: the sole opaque mesh's, whatever its method, or the
+        // default's.
+        let lean = cfg!(all(
             feature = "specialize-default",
             not(feature = "specialize")
-        )) {
-            // The two specialized loops of this build.
-            return if alone && opaque {
-                Self {
-                    depth: DepthMode::Write,
-                    write_alpha: false,
-                    skips: Skips::EXACT,
-                }
-            } else {
-                Self::DEFAULT
-            };
+        ));
+        if lean && !(alone && opaque) {
+            return Self::DEFAULT;
         }
         Self {
             depth: if alone {
@@ -163,7 +158,7 @@ impl DrawOptions {
             } else {
                 DepthMode::Test
             },
-            write_alpha: !opaque || (flat && !ARMV6M),
+            write_alpha: !opaque || (flat && !ARMV6M && !lean),
             skips: Skips::EXACT,
         }
     }

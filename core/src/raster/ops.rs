@@ -318,16 +318,11 @@ pub(crate) fn dispatch<P: Pass>(ops: PixelOps, pass: P) -> P::Output {
             _ => {}
         }
     }
+    // The lean build's loops: the default operations' and the sole opaque
+    // mesh's, as the lean paths take them.
     #[cfg(all(feature = "specialize-default", not(feature = "specialize")))]
-    {
-        if ops == PixelOps::DEFAULT {
-            return pass.run(DEFAULT_WRITER);
-        }
-        #[cfg(feature = "depth")]
-        if ops == PixelOps::SOLE_OPAQUE {
-            return pass.run(Fixed::<false, true, false>);
-        }
-    }
+    return dispatch_lean(ops, pass);
+    #[cfg(not(all(feature = "specialize-default", not(feature = "specialize"))))]
     pass.run(General::new(ops))
 }
 
