@@ -1,7 +1,6 @@
 //! One stored pixel: color, alpha and depth in 48 bits.
 
 use crate::color::Rgba;
-use crate::num::ARMV6M;
 
 /// The depth value of the far plane and of a cleared frame.
 pub const Z_FAR: u16 = u16::MAX;
@@ -40,15 +39,18 @@ impl RgbaZ {
 /// slice (all but at most one pixel at each end), where a pixel by pixel
 /// fill stores three half-words a pixel. The clear of every frame and band.
 pub(crate) fn fill(pixels: &mut [RgbaZ], value: RgbaZ) {
-    fill_with(pixels, value, ARMV6M);
+    fill_with(pixels, value, cfg!(target_arch = "arm"));
 }
 
 /// [`fill`], the groups of eight pixels copied from twelve words in memory
-/// when `copied` (on the Cortex-M0: three pairs of four-register loads and
-/// stores a group, where the twelve stores from registers that LLVM emits
-/// otherwise take their registers in an order no multiple store can; the
-/// full frame's clear 129,701 -> 98,524 instructions), stored from
-/// registers otherwise (three 16-byte stores on x86-64).
+/// when `copied` (the Cortex-M cores: on the M0 three pairs of
+/// four-register loads and stores a group, where the twelve stores from
+/// registers that LLVM emits otherwise take their registers in an order
+/// no multiple store can, the full frame's clear 129,701 -> 98,524
+/// instructions; on the M4F two pairs of six-register ones, where the
+/// stores from registers are a multiple store of three words and an
+/// address a pixel pair, 84,067 -> 69,687), stored from registers
+/// otherwise (three 16-byte stores on x86-64).
 fn fill_with(pixels: &mut [RgbaZ], value: RgbaZ, copied: bool) {
     use zerocopy::{FromBytes, IntoBytes};
     // Pixels are 2-aligned and 6 bytes long: when the slice starts half a
