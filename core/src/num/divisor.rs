@@ -160,6 +160,7 @@ impl Divisor {
     /// `a / 2^(b + 3) < 1/8` below it (`2^64 / norm - 1 < V <= 2^64 /
     /// norm`); rounding that adds at most `1/2`. The value is below
     /// `2^b 2^(61 - b) / 2^31 = 2^30`, and so is its rounding, or equal.
+    #[inline(always)]
     pub fn ratios(self, n: [i32; 2]) -> ([i32; 2], i32) {
         let m = n[0].unsigned_abs().max(n[1].unsigned_abs());
         if m == 0 {

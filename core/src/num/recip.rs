@@ -121,6 +121,7 @@ pub fn recip(w: I16F16) -> Option<Recip> {
 /// The top 32 significant bits of `w` are used (truncated, relative error
 /// below 2^-31), then the mantissa is correctly rounded: relative error of
 /// the pair below 2^-30. No division.
+#[inline(always)]
 pub fn recip_u64(w: u64) -> Option<Recip> {
     if w == 0 {
         return None;
@@ -160,6 +161,7 @@ const GUESS: [u32; 32] = {
 
 /// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
 /// `U1F31` value `d`, in (2^30, 2^31].
+#[inline(always)]
 pub(super) const fn recip_mantissa(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
     let r0 = GUESS[((d >> 26) & 31) as usize];

@@ -228,6 +228,7 @@ pub(crate) struct GridCorners {
 impl GridCorners {
     /// The corners' positions on the `width x height` target with `s`
     /// subpixel bits ([`grid_position`]).
+    #[inline(always)]
     pub fn positions(&self, width: u16, height: u16, s: u32) -> [Position; 3] {
         let at = |k: usize| grid_position(self.grid[k], self.z[k], width, height, s);
         [at(0), at(1), at(2)]

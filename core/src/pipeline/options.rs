@@ -164,6 +164,7 @@ impl DrawOptions {
     }
 
     /// The pixel operations for one primitive whose vertex depths are `z`.
+    #[inline(always)]
     pub(super) fn pixel_ops(&self, z: [u16; 3]) -> PixelOps {
         // A sample at the far plane fails the test against the clear value;
         // only the test draws such a primitive as the contract does.

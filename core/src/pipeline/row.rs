@@ -203,6 +203,7 @@ impl AffineRows {
 }
 
 /// Row `r` at raw `p`, in units of `2^-32`: `round(r(p) 2^(e + 32))`.
+#[inline(always)]
 fn fixed(r: &Row, p: &[i32; 3]) -> Option<i64> {
     let v = r.at(p);
     let s = -(r.e + 32);

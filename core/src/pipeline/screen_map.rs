@@ -70,8 +70,11 @@ use crate::num::{bit_length_i64, mul_u32, recip_u64, shr_i64};
 /// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
 /// narrowed to its top 31 bits first (rounded, a relative change below
 /// `2^-30`), so the product is one `u32 x u32 -> u64`. `SAT` is at most
-/// 62. Never inlined: three calls a vertex, a copy a `SAT` in flash.
-#[inline(never)]
+/// 62. Inlined into [`ScreenMap::snap`], its three copies specialized to
+/// their constant saturation: fewer instructions a vertex than three
+/// calls, for 1.4 KB more of the micro:bit's flash (with the reciprocal's
+/// functions, inlined too).
+#[inline(always)]
 fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
     let sat: i64 = 1 << SAT;
     if h == 0 {
