@@ -170,6 +170,7 @@ pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
 
 /// [`normalize_wide`] for `i64` triples, without `i128` arithmetic: the
 /// per-sample normals of Phong shading. Same bound, 3 LSB per component.
+#[inline(always)]
 pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
     normalize_i64_steps::<3>(v)
 }
@@ -207,6 +208,11 @@ const GUESS: [u32; 48] = {
 /// `U2F62` value `M` in [1, 4), with `STEPS` Newton steps (clamped to
 /// `1..=3`) after the table: relative error below 2^-11.4, 2^-21.8 and
 /// 2^-31 (the roundings) for 1, 2 and 3 steps.
+///
+/// Inlined on the Cortex-M cores (the M0's Gouraud reference frame 9.8 K
+/// instructions cheaper); a call on x86-64, where inlined it made the
+/// Phong reference frame 86 K instructions dearer.
+#[cfg_attr(target_arch = "arm", inline(always))]
 fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // M rounded to U2F30, in [2^30, 2^32); at the very top (m >= 2^64 - 2^31)
     // the rounding would give 2^32, kept at 2^32 - 1 (relative error 2^-32).

@@ -196,6 +196,7 @@ impl AffineRows {
     /// The transform of raw `I16F16` position `p` as raw `I32F32`, each
     /// coordinate rounded (ties towards +infinity); `None` for a
     /// coordinate beyond `i64`.
+    #[inline(always)]
     pub fn point(&self, p: &[i32; 3]) -> Option<[i64; 3]> {
         let [a, b, c] = &self.0;
         Some([fixed(a, p)?, fixed(b, p)?, fixed(c, p)?])

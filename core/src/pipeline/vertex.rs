@@ -127,6 +127,7 @@ impl Transforms {
     /// position `p`: by the 32-bit rows where the mesh has them (within
     /// `2^-28` of the linear part's bound, see [`AffineRows`]), else exactly as
     /// [`Transforms::view`]; `None` when a coordinate leaves `I32F32`.
+    #[inline(always)]
     pub fn light_point(&self, p: &[i32; 3]) -> Option<[i64; 3]> {
         self.rows
             .as_ref()
@@ -137,6 +138,7 @@ impl Transforms {
     /// The normal matrix times `v`, normalized: `I2F30` raw, zero for a
     /// zero result. Each `|v_j| <= 2^31`: products below `2^61`, sums below
     /// `2^63`.
+    #[inline(always)]
     fn transform_normal(&self, v: [i32; 3], negate: bool) -> [i32; 3] {
         // Written out: an iterator's sum is an out-of-line call per row on
         // a Cortex-M0.
@@ -155,6 +157,7 @@ impl Transforms {
     /// the largest at least `2^29`) moves the product by at most `0.87
     /// 2^-29` of its length, 1.8 LSB, and [`normalize_i64`] adds its 3; a
     /// linear part of condition number `k` multiplies the 1.8 by `k`.
+    #[inline(always)]
     pub fn unit_normal(&self, n: Option<[I2F30; 3]>) -> [i32; 3] {
         let n = n.map(|n| n.map(I2F30::to_bits)).unwrap_or([0; 3]);
         self.transform_normal(n, false)

@@ -86,6 +86,7 @@ struct Pair {
 }
 
 impl Pair {
+    #[inline(always)]
     fn of(div: Divisor, n: [i32; 2]) -> Self {
         let (w, g) = div.ratios(n);
         // Both ratios zero: any exponent in range gives the zero products.
