@@ -223,9 +223,12 @@ impl Weights {
         let first = start + i64::from(1i32 << (frac - 1));
         let (right, down) = (mul_i32_u16(x, self.cols), mul_i32_u16(y, self.rows));
         let limit = (1i64 << 30) - (1 << 21);
-        let inside = [first, first + right, first + down, first + right + down]
-            .iter()
-            .all(|v| v.abs() <= limit);
+        // The corners are `c ± right / 2 ± down / 2` about the centre `c =
+        // first + (right + down) / 2`: the largest magnitude among them is
+        // `|c| + |right| / 2 + |down| / 2`, tested doubled (each term below
+        // 2^48: no overflow), one comparison for four.
+        let centre = 2 * first + right + down;
+        let inside = centre.abs() + right.abs() + down.abs() <= 2 * limit;
         // Inside, the start is an i32 too.
         inside.then_some((start as i32, x, y))
     }
@@ -272,6 +275,53 @@ mod tests {
                 assert!(w.is_some(), "the right triangle over the band");
             }
         }
+    }
+
+    /// `Weights::checked` accepts exactly the attributes whose steps lie
+    /// within `2^30` and whose accumulators at the extended rectangle's four
+    /// corners each lie within `2^30 - 2^21`: random starts, steps and
+    /// sides, near the limits and far from them.
+    #[test]
+    fn the_check_is_the_four_corners() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let limit = (1i64 << 30) - (1 << 21);
+        let pair = Pair { w: [0, 0], g: 32 };
+        let (mut inside, mut outside) = (0, 0);
+        for t in 0..100_000 {
+            let r = rng.next();
+            let scale = 20 + (t % 12) as u32;
+            let signed = |v: u64, bits: u32| (v % (1 << bits)) as i64 - (1 << (bits - 1));
+            let frac = if t % 2 == 0 { 12 } else { 20 };
+            let start = signed(r, scale + 1);
+            let (dx, dy) = (signed(r >> 16, scale - 8), signed(r >> 40, scale - 8));
+            let (cols, rows) = ((r >> 8) as u16 % 2048 + 1, (r >> 28) as u16 % 2048 + 1);
+            let w = Weights {
+                start: pair,
+                x: pair,
+                y: pair,
+                spread: false,
+                cols,
+                rows,
+            };
+            let first = start + (1 << (frac - 1));
+            let (right, down) = (dx * i64::from(cols), dy * i64::from(rows));
+            let steps = dx.abs() <= 1 << 30 && dy.abs() <= 1 << 30;
+            let four = [first, first + right, first + down, first + right + down]
+                .iter()
+                .all(|v| v.abs() <= limit);
+            let want = (steps && four).then_some((start as i32, dx as i32, dy as i32));
+            assert_eq!(
+                w.checked(start, dx, dy, frac),
+                want,
+                "{start} {dx} {dy} {cols} {rows}"
+            );
+            if want.is_some() {
+                inside += 1;
+            } else {
+                outside += 1;
+            }
+        }
+        assert!(inside > 10_000 && outside > 10_000, "{inside} {outside}");
     }
 
     /// Random triangles of every size up to 1024 pixels (S = 4), slivers
