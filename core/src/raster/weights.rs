@@ -209,7 +209,16 @@ impl Weights {
     /// `(start, dx, dy)` narrowed where the steps lie within `2^30` and
     /// the accumulators at the extended rectangle's corners (so at every
     /// sample the traversal forms) within `2^30 - 2^21`.
-    #[inline(never)]
+    ///
+    /// Inlined but on the Cortex-M3 and M4F (38 % of the reference sphere's
+    /// triangles take it: the M0's Gouraud frame 22 K instructions
+    /// cheaper, x86-64's 8.5 K), where the setup around it then spills
+    /// more (47 K dearer).
+    #[cfg_attr(all(target_arch = "arm", target_has_atomic = "32"), inline(never))]
+    #[cfg_attr(
+        not(all(target_arch = "arm", target_has_atomic = "32")),
+        inline(always)
+    )]
     fn checked(&self, start: i64, dx: i64, dy: i64, frac: u32) -> Option<(i32, i32, i32)> {
         let step = |d: i64| {
             i32::try_from(d)
