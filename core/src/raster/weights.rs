@@ -141,6 +141,14 @@ impl Weights {
     /// `cols, rows <= 2^(15 - S)` (the guard band), so each `i * step`
     /// below is below `2^15 * 2^15`, and the edge functions at the corners
     /// (points of the guard band widened by one pixel) below `2^31`.
+    ///
+    /// Inlined but on the Cortex-M3 and M4F, as [`Weights::checked`] is
+    /// (the M0's Gouraud reference frame 28 K instructions cheaper,
+    /// x86-64's 36 K; inlined on the M4F it cost 41.6 K).
+    #[cfg_attr(
+        not(all(target_arch = "arm", target_has_atomic = "32")),
+        inline(always)
+    )]
     pub(crate) fn new(
         e0: [i32; 3],
         steps: [(i32, i32); 3],
