@@ -254,6 +254,10 @@ pub struct DrawStats {
 /// more for `z = w_h + w_l <= 2^32 + 2` (`z_h <= 1`, `z_l <= 2` when `z_h =
 /// 1`) leaves a `u32` to divide by 3, `floor(x 0xAAAA_AAAB 2^-33)` for
 /// every `u32 x`. The mean is `floor(w / 3) - 2^31`, below `2^32 - 2^31`.
+///
+/// Inlined: a call a coordinate of each face the flat method lights (the
+/// M0's flat reference frame 9 K instructions cheaper).
+#[inline(always)]
 fn centroid(v: [i32; 3]) -> i32 {
     // floor(2^32 / 3).
     const THIRD: u32 = 1_431_655_765;

@@ -142,13 +142,11 @@ impl Weights {
     /// below is below `2^15 * 2^15`, and the edge functions at the corners
     /// (points of the guard band widened by one pixel) below `2^31`.
     ///
-    /// Inlined but on the Cortex-M3 and M4F, as [`Weights::checked`] is
-    /// (the M0's Gouraud reference frame 28 K instructions cheaper,
-    /// x86-64's 36 K; inlined on the M4F it cost 41.6 K).
-    #[cfg_attr(
-        not(all(target_arch = "arm", target_has_atomic = "32")),
-        inline(always)
-    )]
+    /// Inlined on x86-64 (its Gouraud reference frame 36 K instructions
+    /// cheaper); a call on the Cortex-M cores: inlined, it cost the M4F
+    /// 41.6 K, and on the M0 it saved 28 K of the Gouraud frame, which
+    /// then cost less than the flat one (whose setup takes no weights).
+    #[cfg_attr(not(target_arch = "arm"), inline(always))]
     pub(crate) fn new(
         e0: [i32; 3],
         steps: [(i32, i32); 3],
