@@ -438,13 +438,13 @@ where
         if let Some((z, [])) = M::narrow::<8, 0>(&setup, z, &[]) {
             let mut attrs = (z, Linear::ZERO);
             attrs.1.set(&setup, values);
-            traverse(target, setup.rect, setup.edges, &mut attrs, |px, a| {
+            traverse(target, setup.walk(), &mut attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });
         } else {
             let mut attrs = (setup.wide::<M, 8, 0>(z, &[]).0, Linear::ZERO);
             attrs.1.set(&setup, values);
-            traverse(target, setup.rect, setup.edges, &mut attrs, |px, a| {
+            traverse(target, setup.walk(), &mut attrs, |px, a| {
                 w.put(px, &a.0, || shade(&a.1.v))
             });
         }

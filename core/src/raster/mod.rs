@@ -96,7 +96,7 @@ use interp::Stepper;
 use ops::{dispatch, Pass, Writer, DEFAULT_WRITER};
 use setup::Setup;
 use snap::{snap_point, SubPoint};
-use traverse::{traverse, Rect};
+use traverse::{traverse, Rect, Split};
 
 /// A vertex in screen space.
 ///
@@ -432,10 +432,13 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         let Some(div) = Divisor::new(d.unsigned_abs()) else {
             return Ok(Prepared::Culled);
         };
+        // The middle vertex's first row, as `span` finds a first row.
+        let split = Split::of(ys, |y| (y + cy - half + (1 << S) - 1) >> S);
         Ok(Prepared::Ready(Setup {
             swapped,
             rect,
             full,
+            split,
             // ry0..=ry1 inside y0..=y1, frame rows.
             skip: (ry0 - y0) as u16,
             edges,
@@ -574,12 +577,12 @@ fn run<M, T, P, W, const N: usize, const CB: u32>(
     // closure the span loop borrows, loaded once per span instead of
     // through a second reference at every pixel.
     if let Some(mut attrs) = M::narrow::<CB, N>(setup, z, &colors) {
-        traverse(target, setup.rect, setup.edges, &mut attrs, move |px, a| {
+        traverse(target, setup.walk(), &mut attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     } else {
         let mut attrs = setup.wide::<M, CB, N>(z, &colors);
-        traverse(target, setup.rect, setup.edges, &mut attrs, move |px, a| {
+        traverse(target, setup.walk(), &mut attrs, move |px, a| {
             shader.shade(px, a, w)
         });
     }

@@ -202,7 +202,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         };
         // Made where it stays, and resumed there.
         let paused = place.insert(Paused {
-            walk: Traversal::new(setup.rect, setup.edges),
+            walk: Traversal::new(setup.rect, setup.edges, setup.split),
             cursor,
             paint,
             ops,

@@ -2,7 +2,7 @@
 
 use super::edge::Edge;
 use super::interp::{Interpolation, Plane, Word};
-use super::traverse::Rect;
+use super::traverse::{Rect, Split};
 use super::weights::Weights;
 use crate::num::{mul_i32_u16, Divisor};
 
@@ -22,6 +22,8 @@ pub struct Setup {
     pub(super) skip: u16,
     /// The edges at `rect`'s first sample.
     pub(super) edges: [Edge; 3],
+    /// Where the edges of the side with two meet.
+    pub(super) split: Split,
     /// Unbiased edge functions at `full`'s first sample, opposite each
     /// vertex: the origin of the attribute planes.
     pub(super) e0: [i32; 3],
@@ -40,6 +42,13 @@ pub type Steppers<M, Q, const CB: u32, const N: usize> = (
 );
 
 impl Setup {
+    /// What the walk of the rows takes: the rectangle, the edges and
+    /// their split.
+    #[inline(always)]
+    pub(super) fn walk(&self) -> (Rect, [Edge; 3], Split) {
+        (self.rect, self.edges, self.split)
+    }
+
     /// Values at the vertices in the caller's order, put in winding order.
     #[inline(always)]
     pub fn winding<T: Copy>(&self, a: [T; 3]) -> [T; 3] {

@@ -189,27 +189,80 @@ fn settle(e: i32, step: i32, max: i32) -> i32 {
     }
 }
 
+/// Where a triangle's two edges on one side meet, at its middle vertex
+/// (in y): the side is bounded by the edge from the top vertex above that
+/// vertex's row and by the edge to the bottom vertex from it on, so a row
+/// walks two edges, not three.
+///
+/// Edge `k` is opposite vertex `k` ([`Edge`]): the upper edge is the one
+/// opposite the bottom vertex, the lower one the one opposite the top
+/// vertex, and the third edge, opposite the middle vertex, bounds the other
+/// side on every row.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Split {
+    /// The first frame row whose samples lie at or below the middle
+    /// vertex (it may lie outside the rectangle).
+    pub row: i32,
+    /// The edge opposite the bottom vertex.
+    pub upper: u8,
+    /// The edge opposite the top vertex.
+    pub lower: u8,
+}
+
+impl Split {
+    /// The split of the triangle whose vertices (in winding order, edge
+    /// `k` opposite vertex `k`) lie at heights `ys`, `row_of(y)` being the
+    /// first frame row whose samples lie at or below height `y`.
+    ///
+    /// Two vertices level with each other make the edge between them
+    /// horizontal: it is never walked ([`Traversal::new`]), whichever of
+    /// them counts as the middle one.
+    #[inline(always)]
+    pub(crate) fn of(ys: [i32; 3], row_of: impl Fn(i32) -> i32) -> Self {
+        // The vertices sorted by y: three compares.
+        let (mut t, mut m, mut b) = (0usize, 1usize, 2usize);
+        if ys[m] < ys[t] {
+            (t, m) = (m, t);
+        }
+        if ys[b] < ys[m] {
+            (m, b) = (b, m);
+            if ys[m] < ys[t] {
+                (t, m) = (m, t);
+            }
+        }
+        Self {
+            row: row_of(ys[m]),
+            // Indices below 3.
+            upper: b as u8,
+            lower: t as u8,
+        }
+    }
+}
+
 /// Calls `shade` on every sample of `rect` inside all three edges, with the
 /// attribute steppers positioned there: [`Traversal`] over all its rows.
 #[inline(always)]
 pub(crate) fn traverse<T, A>(
     target: &mut T,
-    rect: Rect,
-    edges: [Edge; 3],
+    (rect, edges, split): (Rect, [Edge; 3], Split),
     cursor: &mut A,
     shade: impl FnMut(&mut RgbaZ, &A),
 ) where
     T: RowWindow + ?Sized,
     A: Attributes,
 {
-    Traversal::<i32>::new(rect, edges).rows(target, cursor, rect.y1, shade);
+    Traversal::<i32>::new(rect, edges, split).rows(target, cursor, rect.y1, shade);
 }
 
 /// A triangle's walk down the rows of its rectangle, which can stop after
 /// any row and go on later: strip rendering draws each band's rows of a
 /// triangle set up once a frame ([`super::resume`]), and keeps the walk as
-/// it is between bands (76 bytes with columns in 16 bits, `C = i16`; see
+/// it is between bands (72 bytes with columns in 16 bits, `C = i16`; see
 /// [`Column`]).
+///
+/// Each row walks two edges, the left boundary and the right one: the side
+/// with two edges ([`Split`]) takes the lower one at the middle vertex's
+/// row, set up there in advance (`pending`).
 ///
 /// The steppers travel with a cursor: down one row, then along the row to
 /// the span's first sample (by the left boundary's slope), then across the
@@ -218,14 +271,14 @@ pub(crate) fn traverse<T, A>(
 /// cursor is the caller's, so that it can keep it apart between calls.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Traversal<C> {
-    /// A left boundary first, a right one last, and between them the third
-    /// edge, on the side `mid_left` says: a triangle has one or two edges on
-    /// each side (the horizontal edge's idle walker counts as a left one).
+    /// The left boundary, the right one, and the lower edge of the side
+    /// with two, settled on row `switch`.
     walkers: [Walker<C>; 3],
-    mid_left: bool,
-    /// The rectangle's columns.
-    x0: C,
-    x1: C,
+    /// Whether the pending walker takes the left boundary's place.
+    pending_left: bool,
+    /// The row at which it does; 0 for none (the walk's second row is at
+    /// least 1).
+    switch: u16,
     /// The cursor's sample.
     cursor_x: C,
     cursor_y: u16,
@@ -237,61 +290,69 @@ pub(crate) struct Traversal<C> {
 
 impl<C: Column> Traversal<C> {
     /// The walk of `rect` (the rows to visit, the columns every row may
-    /// use) bounded by `edges`, set up on the rectangle's first row, where
-    /// the cursor starts too.
+    /// use) bounded by `edges`, which meet as `split` says, set up on the
+    /// rectangle's first row, where the cursor starts too.
     #[inline(always)]
-    pub(crate) fn new(rect: Rect, edges: [Edge; 3]) -> Self {
-        // Sloped edges walk; a horizontal edge (step_x == 0) only opens or
-        // closes whole rows, by the sign of its function, which the setup
-        // has clipped the rectangle's rows to: it gets a walker that never
-        // moves nor bounds the span (column x0 on the left, v = 0), so the
-        // row loop always handles three. A triangle of positive area has at
-        // most one horizontal edge.
-        let (x0, x1) = (C::of(i32::from(rect.x0)), C::of(i32::from(rect.x1)));
-        let idle = Walker {
-            v: 0,
-            vx: 0,
-            vy: 0,
-            col: x0,
-            limit: C::of(0),
-            dir: C::of(1),
+    pub(crate) fn new(rect: Rect, edges: [Edge; 3], split: Split) -> Self {
+        let (upper, lower) = (usize::from(split.upper), usize::from(split.lower));
+        // The edge opposite the middle vertex: from the top vertex to the
+        // bottom one, never horizontal (the area is not zero).
+        let (other, _) = Walker::new(&edges[3 - upper - lower], &rect);
+        let (eu, el) = (&edges[upper], &edges[lower]);
+        let (y0, y1) = (i32::from(rect.y0), i32::from(rect.y1));
+        // A horizontal edge (step_x == 0) only opens or closes whole rows,
+        // by the sign of its function, which the setup has clipped the
+        // rectangle's rows to: the side's other edge bounds every row. A
+        // triangle of positive area has at most one.
+        let (pair, pending, switch) = if eu.step_x == 0 {
+            (Walker::new(el, &rect), None, 0)
+        } else if el.step_x == 0 || split.row > y1 {
+            (Walker::new(eu, &rect), None, 0)
+        } else if split.row <= y0 {
+            (Walker::new(el, &rect), None, 0)
+        } else {
+            // The lower edge at its first row, in y0 + 1..=y1: its value at
+            // that row's first column, a sample of the rectangle, is below
+            // 2^31 in magnitude ([`Edge`]), so the sum formed modulo 2^32
+            // is exact.
+            let rows = split.row - y0;
+            let below = Edge {
+                value: el.value.wrapping_add(rows.wrapping_mul(el.step_y)),
+                ..*el
+            };
+            // split.row in y0 + 1..=y1: a frame row, at least 1.
+            (
+                Walker::new(eu, &rect),
+                Some(Walker::new(&below, &rect).0),
+                split.row as u16,
+            )
         };
-        let walker = |e: Edge| {
-            if e.step_x == 0 {
-                (idle, true)
-            } else {
-                Walker::new(&e, &rect)
-            }
-        };
-        let [ea, eb, ec] = edges;
-        let [(a, al), (b, bl), (c, cl)] = [walker(ea), walker(eb), walker(ec)];
-        // Two on one side and one on the other: the edges' vertical extents
-        // sum to zero around the triangle, so three sloped edges are never
-        // on one side, and with a horizontal edge (its idle walker a left
-        // one) the two sloped ones are on opposite sides. The pair keeps
-        // the first (left) or last (right) place and the middle one.
-        let (walkers, mid_left) = match (al, bl, cl) {
-            (true, true, false) => ([a, b, c], true),
-            (true, false, true) => ([a, c, b], true),
-            (false, true, true) => ([b, c, a], true),
-            (true, false, false) => ([a, b, c], false),
-            (false, true, false) => ([b, a, c], false),
-            (false, false, true) => ([c, a, b], false),
-            // Three on one side only for a zero area (two horizontal edges,
-            // or steps that do not sum to zero), which setup drops before
-            // any walk.
-            (true, true, true) => ([a, b, c], true),
-            (false, false, false) => ([a, b, c], false),
+        let ((pair, pair_left), other) = (pair, other);
+        let walkers = if pair_left {
+            [pair, other, pending.unwrap_or(pair)]
+        } else {
+            [other, pair, pending.unwrap_or(pair)]
         };
         Self {
             walkers,
-            mid_left,
-            x0,
-            x1,
-            cursor_x: x0,
+            pending_left: pair_left,
+            switch,
+            cursor_x: C::of(i32::from(rect.x0)),
             cursor_y: rect.y0,
             y: rect.y0,
             y1: rect.y1,
+        }
+    }
+
+    /// Moves both boundaries to row `y` from the one above it, and brings
+    /// the pending walker in at its row.
+    #[inline(always)]
+    fn next_row(&mut self, y: u16) {
+        let [l, r, _] = &mut self.walkers;
+        l.next_row();
+        r.next_row();
+        if y == self.switch {
+            self.walkers[usize::from(!self.pending_left)] = self.walkers[2];
         }
     }
 
@@ -314,16 +375,12 @@ impl<C: Column> Traversal<C> {
         if self.y > stop {
             return;
         }
-        let (x0, x1) = (self.x0.get(), self.x1.get());
         let mut y = self.y;
         loop {
-            let [l, m, r] = &self.walkers;
-            let (mut first, mut last) = (x0.max(l.col.get()), x1.min(r.col.get()));
-            if self.mid_left {
-                first = first.max(m.col.get());
-            } else {
-                last = last.min(m.col.get());
-            }
+            // A left boundary lies in x0..=x1 + 1 and a right one in x0 -
+            // 1..=x1 (Walker): a span that is not empty lies in x0..=x1.
+            let [l, r, _] = &self.walkers;
+            let (first, last) = (l.col.get(), r.col.get());
             if first <= last {
                 // Down to this row (the cursor never lies below it), then
                 // along it: in one go for steppers that can, else a row at
@@ -353,18 +410,14 @@ impl<C: Column> Traversal<C> {
                 break;
             }
             y += 1;
-            for w in &mut self.walkers {
-                w.next_row();
-            }
+            self.next_row(y);
         }
         // The row after the last one drawn (y <= y1 < 65535, a frame row);
         // past the rectangle's last row the walkers stay where they are
         // (they would leave the range their bounds cover).
         self.y = y + 1;
         if y < self.y1 {
-            for w in &mut self.walkers {
-                w.next_row();
-            }
+            self.next_row(y + 1);
         }
     }
 }
@@ -376,8 +429,8 @@ impl<C> Traversal<C> {
     }
 }
 
-// 76 bytes with 16-bit columns on every target: no pointer or `usize`.
-const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 76);
+// 72 bytes with 16-bit columns on every target: no pointer or `usize`.
+const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 72);
 
 /// Shades one span of covered samples, the attributes starting at its first:
 /// on a copy of `cursor`, which stays where it is, or on `cursor` itself,

@@ -24,6 +24,7 @@ mod errors;
 mod fill_rule;
 mod lit;
 mod shading;
+mod walk;
 
 use core::fmt;
 
