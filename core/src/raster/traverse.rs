@@ -352,7 +352,22 @@ impl<C: Column> Traversal<C> {
         l.next_row();
         r.next_row();
         if y == self.switch {
-            self.walkers[usize::from(!self.pending_left)] = self.walkers[2];
+            // On the M3 and M4F by constant indices, which let the walkers
+            // stay in registers (the Gouraud reference frame 19 K
+            // instructions cheaper); on the M0 and x86-64 by an index chosen
+            // at run time, which keeps them in memory, read and written
+            // where each row needs them (124 K cheaper on the M0, 20 K on
+            // x86-64, than the spills of the registers' copies).
+            if cfg!(all(target_arch = "arm", target_has_atomic = "32")) {
+                let [l, r, pending] = &mut self.walkers;
+                if self.pending_left {
+                    *l = *pending;
+                } else {
+                    *r = *pending;
+                }
+            } else {
+                self.walkers[usize::from(!self.pending_left)] = self.walkers[2];
+            }
         }
     }
 
