@@ -292,7 +292,14 @@ impl<C: Column> Traversal<C> {
     /// The walk of `rect` (the rows to visit, the columns every row may
     /// use) bounded by `edges`, which meet as `split` says, set up on the
     /// rectangle's first row, where the cursor starts too.
-    #[inline(always)]
+    ///
+    /// Inlined where every specialized loop is built (`specialize`: the
+    /// M0's Gouraud reference frame 42 K instructions cheaper, the M4F's
+    /// 24 K, x86-64's 26 K); a call otherwise, one copy a column word
+    /// instead of one a pixel loop (inlined, it took 17 KB more of the
+    /// micro:bit's default build, and with `specialize-default` 20 KB).
+    #[cfg_attr(feature = "specialize", inline(always))]
+    #[cfg_attr(not(feature = "specialize"), inline(never))]
     pub(crate) fn new(rect: Rect, edges: [Edge; 3], split: Split) -> Self {
         let (upper, lower) = (usize::from(split.upper), usize::from(split.lower));
         // The edge opposite the middle vertex: from the top vertex to the
