@@ -185,6 +185,21 @@ impl Transforms {
         // six): each difference below 2^31 in magnitude, exact in i32.
         let small = |c: i32| c.unsigned_abs() < 1 << 30;
         let fits = p.iter().all(|v| small(v[0]) && small(v[1]) && small(v[2]));
+        // Edges of components below 2^15 (a mesh's small faces: the
+        // reference sphere's are below 2^14): each product below 2^30, each
+        // difference below 2^31, so the cross product is exact in 32-bit
+        // words (a MULS a product on the M0, not a 64-bit one) and the
+        // shift below is 0 for it. The same normal, for less (the M0's flat
+        // reference frame 76 K instructions cheaper).
+        let short = |e: &[i32; 3]| e.iter().all(|c| c.unsigned_abs() < 1 << 15);
+        if fits && short(&a) && short(&b) {
+            let c = [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ];
+            return self.transform_normal(c, self.mirror);
+        }
         let (a, b) = if fits { (a, b) } else { Self::wide_edges(p) };
         let m = mul_i32;
         let c = [
@@ -414,5 +429,52 @@ mod tests {
         }
         assert!(worst <= 7.0, "{worst}");
         assert!(worst > 0.0);
+    }
+
+    /// Faces of edges below `2^15`, whose cross product is formed in 32-bit
+    /// words: the normal of the exact cross product, as the 64-bit path
+    /// (which shifts nothing for it) makes it, up to the largest edges.
+    #[test]
+    fn short_edges_give_the_exact_cross_product() {
+        let mut rng = Rng(0x510e_527f_ade6_82d1);
+        for case in 0..20_000 {
+            let scale = random_scale(&mut rng);
+            let tf = transforms(model_view(&mut rng, scale));
+            let p0: [i32; 3] = core::array::from_fn(|_| (rng.next() as i32) >> 4);
+            // Edges up to 2^15 - 1 a component, the largest in some cases.
+            let mut edge = || -> [i32; 3] {
+                core::array::from_fn(|_| {
+                    let r = rng.next();
+                    let c = if r % 8 == 0 {
+                        (1 << 15) - 1
+                    } else {
+                        ((r >> 8) % (1 << 15)) as i32
+                    };
+                    if r & 16 == 0 {
+                        c
+                    } else {
+                        -c
+                    }
+                })
+            };
+            let (a, b) = (edge(), edge());
+            let p = [
+                p0,
+                core::array::from_fn(|j| p0[j] + a[j]),
+                core::array::from_fn(|j| p0[j] + b[j]),
+            ];
+            let m = |x: i32, y: i32| i64::from(x) * i64::from(y);
+            let c = [
+                m(a[1], b[2]) - m(a[2], b[1]),
+                m(a[2], b[0]) - m(a[0], b[2]),
+                m(a[0], b[1]) - m(a[1], b[0]),
+            ];
+            let c = c.map(|c| i32::try_from(c).expect("below 2^31"));
+            assert_eq!(
+                tf.face_normal(&p),
+                tf.transform_normal(c, tf.mirror),
+                "case {case}: {p:?}"
+            );
+        }
     }
 }
