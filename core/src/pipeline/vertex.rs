@@ -6,7 +6,7 @@ use fixed::types::{I16F16, I2F30};
 use super::row::AffineRows;
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::{bit_length_i128, bit_length_i64, mul_i32, normalize_i64, shr_i64};
+use crate::num::{bit_length_i128, bit_length_i64, mul_i32, normalize_i64, shr_i64, ARMV6M};
 
 /// A vertex after the vertex stage, with everything later stages
 /// interpolate. Clipping makes new ones by interpolating every field
@@ -185,20 +185,15 @@ impl Transforms {
         // six): each difference below 2^31 in magnitude, exact in i32.
         let small = |c: i32| c.unsigned_abs() < 1 << 30;
         let fits = p.iter().all(|v| small(v[0]) && small(v[1]) && small(v[2]));
-        // Edges of components below 2^15 (a mesh's small faces: the
-        // reference sphere's are below 2^14): each product below 2^30, each
-        // difference below 2^31, so the cross product is exact in 32-bit
-        // words (a MULS a product on the M0, not a 64-bit one) and the
-        // shift below is 0 for it. The same normal, for less (the M0's flat
-        // reference frame 76 K instructions cheaper).
+        // On the M0, edges of components below 2^15 (a mesh's small faces:
+        // the reference sphere's are below 2^14) are crossed in 32-bit
+        // words, the shift below being 0 for them: the same normal, for
+        // less (the M0's flat reference frame 76 K instructions cheaper;
+        // where a 64-bit product is one instruction the test costs more
+        // than it saves: x86-64 6.5 K, the M4F 1.3 K).
         let short = |e: &[i32; 3]| e.iter().all(|c| c.unsigned_abs() < 1 << 15);
-        if fits && short(&a) && short(&b) {
-            let c = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
-            return self.transform_normal(c, self.mirror);
+        if ARMV6M && fits && short(&a) && short(&b) {
+            return self.transform_normal(cross_short(&a, &b), self.mirror);
         }
         let (a, b) = if fits { (a, b) } else { Self::wide_edges(p) };
         let m = mul_i32;
@@ -250,6 +245,19 @@ impl PhongVertex {
             normal: v.normal,
         }
     }
+}
+
+/// `a x b` for edges of components below `2^15` in magnitude: each
+/// product below `2^30`, each difference below `2^31`, so the cross product
+/// is exact in 32-bit words (a `MULS` a product on the M0, not a 64-bit
+/// one).
+#[inline(always)]
+fn cross_short(a: &[i32; 3], b: &[i32; 3]) -> [i32; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 #[cfg(test)]
@@ -431,9 +439,10 @@ mod tests {
         assert!(worst > 0.0);
     }
 
-    /// Faces of edges below `2^15`, whose cross product is formed in 32-bit
-    /// words: the normal of the exact cross product, as the 64-bit path
-    /// (which shifts nothing for it) makes it, up to the largest edges.
+    /// Faces of edges below `2^15`, whose cross product the M0 forms in
+    /// 32-bit words ([`cross_short`], exact here too): the normal of the
+    /// exact cross product, as the 64-bit path (which shifts nothing for
+    /// it) makes it, up to the largest edges.
     #[test]
     fn short_edges_give_the_exact_cross_product() {
         let mut rng = Rng(0x510e_527f_ade6_82d1);
@@ -470,6 +479,7 @@ mod tests {
                 m(a[0], b[1]) - m(a[1], b[0]),
             ];
             let c = c.map(|c| i32::try_from(c).expect("below 2^31"));
+            assert_eq!(cross_short(&a, &b), c, "case {case}: {a:?} x {b:?}");
             assert_eq!(
                 tf.face_normal(&p),
                 tf.transform_normal(c, tf.mirror),
