@@ -3,9 +3,10 @@
 //!
 //! Per row, each edge keeps the column where its half-plane begins (an edge
 //! whose function grows to the right) or ends (one whose function falls); the
-//! row's span runs from the largest beginning to the smallest end. Moving to
-//! the next row adds the edge's vertical step and walks the column by the
-//! edge's slope, a few additions. The pixels of a span are then known to be
+//! row's span runs from the left boundary's beginning to the right one's
+//! end, two edges a row ([`Split`]: the side with two edges changes edge at
+//! the middle vertex's row). Moving to the next row adds the edge's vertical
+//! step and walks the column by the edge's slope, a few additions. The pixels of a span are then known to be
 //! covered, so the per-pixel work is the attribute steps and the pixel stage
 //! alone: no edge function is evaluated per pixel.
 
@@ -232,7 +233,7 @@ impl Split {
         }
         Self {
             row: row_of(ys[m]),
-            // Indices below 3.
+            // Distinct indices below 3 (a permutation of 0, 1, 2).
             upper: b as u8,
             lower: t as u8,
         }
