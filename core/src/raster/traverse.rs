@@ -409,8 +409,12 @@ impl<C: Column> Traversal<C> {
                 // along it: in one go for steppers that can, else a row at
                 // a time (a counted loop there is unrolled into more
                 // flash, for no fewer instructions).
+                let mut moved = (0, 0);
                 if A::MOVES_AT_ONCE {
-                    cursor.move_by(first - self.cursor_x.get(), y - self.cursor_y);
+                    moved = (first - self.cursor_x.get(), y - self.cursor_y);
+                    if !MOVE_IN_SPAN {
+                        cursor.move_by(moved.0, moved.1);
+                    }
                     self.cursor_y = y;
                 } else {
                     while self.cursor_y < y {
@@ -422,11 +426,12 @@ impl<C: Column> Traversal<C> {
                 // first..=last lies in x0..=x1, inside the row. A span that
                 // steps the cursor itself leaves it one past its last
                 // sample, in x0..=x1 + 1.
-                span(
-                    &mut target.frame_row_mut(y)[first as usize..=last as usize],
-                    cursor,
-                    &mut shade,
-                );
+                let row = &mut target.frame_row_mut(y)[first as usize..=last as usize];
+                if MOVE_IN_SPAN && A::MOVES_AT_ONCE {
+                    span_from(row, cursor, moved, &mut shade);
+                } else {
+                    span(row, cursor, &mut shade);
+                }
                 self.cursor_x = C::of(if A::STEPS_COPY { first } else { last + 1 });
             }
             if y >= stop {
@@ -455,6 +460,13 @@ impl<C> Traversal<C> {
 // 72 bytes with 16-bit columns on every target: no pointer or `usize`.
 const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 72);
 
+/// Whether [`span`] moves the cursor to its first sample (by `k` samples
+/// right and `rows` down, for steppers that move in one go) on entry, or
+/// the rows' loop before the call. In the span on the M3 and M4F, where its
+/// registers hold the steppers' words as they are loaded for the loop;
+/// before it on the M0, whose span has the registers for its loop alone.
+const MOVE_IN_SPAN: bool = !ARMV6M;
+
 /// Shades one span of covered samples, the attributes starting at its first:
 /// on a copy of `cursor`, which stays where it is, or on `cursor` itself,
 /// which ends one past the span's last sample ([`Attributes::STEPS_COPY`]).
@@ -466,6 +478,24 @@ fn span<A: Attributes>(row: &mut [RgbaZ], cursor: &mut A, shade: &mut impl FnMut
     if A::STEPS_COPY {
         // A copy made here: the state goes straight into registers instead
         // of through a copy on the stack at every call.
+        let mut a = *cursor;
+        steps(row, &mut a, shade);
+    } else {
+        steps(row, cursor, shade);
+    }
+}
+
+/// [`span`] with the cursor first moved `k` samples right and `rows` down
+/// ([`MOVE_IN_SPAN`]).
+#[inline(never)]
+fn span_from<A: Attributes>(
+    row: &mut [RgbaZ],
+    cursor: &mut A,
+    (k, rows): (i32, u16),
+    shade: &mut impl FnMut(&mut RgbaZ, &A),
+) {
+    cursor.move_by(k, rows);
+    if A::STEPS_COPY {
         let mut a = *cursor;
         steps(row, &mut a, shade);
     } else {
