@@ -460,12 +460,15 @@ impl<C> Traversal<C> {
 // 72 bytes with 16-bit columns on every target: no pointer or `usize`.
 const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 72);
 
-/// Whether [`span`] moves the cursor to its first sample (by `k` samples
-/// right and `rows` down, for steppers that move in one go) on entry, or
-/// the rows' loop before the call. In the span on the M3 and M4F, where its
-/// registers hold the steppers' words as they are loaded for the loop;
-/// before it on the M0, whose span has the registers for its loop alone.
-const MOVE_IN_SPAN: bool = !ARMV6M;
+/// Whether the span moves the cursor to its first sample (by `k` samples
+/// right and `rows` down, for steppers that move in one go: [`span_from`])
+/// on entry, or the rows' loop before the call. In the span on the M3 and
+/// M4F, where its registers hold the steppers' words as they are loaded
+/// for the loop (the M4F's Gouraud reference frame 15 K instructions
+/// cheaper, its flat one 6 K); before it on the M0, whose span has the
+/// registers for its loop alone, and on x86-64 (there its Gouraud frame
+/// 1.8 K cheaper but its flat one 39 K dearer).
+const MOVE_IN_SPAN: bool = cfg!(all(target_arch = "arm", target_has_atomic = "32"));
 
 /// Shades one span of covered samples, the attributes starting at its first:
 /// on a copy of `cursor`, which stays where it is, or on `cursor` itself,
