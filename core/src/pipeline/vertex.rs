@@ -193,15 +193,10 @@ impl Transforms {
         // than it saves: x86-64 6.5 K, the M4F 1.3 K).
         let short = |e: &[i32; 3]| e.iter().all(|c| c.unsigned_abs() < 1 << 15);
         if ARMV6M && fits && short(&a) && short(&b) {
-            return self.transform_normal(cross_short(&a, &b), self.mirror);
+            return self.transform_normal(cross(&a, &b, |x, y| x * y), self.mirror);
         }
         let (a, b) = if fits { (a, b) } else { Self::wide_edges(p) };
-        let m = mul_i32;
-        let c = [
-            m(a[1], b[2]) - m(a[2], b[1]),
-            m(a[2], b[0]) - m(a[0], b[2]),
-            m(a[0], b[1]) - m(a[1], b[0]),
-        ];
+        let c = cross(&a, &b, mul_i32);
         let k = bit_length_i64(&c).saturating_sub(31);
         self.transform_normal(c.map(|c| shr_i64(c, k) as i32), self.mirror)
     }
@@ -247,16 +242,21 @@ impl PhongVertex {
     }
 }
 
-/// `a x b` for edges of components below `2^15` in magnitude: each
-/// product below `2^30`, each difference below `2^31`, so the cross product
-/// is exact in 32-bit words (a `MULS` a product on the M0, not a 64-bit
-/// one).
+/// `a x b` with the products formed by `mul`: `mul_i32` into `i64` for
+/// any `i32` edges (each term below `2^62`); `i32` products for edges of
+/// components below `2^15` in magnitude, each product then below `2^30`
+/// and each difference below `2^31`, exact in 32-bit words (a `MULS` a
+/// product on the M0, not a 64-bit one).
 #[inline(always)]
-fn cross_short(a: &[i32; 3], b: &[i32; 3]) -> [i32; 3] {
+fn cross<T: Copy + core::ops::Sub<Output = T>>(
+    a: &[i32; 3],
+    b: &[i32; 3],
+    mul: impl Fn(i32, i32) -> T,
+) -> [T; 3] {
     [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
+        mul(a[1], b[2]) - mul(a[2], b[1]),
+        mul(a[2], b[0]) - mul(a[0], b[2]),
+        mul(a[0], b[1]) - mul(a[1], b[0]),
     ]
 }
 
@@ -440,7 +440,7 @@ mod tests {
     }
 
     /// Faces of edges below `2^15`, whose cross product the M0 forms in
-    /// 32-bit words ([`cross_short`], exact here too): the normal of the
+    /// 32-bit words ([`cross`] of `i32` products, exact here too): the normal of the
     /// exact cross product, as the 64-bit path (which shifts nothing for
     /// it) makes it, up to the largest edges.
     #[test]
@@ -479,7 +479,11 @@ mod tests {
                 m(a[0], b[1]) - m(a[1], b[0]),
             ];
             let c = c.map(|c| i32::try_from(c).expect("below 2^31"));
-            assert_eq!(cross_short(&a, &b), c, "case {case}: {a:?} x {b:?}");
+            assert_eq!(
+                super::cross(&a, &b, |x, y| x * y),
+                c,
+                "case {case}: {a:?} x {b:?}"
+            );
             assert_eq!(
                 tf.face_normal(&p),
                 tf.transform_normal(c, tf.mirror),

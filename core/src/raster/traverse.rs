@@ -312,7 +312,7 @@ impl<C: Column> Traversal<C> {
         // by the sign of its function, which the setup has clipped the
         // rectangle's rows to: the side's other edge bounds every row. A
         // triangle of positive area has at most one.
-        let (pair, pending, switch) = if eu.step_x == 0 {
+        let ((pair, pair_left), pending, switch) = if eu.step_x == 0 {
             (Walker::new(el, &rect), None, 0)
         } else if el.step_x == 0 || split.row > y1 {
             (Walker::new(eu, &rect), None, 0)
@@ -335,7 +335,6 @@ impl<C: Column> Traversal<C> {
                 split.row as u16,
             )
         };
-        let ((pair, pair_left), other) = (pair, other);
         let walkers = if pair_left {
             [pair, other, pending.unwrap_or(pair)]
         } else {
@@ -478,14 +477,7 @@ const MOVE_IN_SPAN: bool = cfg!(all(target_arch = "arm", target_has_atomic = "32
 /// registers to themselves instead of competing with the row setup's state.
 #[inline(never)]
 fn span<A: Attributes>(row: &mut [RgbaZ], cursor: &mut A, shade: &mut impl FnMut(&mut RgbaZ, &A)) {
-    if A::STEPS_COPY {
-        // A copy made here: the state goes straight into registers instead
-        // of through a copy on the stack at every call.
-        let mut a = *cursor;
-        steps(row, &mut a, shade);
-    } else {
-        steps(row, cursor, shade);
-    }
+    shade_span(row, cursor, shade);
 }
 
 /// [`span`] with the cursor first moved `k` samples right and `rows` down
@@ -498,7 +490,19 @@ fn span_from<A: Attributes>(
     shade: &mut impl FnMut(&mut RgbaZ, &A),
 ) {
     cursor.move_by(k, rows);
+    shade_span(row, cursor, shade);
+}
+
+/// The body of [`span`] and [`span_from`].
+#[inline(always)]
+fn shade_span<A: Attributes>(
+    row: &mut [RgbaZ],
+    cursor: &mut A,
+    shade: &mut impl FnMut(&mut RgbaZ, &A),
+) {
     if A::STEPS_COPY {
+        // A copy made here: the state goes straight into registers instead
+        // of through a copy on the stack at every call.
         let mut a = *cursor;
         steps(row, &mut a, shade);
     } else {

@@ -8,7 +8,7 @@ use fixed::types::I16F16;
 
 use super::super::edge::Edge;
 use super::super::interp::FastStep;
-use super::super::traverse::{Rect, Traversal};
+use super::super::traverse::{Rect, Split, Traversal};
 use super::super::{Cull, Fast, Interpolation, Prepared, Rasterizer};
 use crate::color::Rgba;
 use crate::target::{Frame, RgbaZ};
@@ -28,12 +28,7 @@ fn inside(edges: &[Edge; 3], rect: &Rect, x: usize, y: usize) -> bool {
 
 /// The visits of the walk of `setup`'s rows, pausing after each row of
 /// `bands` rows (`None`: in one go), counted in each pixel's red channel.
-fn visits(
-    rect: Rect,
-    edges: [Edge; 3],
-    split: super::super::traverse::Split,
-    bands: Option<u16>,
-) -> Frame<W, H> {
+fn visits(rect: Rect, edges: [Edge; 3], split: Split, bands: Option<u16>) -> Frame<W, H> {
     let mut frame = Frame::<W, H>::new(Rgba::BLACK);
     let mut cursor: (FastStep<i32, 16>, [FastStep<i32, 16>; 0]) =
         (Fast::placeholder::<i32, 16>(), []);
