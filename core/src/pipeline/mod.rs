@@ -539,11 +539,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     #[inline(always)]
     fn set_corner(&self, c: &mut Corner, i: usize, v: Option<&ClipVertex>) -> Option<()> {
         let p = self.position(i)?;
-        if let Some(s) = self
-            .map
-            .as_ref()
-            .and_then(|m| m.snap(&self.tf.model_view, &p))
-        {
+        if let Some(s) = self.map.as_ref().and_then(|m| m.snap(&p)) {
             c.set_snapped(&s);
             return Some(());
         }

@@ -4,7 +4,7 @@
 //! that a vertex takes three `i32 x i32 -> i64` products a row. The screen
 //! map and the lighting point of the vertex stage are made of them.
 
-use crate::num::{mul_i32, shl_i64_checked, shr_i64};
+use crate::num::{mul_i32, shl_i64_checked, shr_i64, ARMV6M};
 
 /// A real number `m 2^e`, the per-mesh composition's: `m` normalized to
 /// `2^119 <= |m| < 2^120` (or zero), so that products of two such numbers'
@@ -124,6 +124,13 @@ impl Real {
     }
 }
 
+/// A coordinate of a raw `I16F16` position within `(-2^16, 2^16]`.
+#[inline(always)]
+fn short(c: i32) -> bool {
+    // c + 2^16 - 1 in [0, 2^17) exactly for c in (-2^16, 2^16].
+    (c.wrapping_add((1 << 16) - 1) as u32) < 1 << 17
+}
+
 /// One affine row `sum_j a_j p_j + t`, in units of `2^e`: `sum_j |a_j| <=
 /// 2^30 + 1`, `|t| < 2^62`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -154,10 +161,33 @@ impl Row {
     }
 
     /// The row at raw `p`: below `2^63` in magnitude (the bounds above).
+    /// On the M0, positions within `(-2^16, 2^16]` a coordinate (a mesh
+    /// within one unit of its origin) take [`Row::at_short`], the same
+    /// integer in six 32-bit products.
     #[inline(always)]
     pub fn at(&self, p: &[i32; 3]) -> i64 {
+        if ARMV6M && p.iter().all(|&c| short(c)) {
+            return self.at_short(p);
+        }
         // Each |a_j p_j| <= |a_j| 2^31, their sum at most 2^61 + 2^31.
         mul_i32(self.a[0], p[0]) + mul_i32(self.a[1], p[1]) + mul_i32(self.a[2], p[2]) + self.t
+    }
+
+    /// [`Row::at`] for `p_j` in `(-2^16, 2^16]` by `i32` products: with
+    /// `a_j = h_j 2^16 + l_j`, `l_j` the low half sign-extended (in
+    /// `[-2^15, 2^15)`), each `l_j p_j` lies in `[-2^31, 2^31)`, and `sum_j
+    /// |h_j| <= sum_j |a_j| 2^-16 + 3/2 <= 2^14 + 2` keeps `sum_j h_j p_j`
+    /// below `2^31`: the row is `2^16 sum_j h_j p_j + sum_j l_j p_j + t`,
+    /// exactly.
+    #[inline(always)]
+    fn at_short(&self, p: &[i32; 3]) -> i64 {
+        let (mut high, mut low) = (0i32, 0i64);
+        for (&a, &c) in self.a.iter().zip(p) {
+            let l = i32::from(a as i16);
+            high += ((a - l) >> 16) * c;
+            low += i64::from(l * c);
+        }
+        (i64::from(high) << 16) + low + self.t
     }
 }
 
@@ -223,5 +253,66 @@ fn fixed(r: &Row, p: &[i32; 3]) -> Option<i64> {
         }
         // By words, checked (the usual case for view coordinates).
         shl_i64_checked(v, l)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_rng::Rng;
+
+    /// The M0's short-position form is the row's exact value: random rows
+    /// whose coefficients sum to the bound, at random positions and at the
+    /// ends of the short range, and the range's test at its ends.
+    #[test]
+    fn short_positions_give_the_exact_row() {
+        let mut rng = Rng(0x0123_4567_89ab_cdef);
+        let ends = [-(1 << 16) + 1, (1 << 16), 0, -1, 1, (1 << 15), -(1 << 15)];
+        for case in 0..20_000 {
+            // Three coefficients whose magnitudes sum to at most 2^30 + 1,
+            // the largest rows reaching it.
+            let split = |r: u64| (r % (1 << 30)) as i64;
+            let (u, v) = (split(rng.next()), split(rng.next()));
+            let (lo, hi) = (u.min(v), u.max(v));
+            let sign = |r: u64, m: i64| if r & 1 == 0 { m } else { -m };
+            let mags = [lo, hi - lo, (1 << 30) + 1 - hi];
+            let a = core::array::from_fn(|j| {
+                let m = if case % 3 == 0 {
+                    mags[j]
+                } else {
+                    mags[j] >> (rng.next() % 30)
+                };
+                sign(rng.next(), m) as i32
+            });
+            let row = Row {
+                a,
+                t: (rng.next() as i64) >> 2,
+                e: 0,
+            };
+            let p: [i32; 3] = core::array::from_fn(|_| {
+                if case % 4 == 0 {
+                    ends[(rng.next() % ends.len() as u64) as usize]
+                } else {
+                    (rng.next() % (1 << 17)) as i32 - (1 << 16) + 1
+                }
+            });
+            assert!(p.iter().all(|&c| short(c)), "{p:?}");
+            let exact: i64 = a
+                .iter()
+                .zip(&p)
+                .map(|(&a, &c)| i64::from(a) * i64::from(c))
+                .sum();
+            assert_eq!(row.at_short(&p), exact + row.t, "{a:?} {p:?}");
+        }
+        for (c, inside) in [
+            (-(1 << 16), false),
+            (-(1 << 16) + 1, true),
+            ((1 << 16), true),
+            ((1 << 16) + 1, false),
+            (i32::MIN, false),
+            (i32::MAX, false),
+        ] {
+            assert_eq!(short(c), inside, "{c}");
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! Mesh positions straight to the subpixel grid in 32-bit words: the
 //! model-view transform, the perspective projection and the viewport
-//! composed once a mesh and frame, then a few `i32 x i32 -> i64` products
+//! composed once a mesh and frame, then twelve `i32 x i32 -> i64` products
 //! and one reciprocal a vertex.
 //!
 //! # The rows
@@ -16,29 +16,34 @@
 //! Y - C_y = H_y / w,  H_y = -K_y y_c + (K_y - C_y) w
 //! ```
 //!
-//! and `H_x`, `H_y` are affine in `p`. Each is kept as three `i32`
-//! coefficients `a_j` and an `i64` constant `T` in units of `2^E` (one `E` a
-//! row), rounded once from the exact composition of the `I32F32` entries:
-//! `E` makes `sum_j |a_j| <= 2^30 + 1`, so `|sum_j a_j p_j| <= 2^61 +
-//! 2^31` for any `p`, and the constant is kept only when `|T| < 2^62` (the
-//! sum then stays below `2^63`). The rounding of the coefficients moves
-//! `H` by at most `(sum_j |p_j| + 1) 2^(E-1)`, below `2^-30` of the row's
-//! bound `(sum_j |c_j|) max_j |p_j|` (the `I32F32` entries' own rounding is
-//! `2^-33` of theirs); the reciprocal of `w` (good to `2^-30`) and the
-//! narrowing of `H` to 31 bits before the product (`2^-31`) add relative
-//! errors of `X - C_x` (at most `2^-14` units in the guard band). That is a
-//! few times the error of the 64-bit path (`screen::snap`), far inside the
-//! `2^-10` units the oracle tests allow; on the reference scenes and the
-//! unit tests' random transforms both paths snap to the same points.
+//! and `H_x`, `H_y` and `w` are affine in `p`. Each is kept as three
+//! `i32` coefficients `a_j` and an `i64` constant `T` in units of `2^E` (one
+//! `E` a row), rounded once from the exact composition of the `I32F32`
+//! entries: `E` makes `sum_j |a_j| <= 2^30 + 1`, so `|sum_j a_j p_j| <=
+//! 2^61 + 2^31` for any `p`, and the constant is kept only when `|T| <
+//! 2^62` (the sum then stays below `2^63`). The rounding of the
+//! coefficients moves a row by at most `(sum_j |p_j| + 1) 2^(E-1)`, below
+//! `2^-30` of the row's bound `(sum_j |c_j|) max_j |p_j|` (the `I32F32`
+//! entries' own rounding is `2^-33` of theirs). A vertex takes the three
+//! rows (nine `i32 x i32 -> i64` products), one reciprocal of `w`'s row
+//! (good to `2^-30`) and three `u32 x i32 -> i64` products: `H` is
+//! shifted by the reciprocal's power of two to `q`, below `2^31` for any
+//! vertex inside the guard band, and `X - C_x = q m 2^-31` for the
+//! reciprocal's mantissa `m`, rounded. Before the final rounding `X - C_x`
+//! is within `|X - C_x| 2^-29` plus one unit of `2^-16` of `(H / w)` for
+//! the rows' values (at most `2^-14` units in the guard band), and the
+//! rows' roundings move it by theirs over `w` (`H`'s) and by `|X - C_x|`
+//! times theirs over `w` (`w`'s): far inside the `2^-10` units the oracle
+//! tests allow for meshes whose bound is within `2^15` of `w`; on the
+//! reference scenes and the unit tests' random transforms the 64-bit path
+//! (`screen::snap`) snaps to the same points.
 //!
-//! Depth takes the 64-bit path's `w` (the model-view's third row, exact
-//! and rounded to `I32F32`, [`Affine::point16_raw`]'s third coordinate,
-//! formed in 64-bit words) and `Z = 32767.5 (1 - a + b / w)`, its constant and the
-//! factor of `1 / w` computed once. Between the planes the two terms
-//! cancel to `0..=65535`, so each is kept below `2^17` units, a far plane
-//! at least twice as far as the near one (`32767.5 (1 - a) = 65535 f / (f
-//! - n)`; nearer far planes take the 64-bit path): with the reciprocal's
-//! `2^-30`, `Z` is within `2^-13` units of its exact value.
+//! Depth is `Z = 32767.5 (1 - a + b / w)`, its constant and the factor of
+//! `1 / w` computed once. Between the planes the two terms cancel to
+//! `0..=65535`, so each is kept below `2^17` units, a far plane at least
+//! twice as far as the near one (`32767.5 (1 - a) = 65535 f / (f - n)`;
+//! nearer far planes take the 64-bit path): with the reciprocal's `2^-30`
+//! and `w`'s rounding, `Z` is within `2^-13` units of its exact value.
 //!
 //! # Outcodes
 //!
@@ -64,51 +69,43 @@ use super::corner::GUARD_SHIFT;
 use super::row::{Real, Row};
 use crate::camera::ClipMap;
 use crate::geom::Affine;
-use crate::num::{bit_length_i64, mul_u32, recip_u64, shr_i64};
+use crate::num::{mul_u32_i32, recip_u64, shr_i64};
 
-/// `round(h m 2^e)` (ties towards +infinity) for the mantissa `m` of a
-/// reciprocal (`U1F31` bits, at most `2^31`), saturated to `±2^SAT`: `h`
-/// narrowed to its top 31 bits first (rounded, a relative change below
-/// `2^-30`), so the product is one `u32 x u32 -> u64`. `SAT` is at most
-/// 62. Inlined into [`ScreenMap::snap`], its three copies specialized to
-/// their constant saturation: fewer instructions a vertex than three
-/// calls, for 1.4 KB more of the micro:bit's flash (with the reciprocal's
-/// functions, inlined too).
+/// `round(h 2^e)` (ties towards +infinity) as an `i32`, or `None` when
+/// it does not fit (`|h| < 2^63`). Shifts by words (`shr_i64`): on the M0
+/// a variable shift of a 64-bit word is a library call.
 #[inline(always)]
-fn scaled<const SAT: u32>(h: i64, m: u32, e: i32) -> i64 {
-    let sat: i64 = 1 << SAT;
-    if h == 0 {
-        return 0;
-    }
-    let k = bit_length_i64(&[h]).saturating_sub(31);
-    let magnitude = h.unsigned_abs();
-    // |h| < 2^63, so its magnitude is an i64; the rounded top, the
-    // floor of |h| 2^(1 - k) (below 2^32) plus one, halved, is at most
-    // 2^31. Shifts by words (`shr_i64`): on the M0 a variable shift of a
-    // 64-bit word is a library call.
-    let top = if k == 0 {
-        magnitude
+fn narrowed(h: i64, e: i32) -> Option<i32> {
+    if e >= 0 {
+        // A left shift of an i32 that keeps it below 2^31 in magnitude.
+        let h = i32::try_from(h).ok()?;
+        let fits = e < 31 && h.unsigned_abs() < 1 << (31 - e);
+        (fits || h == 0).then(|| h << e.min(31))
+    } else if e <= -64 {
+        Some(0)
     } else {
-        ((shr_i64(magnitude as i64, k - 1) + 1) >> 1) as u64
-    };
-    // top <= 2^31 and m <= 2^31: below 2^62.
-    let p = mul_u32(top as u32, m) as i64;
-    let p = if h < 0 { -p } else { p };
-    let shift = e + k as i32;
-    let v = if shift >= 0 {
-        if shift > SAT as i32 || p.unsigned_abs() >= (sat as u64) >> shift {
+        // |h| < 2^63: floor(h 2^(1 - s)) plus one does not overflow, and
+        // halved it is the rounded quotient.
+        i32::try_from((shr_i64(h, (-e - 1) as u32) + 1) >> 1).ok()
+    }
+}
+
+/// `round(p 2^e)` (ties towards +infinity) saturated to `±2^SAT`, for `|p|
+/// < 2^62` and `SAT` at most 62.
+#[inline(always)]
+fn shifted<const SAT: u32>(p: i64, e: i32) -> i64 {
+    let sat: i64 = 1 << SAT;
+    let v = if e >= 0 {
+        if e > SAT as i32 || p.unsigned_abs() >= (sat as u64) >> e {
             return if p < 0 { -sat } else { sat };
         }
-        p << shift
+        p << e
+    } else if e <= -63 {
+        0
     } else {
-        let s = -shift;
-        if s >= 63 {
-            0
-        } else {
-            // |p| < 2^62: floor(p 2^(1 - s)) plus one, halved, is the
-            // rounded quotient, without overflow.
-            (shr_i64(p, s as u32 - 1) + 1) >> 1
-        }
+        // |p| < 2^62: floor(p 2^(1 - s)) plus one, halved, is the rounded
+        // quotient, without overflow.
+        (shr_i64(p, (-e - 1) as u32) + 1) >> 1
     };
     v.clamp(-sat, sat)
 }
@@ -132,12 +129,19 @@ const NEAR_MARGIN: i64 = 1 << 8;
 pub(crate) struct ScreenMap {
     x: Row,
     y: Row,
+    /// `w = -view_z`, real units at its own power of two.
+    w: Row,
+    /// The powers of two that take `H_x 2^(e_x)`, `H_y 2^(e_y)` over `w
+    /// 2^(e_w)` to units of `2^-16`: `e_x - e_w + 16`, `e_y - e_w + 16`.
+    x_shift: i32,
+    y_shift: i32,
     /// `Z = z0 + zb / w`: `z0` in units of `2^-16`, `zb` a mantissa in
     /// `2^30 <= |zb| < 2^31` (or zero) times `2^zb_e` per unit of `1 / w`
-    /// in `I32F32` raw units of `w`.
+    /// in `I32F32` raw units of `w`; `z_shift = zb_e - e_w - 47` takes it
+    /// to the depth row's units.
     z0: i64,
     zb: i32,
-    zb_e: i32,
+    z_shift: i32,
     /// The view volume's sides on the grid: `2 K_x - C_x` and `-C_x` (the
     /// same in y), relative to the centre.
     /// (Below `2^15` in magnitude: the target lies in the guard band.)
@@ -200,6 +204,16 @@ impl ScreenMap {
         };
         let x = row(0, int(kx).mul(Real::fixed(clip.sx)), int(kx - cx))?;
         let y = row(1, int(-ky).mul(Real::fixed(clip.sy)), int(ky - cy))?;
+        // w = -view_z.
+        let minus = |j: usize| l(2, j).neg();
+        let w = Row::new(
+            [
+                minus(0).per_raw16(),
+                minus(1).per_raw16(),
+                minus(2).per_raw16(),
+            ],
+            minus(3),
+        )?;
         // Z = 32767.5 (1 - a) + 32767.5 b / w: in units of 2^-16, z0 =
         // 65535 (2^32 - a_raw) 2^-17, below 2^16 2^64 2^-17 before the
         // shift; the factor 32767.5 b_raw 2^-32 per unit of 1 / w (real),
@@ -221,12 +235,17 @@ impl ScreenMap {
         let side = |k: i64, c: i64| ((2 * k - c) as i16, -c as i16);
         let (x_hi, x_lo) = side(kx, cx);
         let (y_hi, y_lo) = side(ky, cy);
+        // The exponents of rows made of I32F32 entries lie within a few
+        // hundred of zero: these sums cannot overflow.
         Some(Self {
+            x_shift: x.e - w.e + 16,
+            y_shift: y.e - w.e + 16,
             x,
             y,
+            w,
             z0,
             zb: zb_m,
-            zb_e,
+            z_shift: zb_e - w.e - 47,
             x_hi,
             x_lo,
             y_hi,
@@ -234,30 +253,35 @@ impl ScreenMap {
         })
     }
 
-    /// The outcode, position and depth of raw mesh position `p`, for the
-    /// `model_view` this map was made of; `None`
+    /// The outcode, position and depth of raw mesh position `p`; `None`
     /// for a vertex behind the eye or within `2^-8` of `Z` in front of the
     /// near plane, which the 64-bit path classifies instead (module docs).
     ///
     /// Never inlined: one copy for every pass, however many shading
     /// setups monomorphize the caller.
     #[inline(never)]
-    pub fn snap(&self, model_view: &Affine, p: &[i32; 3]) -> Option<Snapped> {
-        // view_z exactly as Affine::point16_raw forms it from the
-        // model-view the map was made of (the bounds of ScreenMap::new keep
-        // it inside I32F32), and w = -view_z.
-        let w = -model_view.row16_raw(2, p)?;
+    pub fn snap(&self, p: &[i32; 3]) -> Option<Snapped> {
+        let w = self.w.at(p);
         let r = (w > 0).then(|| recip_u64(w as u64))??;
-        // 1 / w_raw = m 2^(exp - 31); H 2^E / w = H m 2^(E + 32 + exp - 31)
-        // with w = w_raw 2^-32 (the rows' units are real ones); X and Y in
-        // units of 2^-16, saturated at 2^20 units (beyond the guard band).
+        // 1 / w = m 2^(exp - 31) (m the U1F31 mantissa's bits, at most
+        // 2^31): in units of 2^-16, X - C_x = H_x m 2^(exp - 31 + x_shift),
+        // taken as the product of m and q = round(H_x 2^(exp + x_shift)),
+        // rounded by 2^-31. A q beyond an i32 puts the vertex beyond 2^30
+        // units (m > 2^30), outside the guard band: saturated to the i32's
+        // end of its sign, which lies beyond every threshold below too.
         let m = r.mantissa().to_bits();
-        let x = scaled::<36>(self.x.at(p), m, self.x.e + 17 + r.exp());
-        let y = scaled::<36>(self.y.at(p), m, self.y.e + 17 + r.exp());
-        // Z 2^16 = z0 + zb 2^zb_e m 2^(exp - 31) 2^16, the second term
-        // saturated at 2^40 (far in front of the near plane's 0 for w
-        // towards 0): below 2^61 in all.
-        let z = self.z0 + scaled::<40>(i64::from(self.zb), m, self.zb_e + r.exp() - 15);
+        let over = |m: u32, h: i64, shift: i32| match narrowed(h, r.exp() + shift) {
+            // |q m| <= 2^62: the rounded quotient fits an i32.
+            Some(q) => ((mul_u32_i32(m, q) + (1 << 30)) >> 31) as i32,
+            None if h < 0 => i32::MIN,
+            None => i32::MAX,
+        };
+        let x = over(m, self.x.at(p), self.x_shift);
+        let y = over(m, self.y.at(p), self.y_shift);
+        // Z 2^16 = z0 + zb 2^zb_e m 2^(exp - 31) 2^16 / 2^(32 + e_w), the
+        // second term (|zb m| < 2^62) saturated at 2^40 (far in front of
+        // the near plane's 0 for w towards 0): below 2^61 in all.
+        let z = self.z0 + shifted::<40>(mul_u32_i32(m, self.zb), self.z_shift + r.exp());
         if z < NEAR_MARGIN {
             return None;
         }
@@ -265,8 +289,6 @@ impl ScreenMap {
         // centre (the view volume's sides within 2^15 units, the guard
         // band's edges at 2^14): X and Y clamped to `i32` are on the same
         // side of each as their values, and the tests are 32-bit compares.
-        let narrow = |v: i64| v.clamp(i32::MIN.into(), i32::MAX.into()) as i32;
-        let (x, y) = (narrow(x), narrow(y));
         // An i16 times 2^16 fits an i32.
         let unit = |v: i16| i32::from(v) << 16;
         // The view volume's sides and the far plane, on the unrounded
@@ -372,7 +394,7 @@ mod tests {
                 let mut wide = Corner::EMPTY;
                 wide.set(&v, &guard, w, h, s);
                 let clipped = |o: u16| o & CLIP_MASK != 0;
-                let Some(fast) = map.snap(&mv, &p) else {
+                let Some(fast) = map.snap(&p) else {
                     // Left to the 64-bit path: behind the eye or at the
                     // near plane.
                     let z = wide.position(w, h, s).z;

@@ -516,6 +516,28 @@ fn steps<A: Attributes>(row: &mut [RgbaZ], a: &mut A, shade: &mut impl FnMut(&mu
     // Counted by index, not by a slice iterator: the iterator's trip count is
     // a pointer difference divided by the 6-byte pixel size, a library call
     // per span on a Cortex-M0, which has no divider.
+    // On the M0 a loop the compiler may not unroll (Attributes::UNROLL)
+    // takes two samples a turn, by slice patterns (a count and a pointer):
+    // the steps that do not fit its low registers are loaded once for two
+    // samples (the Gouraud span 23.0 -> 22.3 instructions a covered pixel
+    // on the reference frame). On the M4F the same loop cost its Gouraud
+    // frame 231 K more.
+    if !A::UNROLL && ARMV6M {
+        let mut rest = &mut *row;
+        while let [p, q, more @ ..] = rest {
+            shade(p, a);
+            a.step_x();
+            shade(q, a);
+            a.step_x();
+            core::hint::black_box(());
+            rest = more;
+        }
+        if let [p] = rest {
+            shade(p, a);
+            a.step_x();
+        }
+        return;
+    }
     #[allow(clippy::needless_range_loop)]
     for i in 0..row.len() {
         shade(&mut row[i], a);
