@@ -207,7 +207,10 @@ const GUESS: [u32; 48] = {
 /// `1 / sqrt(M)` in `U1F31`, in [2^30, 2^31], for `m` in [2^62, 2^64), the
 /// `U2F62` value `M` in [1, 4), with `STEPS` Newton steps (clamped to
 /// `1..=3`) after the table: relative error below 2^-11.4, 2^-21.8 and
-/// 2^-31 (the roundings) for 1, 2 and 3 steps.
+/// 2^-31 (the roundings) for 1, 2 and 3 steps, the first of three in
+/// 16-bit halves (the M0's Gouraud reference frame 23 K instructions
+/// cheaper, its flat one 40 K; the same bound, measured in
+/// `host-tests/tests/fixed_math.rs`).
 ///
 /// Inlined on the Cortex-M cores (the M0's Gouraud reference frame 9.8 K
 /// instructions cheaper); a call on x86-64, where inlined it made the
@@ -228,6 +231,26 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // below 2^64, and each rounding half (2^30) keeps the sum below 2^64.
     let steps = STEPS.clamp(1, 3);
     let mut k = 0;
+    if steps == 3 {
+        // Three steps: the first in 16-bit halves, 32-bit products (MULS on
+        // the M0, where a u32 x u32 -> u64 product is four). With r16 =
+        // floor(r 2^-16) <= 2^15 (1 + 2^-6) (U1F15) and mm16 = floor(mm
+        // 2^-16) in [2^14, 2^16) (U2F14): r16^2 < 2^31 is r^2 in U2F30, t
+        // = mm16 floor(r16^2 2^-15) < 2^16 2^15.1 (a u32) is M r^2 in
+        // units of 2^-29, within 2^-4 of 2^29, h = 3 2^29 - t about 2^30,
+        // and r16 floor(h 2^-15) < 2^31 is the new r in units of 2^-30.
+        // Each of the four truncations moves M r^2 or r by at most 2^-14
+        // relative: after the step the error is below 2^-11.4 + 2^-13.5 <
+        // 2^-11.1, and the two full steps take it to 2^-21.6, then below
+        // 2^-42: the bound of three full steps, whose last roundings
+        // dominate, for one multiply of 16-bit halves instead of three of
+        // 32-bit words.
+        let r16 = r >> 16;
+        let t = (mm >> 16) * ((r16 * r16) >> 15);
+        let h = (3u32 << 29) - t;
+        r = (r16 * (h >> 15)) << 1;
+        k = 1;
+    }
     while k < steps {
         let r2 = ((mul_u32(r, r) + (1 << 30)) >> 31) as u32; // r^2 in U1F31
         let t = ((mul_u32(mm, r2) + (1 << 30)) >> 31) as u32; // M r^2 in U2F30
