@@ -31,8 +31,11 @@ use crate::target::band::RowWindow;
 /// The stepper of every paused plane: a 16-bit value in a 32-bit word.
 type Step<M> = <M as Interpolation>::Step<i32, 16>;
 
-/// What a paused triangle's samples are shaded with.
+/// What a paused triangle's samples are shaded with. Word-aligned (8
+/// bytes, not 5): moved with word loads and stores, not a call of
+/// `memcpy` on the Cortex-M cores.
 #[derive(Clone, Copy, Debug)]
+#[repr(align(4))]
 enum Paint {
     /// One color ([`Rasterizer::draw_flat`]).
     Flat(Rgba),
