@@ -32,18 +32,23 @@
 //! reciprocal's mantissa `m`, rounded. Before the final rounding `X - C_x`
 //! is within `|X - C_x| 2^-29` plus one unit of `2^-16` of `(H / w)` for
 //! the rows' values (at most `2^-14` units in the guard band), and the
-//! rows' roundings move it by theirs over `w` (`H`'s) and by `|X - C_x|`
-//! times theirs over `w` (`w`'s): far inside the `2^-10` units the oracle
-//! tests allow for meshes whose bound is within `2^15` of `w`; on the
-//! reference scenes and the unit tests' random transforms the 64-bit path
-//! (`screen::snap`) snaps to the same points.
+//! rows' roundings move it by at most `(B_H + |X - C_x| B_w) 2^-30 / w`,
+//! `B_H` and `B_w` the bounds of `H`'s row and `w`'s: for a mesh within a
+//! few times its distance from the eye far inside the `2^-10` units the
+//! oracle tests allow (the reference sphere's below `2^-17`), and for one
+//! much larger than its distance (a floor seen from just above it) about
+//! twice what `H`'s row alone gives inside the view (`|X - C_x| <= 2 K_x`,
+//! `B_H` about `K_x B_w`). On the reference scenes and the
+//! unit tests' random transforms the 64-bit path (`screen::snap`) snaps to
+//! the same points.
 //!
 //! Depth is `Z = 32767.5 (1 - a + b / w)`, its constant and the factor of
 //! `1 / w` computed once. Between the planes the two terms cancel to
 //! `0..=65535`, so each is kept below `2^17` units, a far plane at least
 //! twice as far as the near one (`32767.5 (1 - a) = 65535 f / (f - n)`;
 //! nearer far planes take the 64-bit path): with the reciprocal's `2^-30`
-//! and `w`'s rounding, `Z` is within `2^-13` units of its exact value.
+//! and `w`'s rounding, `Z` is within `2^-13 (1 + B_w / w)` units of its
+//! exact value.
 //!
 //! # Outcodes
 //!
