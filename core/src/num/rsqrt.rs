@@ -107,8 +107,26 @@ pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
 /// on a component of magnitude at most 1, the final rounding 1/2. Components
 /// are clipped to [-1, 1] (which only moves them towards the exact value), so
 /// dot products of two results stay within [-3, 3] before any rounding.
+/// A vector along an axis (two components zero) gives that axis exactly.
 pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
-    normalize_raw_steps::<3>(v)
+    along_axis(v).or_else(|| normalize_raw_steps::<3>(v))
+}
+
+/// The unit vector of `v` when it lies along an axis (two components zero,
+/// the third not), exactly; `None` for any other. The reciprocal square
+/// root alone, within its bound, may leave such a component one LSB short
+/// of 1 (a tessellated lid's normal). Taken by [`normalize_raw`] and
+/// [`normalize_i64`], not by the `_steps` forms the pipeline calls at
+/// every sample (there the test cost the x86-64 Phong frame 1.3 %).
+#[inline(always)]
+fn along_axis(v: [i32; 3]) -> Option<[i32; 3]> {
+    let one = |c: i32| if c < 0 { -(1 << 30) } else { 1 << 30 };
+    match v {
+        [0, 0, c] if c != 0 => Some([0, 0, one(c)]),
+        [0, c, 0] if c != 0 => Some([0, one(c), 0]),
+        [c, 0, 0] if c != 0 => Some([one(c), 0, 0]),
+        _ => None,
+    }
 }
 
 /// [`normalize_raw`] with `STEPS` Newton steps of the reciprocal square
@@ -168,11 +186,24 @@ pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
     normalize_raw(v.map(|c| (c >> k) as i32))
 }
 
-/// [`normalize_wide`] for `i64` triples, without `i128` arithmetic: the
-/// per-sample normals of Phong shading. Same bound, 3 LSB per component.
+/// [`normalize_wide`] for `i64` triples, without `i128` arithmetic (the
+/// vertex stage's normals): the same results, 3 LSB per component, an
+/// axis exactly.
 #[inline(always)]
 pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
-    normalize_i64_steps::<3>(v)
+    let v = fit_i32(v);
+    along_axis(v).or_else(|| normalize_raw_steps::<3>(v))
+}
+
+/// `v` shifted right together (rounding towards -infinity) by the smallest
+/// `k` that brings every component into `i32`.
+#[inline(always)]
+fn fit_i32(v: [i64; 3]) -> [i32; 3] {
+    // The magnitude's bit length; |c| < 2^31 for every c after the shift.
+    let bits = bit_length_i64(&v);
+    let k = bits.saturating_sub(31);
+    // After the shift every component lies in [-2^31, 2^31): fits an i32.
+    v.map(|c| shr_i64(c, k) as i32)
 }
 
 /// [`normalize_i64`] with `STEPS` Newton steps (see
@@ -182,11 +213,7 @@ pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
 /// at every sample.
 #[inline]
 pub fn normalize_i64_steps<const STEPS: u32>(v: [i64; 3]) -> Option<[i32; 3]> {
-    // The magnitude's bit length; |c| < 2^31 for every c after the shift.
-    let bits = bit_length_i64(&v);
-    let k = bits.saturating_sub(31);
-    // After the shift every component lies in [-2^31, 2^31): fits an i32.
-    normalize_raw_steps::<STEPS>(v.map(|c| shr_i64(c, k) as i32))
+    normalize_raw_steps::<STEPS>(fit_i32(v))
 }
 
 /// Guesses of `1 / sqrt(M)` (`U1F31`) for `M` in `[i/16, (i + 1)/16)`,
@@ -286,7 +313,15 @@ mod tests {
         assert_eq!(rsqrt(0), None);
         assert_eq!(normalize_raw([0; 3]), None);
         let one = 1 << 30;
-        for c in [1, 7, -1, 1 << 20, i32::MAX, i32::MIN] {
+        let mut rng = crate::test_rng::Rng(0x7f4a_7c15_9e37_79b9);
+        let random = (0..1000).map(|_| (rng.next() >> 32) as i32 >> (rng.next() % 31));
+        for c in [1, 7, -1, 1 << 20, i32::MAX, i32::MIN]
+            .into_iter()
+            .chain(random)
+        {
+            if c == 0 {
+                continue;
+            }
             let s = c.signum();
             assert_eq!(normalize_raw([c, 0, 0]), Some([s * one, 0, 0]));
             assert_eq!(normalize_raw([0, c, 0]), Some([0, s * one, 0]));
