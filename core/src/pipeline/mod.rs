@@ -298,8 +298,12 @@ impl Primitive {
 }
 
 /// What a primitive is shaded with, by its mesh's method: only what that
-/// method reads is built and copied.
+/// method reads is built and copied. Its tag a word, so that each payload
+/// starts word-aligned: the Gouraud intensities' 18 bytes are cleared by
+/// five stores, not a call of `memset` on the M0 (at offset 2 they took
+/// nine halfword stores, beyond the compiler's inline limit).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
 #[cfg_attr(
     not(all(feature = "flat", feature = "gouraud", feature = "phong")),
     allow(dead_code)
