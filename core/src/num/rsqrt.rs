@@ -108,6 +108,7 @@ pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
 /// are clipped to [-1, 1] (which only moves them towards the exact value), so
 /// dot products of two results stay within [-3, 3] before any rounding.
 /// A vector along an axis (two components zero) gives that axis exactly.
+#[inline(always)]
 pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
     along_axis(v).or_else(|| normalize_raw_steps::<3>(v))
 }
@@ -191,8 +192,7 @@ pub fn normalize_wide(v: [i128; 3]) -> Option<[i32; 3]> {
 /// axis exactly.
 #[inline(always)]
 pub fn normalize_i64(v: [i64; 3]) -> Option<[i32; 3]> {
-    let v = fit_i32(v);
-    along_axis(v).or_else(|| normalize_raw_steps::<3>(v))
+    normalize_raw(fit_i32(v))
 }
 
 /// `v` shifted right together (rounding towards -infinity) by the smallest
