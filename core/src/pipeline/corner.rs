@@ -9,7 +9,7 @@ use super::screen::snap;
 use super::screen_map::Snapped;
 use super::vertex::ClipVertex;
 use crate::num::mul_i32;
-use crate::raster::Position;
+use crate::raster::{Biased, Position};
 
 /// Outcode bits 0..=5: outside `x >= -w`, `x <= w`, `y >= -w`, `y <= w`,
 /// `z >= -w` (the near plane), `z <= w`.
@@ -49,8 +49,9 @@ pub(crate) struct Corner {
     z: u16,
     /// The outcode (bits 0..=10), [`LIT`] and [`FILLED`].
     out: u16,
-    /// Gouraud: the clamped intensities R, G, B in 8.8 when `out & LIT`.
-    rgb: [u16; 3],
+    /// Gouraud: the intensities R, G, B in 8.8, clipped and biased for
+    /// the rasterizer, when `out & LIT`.
+    rgb: Biased,
 }
 
 /// The outcode of clip-space `c`: the bits of the planes it lies outside.
@@ -117,7 +118,7 @@ impl Corner {
         y: 0,
         z: 0,
         out: 0,
-        rgb: [0; 3],
+        rgb: Biased::NONE,
     };
 
     /// Makes this `v` with its outcode and, when it needs no clipping, its
@@ -138,7 +139,7 @@ impl Corner {
         let c = self;
         (c.x, c.y, c.z) = (0, 0, 0);
         c.out = outcode(&v.clip, guard) | FILLED;
-        c.rgb = [0; 3];
+        c.rgb = Biased::NONE;
         if c.out & CLIP_MASK == 0 {
             // Grid values: the I16F16 bits are whole subpixel units, `2^(16
             // - s)` each, below 2^31.
@@ -160,7 +161,7 @@ impl Corner {
     pub fn set_snapped(&mut self, s: &Snapped) {
         let c = self;
         (c.x, c.y, c.z, c.out) = (s.x, s.y, s.z, s.out | FILLED);
-        c.rgb = [0; 3];
+        c.rgb = Biased::NONE;
     }
 
     /// Whether the slot holds no vertex.
@@ -194,12 +195,12 @@ impl Corner {
     }
 
     /// The Gouraud intensity, if computed.
-    pub fn rgb(&self) -> Option<[u16; 3]> {
+    pub fn rgb(&self) -> Option<Biased> {
         (self.out & LIT != 0).then_some(self.rgb)
     }
 
     /// Keeps the Gouraud intensity `rgb`.
-    pub fn set_rgb(&mut self, rgb: [u16; 3]) {
+    pub fn set_rgb(&mut self, rgb: Biased) {
         self.rgb = rgb;
         self.out |= LIT;
     }
@@ -337,7 +338,7 @@ mod tests {
         let c = e.corner;
         assert_eq!(
             (c.x, c.y, c.z, c.out, c.rgb, e.vertex),
-            (0, 0, 0, 0, [0; 3], 0)
+            (0, 0, 0, 0, Biased::NONE, 0)
         );
         assert!(!e.holds(0));
         let mut slots = [e; 2];

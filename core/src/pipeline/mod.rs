@@ -76,7 +76,7 @@ use crate::geom::Affine;
 use crate::light::{LightError, Lights, Material, Shader};
 use crate::mesh::Mesh;
 use crate::num::mul_u32;
-use crate::raster::{Cull, Interpolation, Position, RasterError, Rasterizer};
+use crate::raster::{Biased, Channels, Cull, Interpolation, Position, RasterError, Rasterizer};
 use crate::target::band::RowWindow;
 use crate::target::Target;
 
@@ -311,8 +311,8 @@ impl Primitive {
 enum Shading {
     /// The mesh triangle's intensity, shared by its pieces.
     Flat([u16; 3]),
-    /// The vertex intensities.
-    Gouraud([[u16; 3]; 3]),
+    /// The vertex intensities, clipped and biased for the rasterizer.
+    Gouraud(Channels),
     /// The vertex normals and view-space positions.
     Phong([PhongVertex; 3]),
 }
@@ -624,7 +624,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
     fn vertex_shading(&self, v: &[ClipVertex; 3], flat: [u16; 3]) -> Shading {
         match self.draw.method {
             Method::Flat => Shading::Flat(flat),
-            Method::Gouraud => Shading::Gouraud(v.map(|v| v.intensity)),
+            Method::Gouraud => Shading::Gouraud(Channels::of(&v.map(|v| v.intensity))),
             Method::Phong => Shading::Phong(v.each_ref().map(PhongVertex::of)),
         }
     }
@@ -722,7 +722,7 @@ impl<'a, const L: usize, const STEPS: u32, const TABLE: usize> MeshPass<'a, L, S
                 let mut prim = Primitive {
                     triangle: k,
                     positions: pos,
-                    shading: Shading::Gouraud([[0; 3]; 3]),
+                    shading: Shading::Gouraud(Channels::ZERO),
                     clipped: false,
                 };
                 match (self.draw.method, &mut prim.shading) {
@@ -879,7 +879,7 @@ trait Corners<const L: usize, const STEPS: u32, const TABLE: usize> {
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-        rgb: &mut [[u16; 3]; 3],
+        rgb: &mut Channels,
     ) -> Option<()>;
     /// The same vertices projected, unlit (for clipping); called after
     /// [`Corners::screen`] with the same `idx`. Projected again from the
@@ -938,10 +938,10 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-        rgb: &mut [[u16; 3]; 3],
+        rgb: &mut Channels,
     ) -> Option<()> {
-        for k in 0..3 {
-            rgb[k] = pass.intensity(idx[k])?;
+        for (k, &i) in idx.iter().enumerate() {
+            rgb.set(k, Biased::of(pass.intensity(i)?));
         }
         Some(())
     }
@@ -1006,16 +1006,17 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
         &mut self,
         pass: &MeshPass<'_, L, STEPS, TABLE>,
         idx: [usize; 3],
-        rgb: &mut [[u16; 3]; 3],
+        rgb: &mut Channels,
     ) -> Option<()> {
-        for k in 0..3 {
-            let i = idx[k];
+        for (k, &i) in idx.iter().enumerate() {
             let slot = self.slot(i)?;
             let held = slot.holds(i);
-            rgb[k] = match slot.corner.rgb() {
+            let c = match slot.corner.rgb() {
                 Some(c) if held => c,
                 _ => {
-                    let c = pass.intensity(i)?;
+                    // Clipped and biased once, for every triangle around
+                    // the vertex.
+                    let c = Biased::of(pass.intensity(i)?);
                     // Kept unless another vertex of the triangle took the
                     // slot.
                     if held {
@@ -1024,6 +1025,7 @@ impl<const L: usize, const STEPS: u32, const TABLE: usize> Corners<L, STEPS, TAB
                     c
                 }
             };
+            rgb.set(k, c);
         }
         Some(())
     }

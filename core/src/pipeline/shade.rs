@@ -110,7 +110,7 @@ where
         #[cfg(feature = "flat")]
         Shading::Flat(i) => raster.draw_flat_ops(target, pos, cull, color(*i, alpha), ops),
         #[cfg(feature = "gouraud")]
-        Shading::Gouraud(i) => raster.draw_intensity_ops(target, pos, cull, i, alpha, ops),
+        Shading::Gouraud(i) => raster.draw_channels_ops(target, pos, cull, i, alpha, ops),
         #[cfg(feature = "phong")]
         Shading::Phong(piece) => {
             #[cfg(all(feature = "gouraud", feature = "specialize"))]

@@ -38,10 +38,53 @@ const INTENSITY_BIAS: u16 = 128;
 /// `floor(v + 1/2)` and the fast mode's rounded numerators move by the
 /// integer `128` (times `2^F`), bit for bit; from the fast mode's weights
 /// only the start moves, by `128 * 2^F`, the differences being the same.
-#[inline(always)]
-pub(super) fn intensity_channels(intensity: &[[u16; 3]; 3]) -> [[u16; 3]; 3] {
-    let channel = |c: usize| intensity.map(|i| i[c].min(INTENSITY_MAX) + INTENSITY_BIAS);
-    [channel(0), channel(1), channel(2)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Channels([[u16; 3]; 3]);
+
+impl Channels {
+    /// Every vertex's intensity zero.
+    pub(crate) const ZERO: Self = Self([[INTENSITY_BIAS; 3]; 3]);
+
+    /// The channels of the vertex intensities `intensity` (vertex by
+    /// vertex, as [`Rasterizer::draw_intensity`] takes them).
+    #[inline(always)]
+    pub(crate) fn of(intensity: &[[u16; 3]; 3]) -> Self {
+        let channel = |c: usize| intensity.map(|i| Biased::of(i).0[c]);
+        Self([channel(0), channel(1), channel(2)])
+    }
+
+    /// Makes `rgb` the intensity of vertex `k` (0, 1 or 2).
+    #[inline(always)]
+    pub(crate) fn set(&mut self, k: usize, rgb: Biased) {
+        for (channel, value) in self.0.iter_mut().zip(rgb.0) {
+            channel[k] = value;
+        }
+    }
+
+    /// The three channels' values at the vertices.
+    #[inline(always)]
+    pub(super) fn get(&self) -> &[[u16; 3]; 3] {
+        &self.0
+    }
+}
+
+/// One vertex's R, G, B 8.8 intensity clipped and biased as [`Channels`]
+/// holds it: clipped once a vertex where it is kept for every triangle
+/// around it (the pipeline's vertex cache), not once a triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Biased([u16; 3]);
+
+impl Biased {
+    /// All zero bits, below every biased value: the placeholder of a cache
+    /// slot that holds no intensity (an empty slot is zero bits), never
+    /// drawn.
+    pub(crate) const NONE: Self = Self([0; 3]);
+
+    /// `rgb` clipped to [`INTENSITY_MAX`] and biased.
+    #[inline(always)]
+    pub(crate) fn of(rgb: [u16; 3]) -> Self {
+        Self(rgb.map(|c| c.min(INTENSITY_MAX) + INTENSITY_BIAS))
+    }
 }
 
 /// The largest magnitude of a linear attribute component: `2^30 - 1`.
@@ -210,8 +253,9 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         intensity: &[[u16; 3]; 3],
         alpha: u8,
     ) -> Result<bool, RasterError> {
+        let channels = Channels::of(intensity);
         Ok(
-            match Self::intensity_pass(target, pos, cull, intensity, alpha)? {
+            match Self::intensity_pass(target, pos, cull, &channels, alpha)? {
                 Ok(pass) => pass.run(DEFAULT_WRITER),
                 Err(kept) => kept,
             },
@@ -229,8 +273,23 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         alpha: u8,
         ops: PixelOps,
     ) -> Result<bool, RasterError> {
+        self.draw_channels_ops(target, pos, cull, &Channels::of(intensity), alpha, ops)
+    }
+
+    /// [`draw_intensity_ops`](Self::draw_intensity_ops) of intensities
+    /// already clipped and biased (the pipeline's, clipped once a vertex):
+    /// the one copy of its pixel loops.
+    pub(crate) fn draw_channels_ops<T: RowWindow + ?Sized>(
+        &self,
+        target: &mut T,
+        pos: &[Position; 3],
+        cull: Cull,
+        channels: &Channels,
+        alpha: u8,
+        ops: PixelOps,
+    ) -> Result<bool, RasterError> {
         Ok(
-            match Self::intensity_pass(target, pos, cull, intensity, alpha)? {
+            match Self::intensity_pass(target, pos, cull, channels, alpha)? {
                 Ok(pass) => dispatch(ops, pass),
                 Err(kept) => kept,
             },
@@ -245,12 +304,12 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         target: &'a mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: &[[u16; 3]; 3],
+        channels: &Channels,
         alpha: u8,
     ) -> Result<Result<Interpolated<'a, M, T, IntensityShader, 3, 16>, bool>, RasterError> {
         Ok(Self::prepare(target, pos, cull)?.map(|setup| Interpolated {
             z: pos.map(|p| p.z),
-            colors: intensity_channels(intensity),
+            colors: *channels.get(),
             setup,
             target,
             shader: IntensityShader(alpha),

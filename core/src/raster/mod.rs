@@ -82,6 +82,7 @@ use core::marker::PhantomData;
 use fixed::types::I16F16;
 
 pub use interp::{Exact, Fast, Interpolation};
+pub(crate) use lit::{Biased, Channels};
 pub use lit::{Cull, Position, INTENSITY_MAX, LINEAR_MAX};
 pub use ops::{DepthMode, PixelOps};
 pub(crate) use resume::Start;

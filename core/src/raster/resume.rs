@@ -21,7 +21,7 @@
 //! [`Started::Wide`] and is drawn band by band as before.
 
 use super::interp::Interpolation;
-use super::lit::{intensity_channels, Cull, IntensityShader, Position};
+use super::lit::{Channels, Cull, IntensityShader, Position};
 use super::ops::{dispatch_lean, Pass, PixelOps, Writer};
 use super::traverse::Traversal;
 use super::{FlatShader, PixelShader, Prepared, RasterError, Rasterizer, Setup};
@@ -150,19 +150,21 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
         ops: PixelOps,
     ) -> Result<Started<M>, RasterError> {
         let mut place = None;
-        let start = self.start_intensity_in(band, pos, cull, intensity, alpha, ops, &mut place)?;
+        let channels = Channels::of(intensity);
+        let start = self.start_intensity_in(band, pos, cull, &channels, alpha, ops, &mut place)?;
         Ok(start.started(place))
     }
 
-    /// [`Rasterizer::start_intensity`] with the paused walk made in `place`,
-    /// as [`Rasterizer::start_flat_in`].
+    /// [`Rasterizer::start_intensity`] of intensities already clipped and
+    /// biased, with the paused walk made in `place`, as
+    /// [`Rasterizer::start_flat_in`].
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn start_intensity_in<T: RowWindow + ?Sized>(
         &self,
         band: &mut T,
         pos: &[Position; 3],
         cull: Cull,
-        intensity: &[[u16; 3]; 3],
+        channels: &Channels,
         alpha: u8,
         ops: PixelOps,
         place: &mut Option<Paused<M>>,
@@ -174,7 +176,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             Paint::Intensity(alpha),
             ops,
             place,
-            |setup| M::narrow::<16, 3>(setup, pos.map(|p| p.z), &intensity_channels(intensity)),
+            |setup| M::narrow::<16, 3>(setup, pos.map(|p| p.z), channels.get()),
         )
     }
 
