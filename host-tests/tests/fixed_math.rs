@@ -73,6 +73,27 @@ fn rsqrt_relative_error() {
     for _ in 0..300_000 {
         check(log_uniform_u64(&mut rng));
     }
+    // Within 2^-16 of a power of four, above or below, where a series
+    // takes the Newton steps' place (the squared lengths of unit vectors):
+    // the windows' edges and random points, at every scale.
+    for b in 8..32 {
+        let p = 1u64 << (2 * b);
+        let w = p >> 16;
+        for s in [
+            p - w - 1,
+            p - w,
+            p - 1,
+            p,
+            p + 1,
+            p + (w >> 2),
+            p + (w >> 2) + 1,
+        ] {
+            check(s);
+        }
+        for _ in 0..5000 {
+            check(p - w + rng.random_range(0..=w + (w >> 2)));
+        }
+    }
     st.print("rsqrt relative error", "x 2^-31");
     assert_eq!(rsqrt(0), None);
 }
@@ -144,6 +165,17 @@ fn normalize_component_error() {
         if v != [0; 3] {
             check(v);
         }
+    }
+    // Near unit length (a unit normal rotated): directions of every kind
+    // at lengths within 2^-17 of 1 in I2F30, through the rsqrt's series.
+    for _ in 0..300_000 {
+        let d = [(); 3].map(|_| rng.random_range(-1.0..1.0f64));
+        let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if norm < 1e-3 {
+            continue;
+        }
+        let scale = pow2(30) * (1.0 + rng.random_range(-1.0..1.0) * pow2(-17)) / norm;
+        check(d.map(|c| (c * scale).round() as i32));
     }
     st.print("normalize component error", "LSB of I2F30 (2^-30)");
     len.print("normalize | |n| - 1 |", "LSB of I2F30 (2^-30)");

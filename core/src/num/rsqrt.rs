@@ -41,7 +41,11 @@ impl Rsqrt {
 /// into `M` in [1, 4) and `M` rounded to 32 bits (relative 2^-31, so 2^-32
 /// on the root); a 48-entry table gives 6 bits, three Newton steps
 /// `r (3 - M r^2) / 2` reach 2^-42 before rounding, and the last step's
-/// three roundings add at most 2^-31 + 2^-32 + 2^-33. No division.
+/// three roundings add at most 2^-31 + 2^-32 + 2^-33. Where `M` lies
+/// within `2^-16` of 1 or of 4 (`s` near a power of four: the squared
+/// length of a unit vector), the series `1 - d / 2` of `1 / sqrt(1 + d)`
+/// takes the steps' place, within `2^-31 + 2^-33 + 2^-33` (its rounding,
+/// `M`'s and the terms left out). No division.
 ///
 /// ```
 /// use fixel::fixed::types::U1F31;
@@ -237,7 +241,9 @@ const GUESS: [u32; 48] = {
 /// 2^-31 (the roundings) for 1, 2 and 3 steps, the first of three in
 /// 16-bit halves (the M0's Gouraud reference frame 23 K instructions
 /// cheaper, its flat one 40 K; the same bound, measured in
-/// `host-tests/tests/fixed_math.rs`).
+/// `host-tests/tests/fixed_math.rs`). Three steps near `M = 1` and `M =
+/// 4` are [`near_one`]'s series instead (a vertex's unit normal: the M0's
+/// Gouraud reference frame 32 K instructions cheaper).
 ///
 /// Inlined on the Cortex-M cores (the M0's Gouraud reference frame 9.8 K
 /// instructions cheaper); a call on x86-64, where inlined it made the
@@ -247,6 +253,12 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // M rounded to U2F30, in [2^30, 2^32); at the very top (m >= 2^64 - 2^31)
     // the rounding would give 2^32, kept at 2^32 - 1 (relative error 2^-32).
     let mm = ((m >> 32) as u32).saturating_add(((m >> 31) & 1) as u32);
+    let steps = STEPS.clamp(1, 3);
+    if steps == 3 {
+        if let Some(r) = near_one(mm) {
+            return r;
+        }
+    }
     // m >> 58 is i = floor(16 M) in [16, 63].
     let mut r = GUESS[(m >> 58) as usize - 16];
     // Newton: r' = r (3 - M r^2) / 2; relative error e -> -(3/2) e^2 - e^3/2:
@@ -256,7 +268,6 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     // (1 + 2^-5) and mm < 2^32, so t < 2^32 (M r^2 is within 2^-4 of 1);
     // h > 0 and h < 2^31 (1 + 2^-5) < 2^32. Each product is a u32 x u32
     // below 2^64, and each rounding half (2^30) keeps the sum below 2^64.
-    let steps = STEPS.clamp(1, 3);
     let mut k = 0;
     if steps == 3 {
         // Three steps: the first in 16-bit halves, 32-bit products (MULS on
@@ -288,6 +299,32 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     }
     // 1/sqrt(M) lies in (1/2, 1]: clipping only moves r towards it.
     r.clamp(1 << 30, 1 << 31)
+}
+
+/// `1 / sqrt(M)` in `U1F31` for `M` (`U2F30` `mm`) within `2^-16` of 1
+/// or of 4 (relative): the squared length of a vector within about
+/// `2^-17` of unit length (a mesh's unit normal, rotated), by the series
+/// `1 / sqrt(1 + d) = 1 - d / 2 + 3 d^2 / 8 - ...` cut after its linear
+/// term, `None` elsewhere. For `|d| <= 2^-16` the rest is below `(3 / 8)
+/// 2^-32 < 2^-33` (relative), and the rounding adds at most half a unit of
+/// the result (none near 1, where the value is exact; `2^-31` near 4,
+/// where it is about `2^30`): within `1.5 2^-31` of `1 / sqrt(M)`, inside
+/// the three Newton steps' bound, for no product.
+#[inline(always)]
+fn near_one(mm: u32) -> Option<u32> {
+    // M = 1 + d, d = (mm - 2^30) 2^-30 in [0, 2^-16]: 2^31 (1 - d / 2) =
+    // 2^31 - (mm - 2^30), exact.
+    let above = mm.wrapping_sub(1 << 30);
+    if above <= 1 << 14 {
+        return Some((1 << 31) - above);
+    }
+    // M = 4 (1 - e), e = (2^32 - mm) 2^-32 in (0, 2^-16]: 2^31 / 2 (1 + e
+    // / 2) = 2^30 + (2^32 - mm) 2^-3, rounded half up.
+    let below = mm.wrapping_neg();
+    if below <= 1 << 16 && below != 0 {
+        return Some((1 << 30) + ((below + 4) >> 3));
+    }
+    None
 }
 
 #[cfg(test)]
@@ -353,6 +390,34 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    /// Every `M` of the series' two windows, and their edges: `r` within
+    /// `1.5 2^-31` of `1 / sqrt(M)` (relative; `r^2 M` within `3 2^-31`
+    /// of 1, in integers), `None` just outside them.
+    #[test]
+    fn near_one_is_within_its_bound() {
+        let check = |mm: u32| {
+            let r = near_one(mm).unwrap_or_else(|| panic!("{mm} in a window"));
+            assert!((1 << 30..=1 << 31).contains(&r), "{mm}: {r}");
+            // r^2 mm in units of 2^-92: (1 + e)^2 = 1 + 2 e + e^2.
+            let e = (u128::from(r) * u128::from(r) * u128::from(mm)) as i128 - (1i128 << 92);
+            assert!(e.abs() <= 3 << 61, "{mm}: {r}, {e}");
+        };
+        for mm in (1 << 30)..=(1 << 30) + (1 << 14) {
+            check(mm);
+        }
+        for mm in (u32::MAX - (1 << 16) + 1)..=u32::MAX {
+            check(mm);
+        }
+        for mm in [
+            (1 << 30) + (1 << 14) + 1,
+            u32::MAX - (1 << 16),
+            3 << 30,
+            1 << 31,
+        ] {
+            assert_eq!(near_one(mm), None, "{mm}");
         }
     }
 }
