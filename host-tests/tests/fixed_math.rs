@@ -73,9 +73,9 @@ fn rsqrt_relative_error() {
     for _ in 0..300_000 {
         check(log_uniform_u64(&mut rng));
     }
-    // Within 2^-16 of a power of four, above or below, where a series
-    // takes the Newton steps' place (the squared lengths of unit vectors):
-    // the windows' edges and random points, at every scale.
+    // Within 2^-16 of a power of four, above or below (the squared lengths
+    // of unit vectors, for which normalize_raw takes a series instead): the
+    // windows' edges and random points, at every scale.
     for b in 8..32 {
         let p = 1u64 << (2 * b);
         let w = p >> 16;
@@ -167,7 +167,8 @@ fn normalize_component_error() {
         }
     }
     // Near unit length (a unit normal rotated): directions of every kind
-    // at lengths within 2^-17 of 1 in I2F30, through the rsqrt's series.
+    // at lengths within 2^-17 of 1 in I2F30, through the series of the
+    // reciprocal square root.
     for _ in 0..300_000 {
         let d = [(); 3].map(|_| rng.random_range(-1.0..1.0f64));
         let norm = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();

@@ -41,11 +41,7 @@ impl Rsqrt {
 /// into `M` in [1, 4) and `M` rounded to 32 bits (relative 2^-31, so 2^-32
 /// on the root); a 48-entry table gives 6 bits, three Newton steps
 /// `r (3 - M r^2) / 2` reach 2^-42 before rounding, and the last step's
-/// three roundings add at most 2^-31 + 2^-32 + 2^-33. Where `M` lies
-/// within `2^-16` of 1 or of 4 (`s` near a power of four: the squared
-/// length of a unit vector), the series `1 - d / 2` of `1 / sqrt(1 + d)`
-/// takes the steps' place, within `2^-31 + 2^-33 + 2^-33` (its rounding,
-/// `M`'s and the terms left out). No division.
+/// three roundings add at most 2^-31 + 2^-32 + 2^-33. No division.
 ///
 /// ```
 /// use fixel::fixed::types::U1F31;
@@ -112,9 +108,13 @@ pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
 /// are clipped to [-1, 1] (which only moves them towards the exact value), so
 /// dot products of two results stay within [-3, 3] before any rounding.
 /// A vector along an axis (two components zero) gives that axis exactly.
+/// A vector within about `2^-17` of unit length (a mesh's unit normal,
+/// rotated: `|v|^2` within `2^-16` of a power of four) takes the series
+/// `1 - d / 2` of `1 / sqrt(1 + d)` for the reciprocal square root
+/// ([`near_one`], within `1.5 2^-31`) instead of the Newton steps.
 #[inline(always)]
 pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
-    along_axis(v).or_else(|| normalize_raw_steps::<3>(v))
+    along_axis(v).or_else(|| normalize_with::<3, true>(v))
 }
 
 /// The unit vector of `v` when it lies along an axis (two components zero,
@@ -146,6 +146,15 @@ fn along_axis(v: [i32; 3]) -> Option<[i32; 3]> {
 /// unrelated code, and the x86-64 Phong frame by 4 %.
 #[inline]
 pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
+    normalize_with::<STEPS, false>(v)
+}
+
+/// [`normalize_raw_steps`], and for `NEAR` near unit lengths by
+/// [`near_one`] ([`normalize_raw`]'s form: a rotated unit normal's; the
+/// per-sample forms, whose vectors seldom come near, do not test for it,
+/// which cost the x86-64 Phong reference frame 2 %).
+#[inline(always)]
+fn normalize_with<const STEPS: u32, const NEAR: bool>(v: [i32; 3]) -> Option<[i32; 3]> {
     // Each square is at most 2^62, their sum at most 3 * 2^62 < 2^64.
     let s = v
         .iter()
@@ -155,7 +164,9 @@ pub fn normalize_raw_steps<const STEPS: u32>(v: [i32; 3]) -> Option<[i32; 3]> {
         return None;
     }
     let k = lz64(s) / 2;
-    let r = rsqrt_mantissa_steps::<STEPS>(shl_u64(s, 2 * k));
+    let m = shl_u64(s, 2 * k);
+    let near = if NEAR { near_one(round_u2f30(m)) } else { None };
+    let r = near.unwrap_or_else(|| rsqrt_mantissa_steps::<STEPS>(m));
     // v_i / |v| = v_i r 2^-31 2^(k - 31); in I2F30 units times 2^30:
     // v_i r 2^(k - 32), a right shift by 32 - k in [1, 32].
     let right = 32 - k;
@@ -241,24 +252,15 @@ const GUESS: [u32; 48] = {
 /// 2^-31 (the roundings) for 1, 2 and 3 steps, the first of three in
 /// 16-bit halves (the M0's Gouraud reference frame 23 K instructions
 /// cheaper, its flat one 40 K; the same bound, measured in
-/// `host-tests/tests/fixed_math.rs`). Three steps near `M = 1` and `M =
-/// 4` are [`near_one`]'s series instead (a vertex's unit normal: the M0's
-/// Gouraud reference frame 32 K instructions cheaper).
+/// `host-tests/tests/fixed_math.rs`).
 ///
 /// Inlined on the Cortex-M cores (the M0's Gouraud reference frame 9.8 K
 /// instructions cheaper); a call on x86-64, where inlined it made the
 /// Phong reference frame 86 K instructions dearer.
 #[cfg_attr(target_arch = "arm", inline(always))]
 fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
-    // M rounded to U2F30, in [2^30, 2^32); at the very top (m >= 2^64 - 2^31)
-    // the rounding would give 2^32, kept at 2^32 - 1 (relative error 2^-32).
-    let mm = ((m >> 32) as u32).saturating_add(((m >> 31) & 1) as u32);
+    let mm = round_u2f30(m);
     let steps = STEPS.clamp(1, 3);
-    if steps == 3 {
-        if let Some(r) = near_one(mm) {
-            return r;
-        }
-    }
     // m >> 58 is i = floor(16 M) in [16, 63].
     let mut r = GUESS[(m >> 58) as usize - 16];
     // Newton: r' = r (3 - M r^2) / 2; relative error e -> -(3/2) e^2 - e^3/2:
@@ -299,6 +301,14 @@ fn rsqrt_mantissa_steps<const STEPS: u32>(m: u64) -> u32 {
     }
     // 1/sqrt(M) lies in (1/2, 1]: clipping only moves r towards it.
     r.clamp(1 << 30, 1 << 31)
+}
+
+/// `M` (`U2F62` `m` in [2^62, 2^64)) rounded to `U2F30`, in [2^30, 2^32);
+/// at the very top (`m >= 2^64 - 2^31`) the rounding would give `2^32`,
+/// kept at `2^32 - 1` (relative error `2^-32`).
+#[inline(always)]
+fn round_u2f30(m: u64) -> u32 {
+    ((m >> 32) as u32).saturating_add(((m >> 31) & 1) as u32)
 }
 
 /// `1 / sqrt(M)` in `U1F31` for `M` (`U2F30` `mm`) within `2^-16` of 1
