@@ -111,7 +111,7 @@ pub fn normalize(v: [I16F16; 3]) -> Option<[I2F30; 3]> {
 /// A vector within about `2^-17` of unit length (a mesh's unit normal,
 /// rotated: `|v|^2` within `2^-16` of a power of four) takes the series
 /// `1 - d / 2` of `1 / sqrt(1 + d)` for the reciprocal square root
-/// ([`near_one`], within `1.5 2^-31`) instead of the Newton steps.
+/// (within `1.5 2^-31`) instead of the Newton steps.
 #[inline(always)]
 pub fn normalize_raw(v: [i32; 3]) -> Option<[i32; 3]> {
     along_axis(v).or_else(|| normalize_with::<3, true>(v))
