@@ -301,7 +301,17 @@ fn within<Q: Word>(plane: &Plane, cols: i64, rows: i64, shift: u32, limit: i64) 
     };
     // Both products below 2^60: u32 x u32, exact in an i64.
     let (steps_limit, limit) = (mul_u32(step_limit, d) as i64, mul_u32(limit, d) as i64);
-    (steps << shift) <= steps_limit && (corner_max(plane, cols, rows) << shift) <= limit
+    if (steps << shift) > steps_limit {
+        return false;
+    }
+    // Every corner lies within |n0| + max(|nx|, |ny|) (cols + rows) (below
+    // 2^49 + 2^42 2^17): where that bound is within the limit (most
+    // triangles, whose box's corners lie a few steps from them), so is
+    // every corner, for one product instead of the corners' two and their
+    // sums; `x 2^shift <= limit` is `x <= floor(limit / 2^shift)` for an
+    // integer x. Otherwise the corners decide, so the answer is theirs.
+    let bound = plane.n0.abs() + mul_i64_u32(steps, cols + rows);
+    bound <= limit >> shift || (corner_max(plane, cols, rows) << shift) <= limit
 }
 
 /// Exact interpolation: every covered sample gets `floor(v + 1/2)`, the
@@ -665,6 +675,67 @@ mod tests {
                     div: Divisor::new(d).unwrap(),
                 }
             })
+    }
+
+    /// The range check is its definition, evaluated in `i128`: both steps
+    /// and every corner of the rectangle, for planes whose corners lie near
+    /// the limit and far inside it (the bound taken first must never
+    /// answer otherwise than the corners).
+    #[test]
+    fn the_range_check_is_the_corners() {
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut inside, mut by_corners, mut outside) = (0, 0, 0);
+        for t in 0..200_000u32 {
+            let r = rng.next();
+            let d = (r % (1 << 30)) as u32 + 1;
+            let (cols, rows) = ((r >> 30) as u32 % 2048 + 1, (r >> 41) as u32 % 2048 + 1);
+            let signed = |v: u64, bits: u32| (v % (1 << bits)) as i64 - (1 << (bits - 1));
+            let r2 = rng.next();
+            // Numerators (times d) of values from 2^11 to 2^30, of both
+            // signs, and steps of up to 2^19 a pixel; those beyond the
+            // planes' domain are skipped below.
+            let scale = 16 + t % 16;
+            let n0 = signed(r2, 2) * (i64::from(d) << (scale - 1)) / (1 << (t % 5));
+            let nx = (signed(r2 >> 8, 20) * i64::from(d)) >> (t % 23);
+            let ny = (signed(r2 >> 32, 20) * i64::from(d)) >> (t % 19);
+            let plane = Plane {
+                n0: n0 + signed(r2 >> 52, 12),
+                nx,
+                ny,
+                div: Divisor::new(d).unwrap(),
+            };
+            let (shift, limit) = (12, (1i64 << 30) - (1 << 22));
+            let corners = [(0, 0), (cols, 0), (0, rows), (cols, rows)];
+            let at = |(i, j): (u32, u32)| {
+                i128::from(plane.n0)
+                    + i128::from(i) * i128::from(plane.nx)
+                    + i128::from(j) * i128::from(plane.ny)
+            };
+            // The planes' domain: every sample of the guard band has |E| <
+            // 2^31 for each edge, so |N| < 3 2^31 2^16 < 2^49 there.
+            if corners.into_iter().any(|c| at(c).abs() >= 1 << 48) {
+                continue;
+            }
+            let exact = |c| at(c).abs() << shift <= i128::from(limit) * i128::from(d);
+            let step =
+                |n: i64| i128::from(n.abs()) << shift <= i128::from(i32::LIMIT - 1) * i128::from(d);
+            let want = step(plane.nx) && step(plane.ny) && corners.into_iter().all(exact);
+            let got = within::<i32>(&plane, i64::from(cols), i64::from(rows), shift, limit);
+            assert_eq!(got, want, "{plane:?} {cols} x {rows}");
+            // Whether the bound alone answered, or the corners had to.
+            let bound = i128::from(plane.n0.abs())
+                + i128::from(plane.nx.abs().max(plane.ny.abs())) * i128::from(cols + rows);
+            let by_bound = want && bound << shift <= i128::from(limit) * i128::from(d);
+            match (want, by_bound) {
+                (true, true) => inside += 1,
+                (true, false) => by_corners += 1,
+                _ => outside += 1,
+            }
+        }
+        assert!(
+            inside > 5_000 && by_corners > 5_000 && outside > 5_000,
+            "{inside} {by_corners} {outside}"
+        );
     }
 
     /// A stepper set up `k` rows down is the one `k` row steps reach: the
