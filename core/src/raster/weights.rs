@@ -65,7 +65,7 @@
 //!
 //! [`Word::FRAC_BASE`]: super::interp::Word::FRAC_BASE
 
-use crate::num::{mul_i32_s16, mul_i32_u16, mul_u32, shl_u64, shr_i64, Divisor};
+use crate::num::{mul_i32_s16, mul_i32_u16, mul_u32, shl_u64, shr_i64, Divisor, ARMV6M};
 
 /// `Σ |λk|` at most this at the corners of the extended rectangle.
 const SPREAD: u32 = 5;
@@ -109,11 +109,49 @@ impl Pair {
         // g in MIN_EXPONENT..=62 (checked by `Weights::new`) and frac <= 20:
         // s in 1..=50.
         let s = (self.g - frac as i32) as u32;
+        if ARMV6M && s >= 16 {
+            return i64::from(by_halves(self.w, delta, s));
+        }
         // |w| <= 2^30, |Δ| < 2^16: each product below 2^46, the sum 2^47.
         let sum = mul_i32_s16(self.w[0], delta[0]) + mul_i32_s16(self.w[1], delta[1]);
         // floor((x + 2^(s-1)) / 2^s) = floor((floor(x / 2^(s-1)) + 1) / 2):
         // one variable shift, by words on the M0.
         (shr_i64(sum, s - 1) + 1) >> 1
+    }
+}
+
+/// [`Pair::fixed`] for a shift `s` of at least 16, in 32-bit words (the
+/// Cortex-M0's: four `MULS`, no 64-bit sum or shift): `floor((Σ w Δ +
+/// 2^(s-1)) / 2^s)` for `|w| <= 2^30` and `|Δ0| + |Δ1| < 2^17`.
+///
+/// Each weight is split as `h 2^16 + l` with `l` in `[-2^15, 2^15)` (so
+/// `|h| <= 2^14`), and each product `w Δ = 2^16 h Δ + p` (`p = l Δ`, within
+/// `(2^16 - 1) 2^15 < 2^31`) has the floor `h Δ + (p >> 16)` over `2^16`,
+/// within `2^30` (`|Δ| < 2^16`). The sum's floor over `2^16` is the two
+/// floors plus the carry of the `p`s' low halves: `X`, within `2^31`; their
+/// low halves' sum mod `2^16` is the rest `ℓ`. Then for `s = 16` the
+/// quotient is `X` plus one where `ℓ >= 2^15`, and for `s > 16` it is
+/// `floor((X + 2^(s-17)) / 2^(s-16))` (the rest, below one unit of `X`,
+/// cannot reach the next multiple), formed as `((X >> (s - 17)) + 1) >> 1`
+/// with the first shift at most 31 (beyond, `X`'s sign alone, and the
+/// quotient 0 either way).
+#[inline(always)]
+fn by_halves(w: [i32; 2], delta: [i32; 2], s: u32) -> i32 {
+    // |w| <= 2^30: w + 2^15 cannot overflow; h = round(w / 2^16), halves up.
+    let split = |w: i32| {
+        let h = (w + (1 << 15)) >> 16;
+        (h, w - (h << 16))
+    };
+    let ((h0, l0), (h1, l1)) = (split(w[0]), split(w[1]));
+    let (p0, p1) = (delta[0] * l0, delta[1] * l1);
+    // Each floor within 2^30 - 2^14 + 1, the low halves' sum below 2^17.
+    let floors = (delta[0] * h0 + (p0 >> 16)) + (delta[1] * h1 + (p1 >> 16));
+    let low = (p0 & 0xffff) + (p1 & 0xffff);
+    let x = floors + (low >> 16);
+    if s == 16 {
+        x + ((low >> 15) & 1)
+    } else {
+        ((x >> (s - 17).min(31)) + 1) >> 1
     }
 }
 
@@ -289,6 +327,58 @@ mod tests {
                 assert!(d > (1 << 29), "{d}");
                 assert!(w.is_some(), "the right triangle over the band");
             }
+        }
+    }
+
+    /// The M0's products by halves are the 64-bit sum's rounded quotient
+    /// for every shift from 16: random weights and differences, and the
+    /// ends of both ranges.
+    #[test]
+    fn halves_give_the_rounded_quotient() {
+        let mut rng = Rng(0x6a09_e667_f3bc_c908);
+        let ends = [
+            0,
+            1,
+            -1,
+            (1 << 30),
+            -(1 << 30),
+            (1 << 15),
+            -(1 << 15),
+            12_345,
+        ];
+        let deltas = [0, 1, -1, 65_535, -65_535, 32_768, -32_768];
+        let wide = |w: [i32; 2], d: [i32; 2], s: u32| {
+            let sum = i64::from(w[0]) * i64::from(d[0]) + i64::from(w[1]) * i64::from(d[1]);
+            ((sum >> (s - 1)) + 1) >> 1
+        };
+        for t in 0..200_000u32 {
+            let r = rng.next();
+            let pick = |k: u32, v: i32| {
+                if (r >> (56 + k)) & 3 == 0 {
+                    ends[(r >> (8 * k)) as usize % ends.len()]
+                } else {
+                    v
+                }
+            };
+            let w = [
+                pick(0, ((r as i32) >> 1) >> (t % 7)),
+                pick(1, (((r >> 32) as i32) >> 1) >> (t % 5)),
+            ];
+            let r2 = rng.next();
+            let delta = [0, 1].map(|k| {
+                let d = ((r2 >> (20 * k)) % 131_071) as i32 - 65_535;
+                if (r2 >> (60 + k)) & 1 == 0 {
+                    deltas[(r2 >> (8 + k)) as usize % deltas.len()]
+                } else {
+                    d
+                }
+            });
+            let s = 16 + (t % 35);
+            assert_eq!(
+                i64::from(by_halves(w, delta, s)),
+                wide(w, delta, s),
+                "{w:?} {delta:?} >> {s}"
+            );
         }
     }
 
