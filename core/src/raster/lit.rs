@@ -232,7 +232,7 @@ impl<M: Interpolation, const S: u32> Rasterizer<M, S> {
             colors: [],
             setup,
             target,
-            shader: FlatShader(color),
+            shader: FlatShader::new(color),
             mode: PhantomData,
         }))
     }

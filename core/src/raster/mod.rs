@@ -525,7 +525,7 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Draw2d<'_, M, T> {
         match shading {
             #[cfg(feature = "flat")]
             Shading::Flat => {
-                let shader = FlatShader(vertices[0].color);
+                let shader = FlatShader::new(vertices[0].color);
                 run::<M, _, _, _, 0, 8>(target, &setup, z, [], shader, w);
             }
             #[cfg(feature = "gouraud")]
@@ -595,13 +595,23 @@ trait PixelShader<const N: usize> {
     fn shade<Z: Stepper, C: Stepper, W: Writer>(&self, px: &mut RgbaZ, attrs: &(Z, [C; N]), w: W);
 }
 
-/// Flat shading: depth interpolated, one color.
-struct FlatShader(Rgba);
+/// Flat shading: depth interpolated, one color, held as one word (`R | G
+/// << 8 | B << 16 | A << 24`): on the Cortex-M0 the span reads the word and
+/// shifts its bytes out, where an `Rgba` (byte-aligned) was read byte by
+/// byte and put together at every pixel.
+struct FlatShader(u32);
+
+impl FlatShader {
+    fn new(c: Rgba) -> Self {
+        Self(u32::from_le_bytes([c.r, c.g, c.b, c.a]))
+    }
+}
 
 impl PixelShader<0> for FlatShader {
     #[inline(always)]
     fn shade<Z: Stepper, C: Stepper, W: Writer>(&self, px: &mut RgbaZ, (z, _): &(Z, [C; 0]), w: W) {
-        w.put(px, z, || self.0);
+        let [r, g, b, a] = self.0.to_le_bytes();
+        w.put(px, z, || Rgba::new(r, g, b, a));
     }
 }
 

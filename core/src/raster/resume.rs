@@ -260,7 +260,7 @@ impl<M: Interpolation, T: RowWindow + ?Sized> Pass for Rows<'_, M, T> {
         let walk = &mut paused.walk;
         match paused.paint {
             Paint::Flat(color) => {
-                let shader = FlatShader(color);
+                let shader = FlatShader::new(color);
                 let mut cursor: (Step<M>, [Step<M>; 0]) = (paused.cursor.0, []);
                 walk.rows(band, &mut cursor, last, |px, a| shader.shade(px, a, w));
                 paused.cursor.0 = cursor.0;
