@@ -49,8 +49,11 @@ impl Channels {
     /// vertex, as [`Rasterizer::draw_intensity`] takes them).
     #[inline(always)]
     pub(crate) fn of(intensity: &[[u16; 3]; 3]) -> Self {
-        let channel = |c: usize| intensity.map(|i| Biased::of(i).0[c]);
-        Self([channel(0), channel(1), channel(2)])
+        let mut channels = Self::ZERO;
+        for (k, &rgb) in intensity.iter().enumerate() {
+            channels.set(k, Biased::of(rgb));
+        }
+        channels
     }
 
     /// Makes `rgb` the intensity of vertex `k` (0, 1 or 2).
