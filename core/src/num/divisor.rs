@@ -23,6 +23,7 @@
 use super::bits::lz32;
 use super::recip::recip_mantissa;
 use super::wide::{mul_u32, shr_u64_low};
+use super::WIDE_DIVIDE;
 
 /// A divisor `d` (`1..=2^32 - 1`; the setup's are `1..=2^30`) prepared for
 /// exact division of any `i64` by multiplication.
@@ -49,8 +50,10 @@ impl Divisor {
     ///
     /// Once per triangle: a `leading_zeros` (a software routine on ARMv6-M,
     /// about 20 instructions), [`recip_mantissa`] (seven products) and at
-    /// most three corrections. A `const fn`, so that a constant divisor's
-    /// reciprocal is taken at compile time.
+    /// most three corrections; where the core divides 64-bit words
+    /// ([`WIDE_DIVIDE`]), one division instead (the same `V`). A `const
+    /// fn`, so that a constant divisor's reciprocal is taken at compile
+    /// time.
     pub const fn new(d: u32) -> Option<Self> {
         if d == 0 {
             return None;
@@ -58,6 +61,24 @@ impl Divisor {
         // 0 <= shift <= 31 and norm in [2^31, 2^32).
         let shift = lz32(d);
         let norm = d << shift;
+        if WIDE_DIVIDE {
+            // V = floor((2^64 - 1) / norm) in [2^32 + 1, 2^33 - 1], by the
+            // divider (the integer the steps below reach). Lossless
+            // widening (`From` is not callable in a `const fn`).
+            let big = u64::MAX.div_euclid(norm as u64);
+            return Some(Self {
+                norm,
+                shift,
+                v: (big - (1 << 32)) as u32,
+            });
+        }
+        Some(Self::by_reciprocal(norm, shift))
+    }
+
+    /// [`Divisor::new`] without a divider, for `norm = d 2^shift` in
+    /// `[2^31, 2^32)`: `V` from the mantissa of `1 / norm` and at most
+    /// four corrections.
+    const fn by_reciprocal(norm: u32, shift: u32) -> Self {
         // m = round(2^62 / norm), in [2^30, 2^31], within 1/2 of it (the
         // mantissa is correctly rounded), so 4 m is within 2 of 2^64 / norm:
         // |2^64 - 4 m norm| <= 2 norm, and the remainder of the estimate
@@ -87,11 +108,11 @@ impl Divisor {
             k += 1;
         }
         // V = floor((2^64 - 1) / norm) lies in [2^32 + 1, 2^33 - 1].
-        Some(Self {
+        Self {
             norm,
             shift,
             v: (big - (1 << 32)) as u32,
-        })
+        }
     }
 
     /// The divisor `d`.
@@ -258,6 +279,21 @@ impl Divisor {
 mod tests {
     use super::*;
     use crate::test_rng::Rng;
+
+    /// The reciprocal by the table, Newton steps and corrections is the
+    /// divider's `V`: every normalized divisor of a sweep, the ends of the
+    /// range and a million random ones.
+    #[test]
+    fn the_reciprocal_is_the_quotient() {
+        let mut rng = Rng(0x3c6e_f372_fe94_f82b);
+        let sweep = (0..1u64 << 20).map(|k| (1u32 << 31) + (k << 11) as u32 + (k as u32 & 2047));
+        let random = (0..1_000_000).map(|_| (rng.next() as u32) | 1 << 31);
+        let ends = [1u32 << 31, (1 << 31) + 1, u32::MAX - 1, u32::MAX];
+        for norm in sweep.chain(random).chain(ends) {
+            let v = (u64::MAX / u64::from(norm) - (1 << 32)) as u32;
+            assert_eq!(Divisor::by_reciprocal(norm, 0).v, v, "norm = {norm}");
+        }
+    }
 
     fn check(d: u32, n: i64) {
         let div = Divisor::new(d).unwrap();

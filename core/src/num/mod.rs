@@ -41,6 +41,14 @@
 /// Cortex-M0's arithmetic.
 pub(crate) const ARMV6M: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
 
+/// Whether the target divides 64-bit integers in one instruction (the
+/// 64-bit cores: x86-64, AArch64): there a reciprocal that is defined as a
+/// rounded quotient ([`recip`]'s mantissa, [`Divisor`]'s `V`) is that
+/// quotient, the same integer the 32-bit cores reach by Newton steps and
+/// corrections (both forms are compiled everywhere, and the host's tests
+/// check that they agree).
+pub(crate) const WIDE_DIVIDE: bool = cfg!(target_pointer_width = "64");
+
 mod bits;
 mod divisor;
 mod pow;

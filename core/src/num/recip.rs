@@ -4,6 +4,7 @@ use fixed::types::{I16F16, U1F31};
 
 use super::bits::{lz32, lz64};
 use super::wide::mul_u32;
+use super::WIDE_DIVIDE;
 
 /// `1 / w` as a mantissa and a power of two: `mantissa * 2^exp`.
 ///
@@ -80,9 +81,10 @@ impl Recip {
 ///
 /// `w` may be any positive `I16F16`, 2^-16 to 2^15 - 2^-16 (a clip-space
 /// `w` after near-plane clipping is at least the near distance); `w <= 0`
-/// gives `None`. The mantissa is correctly rounded (see [`Recip`]). No
-/// division: a 32-entry table (128 bytes) gives 6 bits, three Newton steps
-/// `r (2 - d r)` give 31, and one remainder check rounds the last bit.
+/// gives `None`. The mantissa is correctly rounded (see [`Recip`]). On the
+/// 32-bit cores no division: a 32-entry table (128 bytes) gives 6 bits,
+/// three Newton steps `r (2 - d r)` give 31, and one remainder check rounds
+/// the last bit; on a 64-bit core, one division gives the same mantissa.
 ///
 /// ```
 /// use fixel::fixed::types::{I16F16, U1F31};
@@ -120,7 +122,7 @@ pub fn recip(w: I16F16) -> Option<Recip> {
 /// the reciprocal of the value is this one times `2^f`: add `f` to `exp`.
 /// The top 32 significant bits of `w` are used (truncated, relative error
 /// below 2^-31), then the mantissa is correctly rounded: relative error of
-/// the pair below 2^-30. No division.
+/// the pair below 2^-30. No division on the 32-bit cores (as [`recip`]).
 #[inline(always)]
 pub fn recip_u64(w: u64) -> Option<Recip> {
     if w == 0 {
@@ -161,8 +163,26 @@ const GUESS: [u32; 32] = {
 
 /// `round(2^62 / d)` for `d` in [2^31, 2^32): the `U1F31` reciprocal of the
 /// `U1F31` value `d`, in (2^30, 2^31].
+///
+/// By one division where the core divides 64-bit words
+/// ([`WIDE_DIVIDE`]), by [`recip_mantissa_newton`] elsewhere: the same
+/// integer (there are no ties).
 #[inline(always)]
 pub(super) const fn recip_mantissa(d: u32) -> u32 {
+    if WIDE_DIVIDE {
+        // 2^62 + d / 2 < 2^63, and the quotient lies in (2^30, 2^31].
+        // Lossless widening (`From` is not callable in a `const fn`).
+        let d = d as u64;
+        ((1u64 << 62) + (d >> 1)).div_euclid(d) as u32
+    } else {
+        recip_mantissa_newton(d)
+    }
+}
+
+/// [`recip_mantissa`] without a divider: a table's guess, Newton steps
+/// and a remainder check.
+#[inline(always)]
+const fn recip_mantissa_newton(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
     let r0 = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so
@@ -237,6 +257,7 @@ mod tests {
         let mut d: u64 = 1 << 31;
         while d < 1 << 32 {
             let r = i64::from(recip_mantissa(d as u32));
+            assert_eq!(r, i64::from(recip_mantissa_newton(d as u32)), "d = {d}");
             let e = (1i64 << 62) - d as i64 * r;
             assert!(-(d as i64) <= 2 * e && 2 * e < d as i64, "d = {d}");
             d += (1 << 31) / 4096 + 7;
@@ -253,11 +274,13 @@ mod tests {
             };
             let d = d.max(1 << 31);
             let r = i64::from(recip_mantissa(d));
+            assert_eq!(r, i64::from(recip_mantissa_newton(d)), "d = {d}");
             let e = (1i64 << 62) - i64::from(d) * r;
             assert!(-i64::from(d) <= 2 * e && 2 * e < i64::from(d), "d = {d}");
         }
         // 2^62 / (2^32 - 1) = 2^30 + 1/4 + ...: rounds down to 2^30.
         assert_eq!(recip_mantissa(u32::MAX), 1 << 30);
+        assert_eq!(recip_mantissa_newton(u32::MAX), 1 << 30);
     }
 
     #[test]
