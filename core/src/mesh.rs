@@ -106,9 +106,15 @@ impl<'a> Mesh<'a> {
                 });
             }
         }
-        for (triangle, tri) in indices.iter().enumerate() {
-            if let Some(&index) = tri.iter().find(|&&i| usize::from(i) >= positions.len()) {
-                return Err(MeshError::IndexOutOfRange { triangle, index });
+        // The largest index first, by one pass of maxima (no branch a
+        // triangle; vectorized where the core can): the triangles are
+        // searched for the first bad index only when there is one.
+        let largest = indices.as_flattened().iter().copied().max();
+        if largest.is_some_and(|i| usize::from(i) >= positions.len()) {
+            for (triangle, tri) in indices.iter().enumerate() {
+                if let Some(&index) = tri.iter().find(|&&i| usize::from(i) >= positions.len()) {
+                    return Err(MeshError::IndexOutOfRange { triangle, index });
+                }
             }
         }
         Ok(Self {

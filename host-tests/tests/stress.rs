@@ -870,6 +870,14 @@ fn every_range_limit_is_a_typed_error() {
             index: 3
         })
     );
+    // The first bad index in mesh order, not the largest.
+    assert_eq!(
+        CoreMesh::new(&many[..3], None, &[[0, 1, 2], [0, 4, 1], [9, 0, 0]]),
+        Err(MeshError::IndexOutOfRange {
+            triangle: 1,
+            index: 4
+        })
+    );
     let normals = [[I2F30::ZERO; 3]; 2];
     assert_eq!(
         CoreMesh::new(&many[..3], Some(&normals), &[]),
