@@ -78,6 +78,7 @@ impl Divisor {
     /// [`Divisor::new`] without a divider, for `norm = d 2^shift` in
     /// `[2^31, 2^32)`: `V` from the mantissa of `1 / norm` and at most
     /// four corrections.
+    #[inline(always)]
     const fn by_reciprocal(norm: u32, shift: u32) -> Self {
         // m = round(2^62 / norm), in [2^30, 2^31], within 1/2 of it (the
         // mantissa is correctly rounded), so 4 m is within 2 of 2^64 / norm:

@@ -183,6 +183,7 @@ pub trait Attributes: Copy {
     /// Whether [`Attributes::move_by`] moves in one go: all the steppers'
     /// [`Stepper::MOVES_AT_ONCE`].
     const MOVES_AT_ONCE: bool = false;
+    const ANCHORS: bool = false;
     /// `rows` samples down, then `k` right (the cursor's move to the next
     /// span's first sample).
     #[inline(always)]
@@ -197,6 +198,7 @@ pub trait Attributes: Copy {
 impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
     const UNROLL: bool = Z::UNROLL && C::UNROLL;
     const MOVES_AT_ONCE: bool = Z::MOVES_AT_ONCE && C::MOVES_AT_ONCE;
+    const ANCHORS: bool = Self::MOVES_AT_ONCE && Self::STEPS_COPY && N > 0;
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();

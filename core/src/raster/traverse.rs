@@ -404,34 +404,43 @@ impl<C: Column> Traversal<C> {
             let [l, r, _] = &self.walkers;
             let (first, last) = (l.col.get(), r.col.get());
             if first <= last {
-                // Down to this row (the cursor never lies below it), then
-                // along it: in one go for steppers that can, else a row at
-                // a time (a counted loop there is unrolled into more
-                // flash, for no fewer instructions).
-                let mut moved = (0, 0);
-                if A::MOVES_AT_ONCE {
-                    moved = (first - self.cursor_x.get(), y - self.cursor_y);
-                    if !MOVE_IN_SPAN {
-                        cursor.move_by(moved.0, moved.1);
-                    }
-                    self.cursor_y = y;
+                if ANCHOR && A::ANCHORS {
+                    // The cursor stays at its sample, the rectangle's
+                    // first; the span moves a copy. first..=last lies in
+                    // x0..=x1, inside the row.
+                    let row = &mut target.frame_row_mut(y)[first as usize..=last as usize];
+                    let moved = (first - self.cursor_x.get(), y - self.cursor_y);
+                    span_at(row, cursor, moved, &mut shade);
                 } else {
-                    while self.cursor_y < y {
-                        cursor.step_y();
-                        self.cursor_y += 1;
+                    // Down to this row (the cursor never lies below it), then
+                    // along it: in one go for steppers that can, else a row at
+                    // a time (a counted loop there is unrolled into more
+                    // flash, for no fewer instructions).
+                    let mut moved = (0, 0);
+                    if A::MOVES_AT_ONCE {
+                        moved = (first - self.cursor_x.get(), y - self.cursor_y);
+                        if !MOVE_IN_SPAN {
+                            cursor.move_by(moved.0, moved.1);
+                        }
+                        self.cursor_y = y;
+                    } else {
+                        while self.cursor_y < y {
+                            cursor.step_y();
+                            self.cursor_y += 1;
+                        }
+                        cursor.advance(first - self.cursor_x.get());
                     }
-                    cursor.advance(first - self.cursor_x.get());
+                    // first..=last lies in x0..=x1, inside the row. A span that
+                    // steps the cursor itself leaves it one past its last
+                    // sample, in x0..=x1 + 1.
+                    let row = &mut target.frame_row_mut(y)[first as usize..=last as usize];
+                    if MOVE_IN_SPAN && A::MOVES_AT_ONCE {
+                        span_from(row, cursor, moved, &mut shade);
+                    } else {
+                        span(row, cursor, &mut shade);
+                    }
+                    self.cursor_x = C::of(if A::STEPS_COPY { first } else { last + 1 });
                 }
-                // first..=last lies in x0..=x1, inside the row. A span that
-                // steps the cursor itself leaves it one past its last
-                // sample, in x0..=x1 + 1.
-                let row = &mut target.frame_row_mut(y)[first as usize..=last as usize];
-                if MOVE_IN_SPAN && A::MOVES_AT_ONCE {
-                    span_from(row, cursor, moved, &mut shade);
-                } else {
-                    span(row, cursor, &mut shade);
-                }
-                self.cursor_x = C::of(if A::STEPS_COPY { first } else { last + 1 });
             }
             if y >= stop {
                 break;
@@ -491,6 +500,28 @@ fn span_from<A: Attributes>(
 ) {
     cursor.move_by(k, rows);
     shade_span(row, cursor, shade);
+}
+
+/// Whether steppers that can stay at the cursor's sample
+/// ([`Attributes::ANCHORS`]), the rectangle's first, each span moving a
+/// copy of them from there ([`span_at`]): nothing is moved or stored back
+/// in the rows' loop. On x86-64 (its Gouraud reference frame 22 K
+/// instructions cheaper, Phong 10 K); on the M4F it cost the Gouraud frame
+/// 8 K and on the M0 337 K, whose spans then spill the copy's words.
+const ANCHOR: bool = !cfg!(target_arch = "arm");
+
+/// [`span`] from a copy of `cursor` moved `k` samples right and `rows`
+/// down ([`ANCHOR`]); the cursor stays where it is.
+#[inline(never)]
+fn span_at<A: Attributes>(
+    row: &mut [RgbaZ],
+    cursor: &A,
+    (k, rows): (i32, u16),
+    shade: &mut impl FnMut(&mut RgbaZ, &A),
+) {
+    let mut a = *cursor;
+    a.move_by(k, rows);
+    steps(row, &mut a, shade);
 }
 
 /// The body of [`span`] and [`span_from`].
