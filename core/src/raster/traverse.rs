@@ -512,7 +512,11 @@ const ANCHOR: bool = !cfg!(target_arch = "arm");
 
 /// [`span`] from a copy of `cursor` moved `k` samples right and `rows`
 /// down ([`ANCHOR`]); the cursor stays where it is.
-#[inline(never)]
+///
+/// Inlined into the rows' loop: x86-64's sixteen registers hold the loop's
+/// words and the walk's, and a call a span saved and restored six of them
+/// (the Gouraud reference frame 43 K instructions dearer).
+#[inline(always)]
 fn span_at<A: Attributes>(
     row: &mut [RgbaZ],
     cursor: &A,
