@@ -183,6 +183,11 @@ pub trait Attributes: Copy {
     /// Whether [`Attributes::move_by`] moves in one go: all the steppers'
     /// [`Stepper::MOVES_AT_ONCE`].
     const MOVES_AT_ONCE: bool = false;
+    /// Whether the cursor may stay at the rectangle's first sample, each
+    /// span moving a copy of it (steppers that move in one go and step a
+    /// copy; where the build anchors, see the traversal): not for a depth
+    /// alone, whose flat spans on x86-64 cost 43 K instructions more a
+    /// reference frame that way.
     const ANCHORS: bool = false;
     /// `rows` samples down, then `k` right (the cursor's move to the next
     /// span's first sample).

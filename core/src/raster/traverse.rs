@@ -470,7 +470,8 @@ const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 72);
 
 /// Whether the span moves the cursor to its first sample (by `k` samples
 /// right and `rows` down, for steppers that move in one go: [`span_from`])
-/// on entry, or the rows' loop before the call. In the span on the M3 and
+/// on entry, or the rows' loop before the call, where the cursor is not
+/// anchored ([`ANCHOR`]: a depth alone, or the M0). In the span on the M3 and
 /// M4F, where its registers hold the steppers' words as they are loaded
 /// for the loop (the M4F's Gouraud reference frame 15 K instructions
 /// cheaper, its flat one 6 K); before it on the M0, whose span has the
@@ -505,17 +506,20 @@ fn span_from<A: Attributes>(
 /// Whether steppers that can stay at the cursor's sample
 /// ([`Attributes::ANCHORS`]), the rectangle's first, each span moving a
 /// copy of them from there ([`span_at`]): nothing is moved or stored back
-/// in the rows' loop. On x86-64 (its Gouraud reference frame 22 K
-/// instructions cheaper, Phong 10 K); on the M4F it cost the Gouraud frame
-/// 8 K and on the M0 337 K, whose spans then spill the copy's words.
-const ANCHOR: bool = !cfg!(target_arch = "arm");
+/// in the rows' loop. On x86-64 and the M3 and M4F, with the span inlined
+/// (the Gouraud reference frame 65 K instructions cheaper on x86-64, 34.5
+/// K on the M4F; x86-64's Phong 10 K); not on the M0, whose eight low
+/// registers then hold neither the walk nor the loop (its Gouraud frame
+/// 300 K dearer).
+const ANCHOR: bool = !ARMV6M;
 
 /// [`span`] from a copy of `cursor` moved `k` samples right and `rows`
 /// down ([`ANCHOR`]); the cursor stays where it is.
 ///
-/// Inlined into the rows' loop: x86-64's sixteen registers hold the loop's
-/// words and the walk's, and a call a span saved and restored six of them
-/// (the Gouraud reference frame 43 K instructions dearer).
+/// Inlined into the rows' loop: a call a span saved and restored six of
+/// x86-64's registers and spilled the M4F's (out of line, the x86-64
+/// Gouraud reference frame was 43 K instructions dearer, and the M4F's 8 K
+/// dearer than with the old cursor moved in the loop).
 #[inline(always)]
 fn span_at<A: Attributes>(
     row: &mut [RgbaZ],
