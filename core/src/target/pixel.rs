@@ -79,7 +79,15 @@ fn fill_with(pixels: &mut [RgbaZ], value: RgbaZ, copied: bool) {
                     g.copy_from_slice(&pattern);
                 }
             } else {
-                for g in groups {
+                // Four groups a turn (twelve 16-byte stores on x86-64,
+                // where LLVM unrolls the single loop only twice).
+                let mut fours = groups.chunks_exact_mut(4);
+                for four in &mut fours {
+                    for g in four {
+                        *g = pattern;
+                    }
+                }
+                for g in fours.into_remainder() {
                     *g = pattern;
                 }
             }
