@@ -126,8 +126,9 @@ mod tests {
     use super::*;
 
     /// The word fill sets exactly the slice's pixels, whichever half-word
-    /// it starts on, whatever its length (groups of eight among them), and
-    /// whether the groups are copied or stored from registers.
+    /// it starts on, whatever its length (groups of eight among them, and
+    /// runs of four groups), and whether the groups are copied or stored
+    /// from registers.
     #[test]
     fn fill_sets_the_slice_and_nothing_else() {
         let old = RgbaZ {
@@ -139,8 +140,8 @@ mod tests {
             z: 0xe5f6,
         };
         for (start, copied) in (0..2).flat_map(|s| [(s, false), (s, true)]) {
-            for len in 0..30 {
-                let mut pixels = [old; 32];
+            for len in 0..80 {
+                let mut pixels = [old; 82];
                 fill_with(&mut pixels[start..start + len], value, copied);
                 for (k, p) in pixels.iter().enumerate() {
                     let want = if (start..start + len).contains(&k) {
