@@ -21,7 +21,7 @@
 //! proved at [`Divisor::div21`].
 
 use super::bits::lz32;
-use super::recip::recip_mantissa;
+use super::recip::recip_mantissa_newton;
 use super::wide::{mul_u32, shr_u64_low};
 use super::WIDE_DIVIDE;
 
@@ -49,7 +49,7 @@ impl Divisor {
     /// The divisor `d`, or `None` for 0.
     ///
     /// Once per triangle: a `leading_zeros` (a software routine on ARMv6-M,
-    /// about 20 instructions), [`recip_mantissa`] (seven products) and at
+    /// about 20 instructions), the mantissa of `1 / norm` (seven products) and at
     /// most three corrections; where the core divides 64-bit words
     /// ([`WIDE_DIVIDE`]), one division instead (the same `V`). A `const
     /// fn`, so that a constant divisor's reciprocal is taken at compile
@@ -61,30 +61,31 @@ impl Divisor {
         // 0 <= shift <= 31 and norm in [2^31, 2^32).
         let shift = lz32(d);
         let norm = d << shift;
-        if WIDE_DIVIDE {
-            // V = floor((2^64 - 1) / norm) in [2^32 + 1, 2^33 - 1], by the
-            // divider (the integer the steps below reach). Lossless
-            // widening (`From` is not callable in a `const fn`).
-            let big = u64::MAX.div_euclid(norm as u64);
-            return Some(Self {
-                norm,
-                shift,
-                v: (big - (1 << 32)) as u32,
-            });
-        }
-        Some(Self::by_reciprocal(norm, shift))
+        // V = floor((2^64 - 1) / norm) lies in [2^32 + 1, 2^33 - 1]: by
+        // the divider where the core has a 64-bit one, the same integer.
+        // Lossless widening (`From` is not callable in a `const fn`).
+        let big = if WIDE_DIVIDE {
+            u64::MAX.div_euclid(norm as u64)
+        } else {
+            Self::by_reciprocal(norm)
+        };
+        Some(Self {
+            norm,
+            shift,
+            v: (big - (1 << 32)) as u32,
+        })
     }
 
-    /// [`Divisor::new`] without a divider, for `norm = d 2^shift` in
-    /// `[2^31, 2^32)`: `V` from the mantissa of `1 / norm` and at most
-    /// four corrections.
+    /// `V = floor((2^64 - 1) / norm)` without a divider, for `norm` in
+    /// `[2^31, 2^32)`: from the mantissa of `1 / norm` and at most four
+    /// corrections.
     #[inline(always)]
-    const fn by_reciprocal(norm: u32, shift: u32) -> Self {
+    const fn by_reciprocal(norm: u32) -> u64 {
         // m = round(2^62 / norm), in [2^30, 2^31], within 1/2 of it (the
         // mantissa is correctly rounded), so 4 m is within 2 of 2^64 / norm:
         // |2^64 - 4 m norm| <= 2 norm, and the remainder of the estimate
         // 4 m of V, e = 2^64 - 1 - 4 m norm, lies in [-2 norm - 1, 2 norm).
-        let m = recip_mantissa(norm);
+        let m = recip_mantissa_newton(norm);
         // m norm < 2^31 2^32 = 2^63; 4 m norm may exceed 2^64, but e is the
         // difference modulo 2^64, and |e| < 2^34 < 2^63 read as an i64.
         let mut e = u64::MAX.wrapping_sub(mul_u32(m, norm) << 2) as i64;
@@ -108,12 +109,7 @@ impl Divisor {
             }
             k += 1;
         }
-        // V = floor((2^64 - 1) / norm) lies in [2^32 + 1, 2^33 - 1].
-        Self {
-            norm,
-            shift,
-            v: (big - (1 << 32)) as u32,
-        }
+        big
     }
 
     /// The divisor `d`.
@@ -291,8 +287,8 @@ mod tests {
         let random = (0..1_000_000).map(|_| (rng.next() as u32) | 1 << 31);
         let ends = [1u32 << 31, (1 << 31) + 1, u32::MAX - 1, u32::MAX];
         for norm in sweep.chain(random).chain(ends) {
-            let v = (u64::MAX / u64::from(norm) - (1 << 32)) as u32;
-            assert_eq!(Divisor::by_reciprocal(norm, 0).v, v, "norm = {norm}");
+            let v = u64::MAX / u64::from(norm);
+            assert_eq!(Divisor::by_reciprocal(norm), v, "norm = {norm}");
         }
     }
 

@@ -182,7 +182,7 @@ pub(super) const fn recip_mantissa(d: u32) -> u32 {
 /// [`recip_mantissa`] without a divider: a table's guess, Newton steps
 /// and a remainder check.
 #[inline(always)]
-const fn recip_mantissa_newton(d: u32) -> u32 {
+pub(super) const fn recip_mantissa_newton(d: u32) -> u32 {
     // Bits 30..26 of d: the first five fraction bits of D.
     let r0 = GUESS[((d >> 26) & 31) as usize];
     // Newton: r' = r (2 - D r); the relative error goes e -> e^2, so

@@ -186,8 +186,8 @@ pub trait Attributes: Copy {
     /// Whether the cursor may stay at the rectangle's first sample, each
     /// span moving a copy of it (steppers that move in one go and step a
     /// copy; where the build anchors, see the traversal): not for a depth
-    /// alone, whose flat spans on x86-64 cost 43 K instructions more a
-    /// reference frame that way.
+    /// alone on x86-64, whose flat spans cost 43 K instructions more a
+    /// reference frame that way (on the M3 and M4F 3.4 K fewer).
     const ANCHORS: bool = false;
     /// `rows` samples down, then `k` right (the cursor's move to the next
     /// span's first sample).
@@ -203,7 +203,8 @@ pub trait Attributes: Copy {
 impl<Z: Stepper, C: Stepper, const N: usize> Attributes for (Z, [C; N]) {
     const UNROLL: bool = Z::UNROLL && C::UNROLL;
     const MOVES_AT_ONCE: bool = Z::MOVES_AT_ONCE && C::MOVES_AT_ONCE;
-    const ANCHORS: bool = Self::MOVES_AT_ONCE && Self::STEPS_COPY && N > 0;
+    const ANCHORS: bool =
+        Self::MOVES_AT_ONCE && Self::STEPS_COPY && (N > 0 || cfg!(target_arch = "arm"));
     #[inline(always)]
     fn step_x(&mut self) {
         self.0.step_x();

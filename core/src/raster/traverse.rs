@@ -416,12 +416,8 @@ impl<C: Column> Traversal<C> {
                     // along it: in one go for steppers that can, else a row at
                     // a time (a counted loop there is unrolled into more
                     // flash, for no fewer instructions).
-                    let mut moved = (0, 0);
                     if A::MOVES_AT_ONCE {
-                        moved = (first - self.cursor_x.get(), y - self.cursor_y);
-                        if !MOVE_IN_SPAN {
-                            cursor.move_by(moved.0, moved.1);
-                        }
+                        cursor.move_by(first - self.cursor_x.get(), y - self.cursor_y);
                         self.cursor_y = y;
                     } else {
                         while self.cursor_y < y {
@@ -434,11 +430,7 @@ impl<C: Column> Traversal<C> {
                     // steps the cursor itself leaves it one past its last
                     // sample, in x0..=x1 + 1.
                     let row = &mut target.frame_row_mut(y)[first as usize..=last as usize];
-                    if MOVE_IN_SPAN && A::MOVES_AT_ONCE {
-                        span_from(row, cursor, moved, &mut shade);
-                    } else {
-                        span(row, cursor, &mut shade);
-                    }
+                    span(row, cursor, &mut shade);
                     self.cursor_x = C::of(if A::STEPS_COPY { first } else { last + 1 });
                 }
             }
@@ -468,17 +460,6 @@ impl<C> Traversal<C> {
 // 72 bytes with 16-bit columns on every target: no pointer or `usize`.
 const _: () = assert!(core::mem::size_of::<Traversal<i16>>() == 72);
 
-/// Whether the span moves the cursor to its first sample (by `k` samples
-/// right and `rows` down, for steppers that move in one go: [`span_from`])
-/// on entry, or the rows' loop before the call, where the cursor is not
-/// anchored ([`ANCHOR`]: a depth alone, or the M0). In the span on the M3 and
-/// M4F, where its registers hold the steppers' words as they are loaded
-/// for the loop (the M4F's Gouraud reference frame 15 K instructions
-/// cheaper, its flat one 6 K); before it on the M0, whose span has the
-/// registers for its loop alone, and on x86-64 (there its Gouraud frame
-/// 1.8 K cheaper but its flat one 39 K dearer).
-const MOVE_IN_SPAN: bool = cfg!(all(target_arch = "arm", target_has_atomic = "32"));
-
 /// Shades one span of covered samples, the attributes starting at its first:
 /// on a copy of `cursor`, which stays where it is, or on `cursor` itself,
 /// which ends one past the span's last sample ([`Attributes::STEPS_COPY`]).
@@ -490,27 +471,16 @@ fn span<A: Attributes>(row: &mut [RgbaZ], cursor: &mut A, shade: &mut impl FnMut
     shade_span(row, cursor, shade);
 }
 
-/// [`span`] with the cursor first moved `k` samples right and `rows` down
-/// ([`MOVE_IN_SPAN`]).
-#[inline(never)]
-fn span_from<A: Attributes>(
-    row: &mut [RgbaZ],
-    cursor: &mut A,
-    (k, rows): (i32, u16),
-    shade: &mut impl FnMut(&mut RgbaZ, &A),
-) {
-    cursor.move_by(k, rows);
-    shade_span(row, cursor, shade);
-}
-
 /// Whether steppers that can stay at the cursor's sample
 /// ([`Attributes::ANCHORS`]), the rectangle's first, each span moving a
 /// copy of them from there ([`span_at`]): nothing is moved or stored back
 /// in the rows' loop. On x86-64 and the M3 and M4F, with the span inlined
 /// (the Gouraud reference frame 65 K instructions cheaper on x86-64, 34.5
-/// K on the M4F; x86-64's Phong 10 K); not on the M0, whose eight low
+/// K on the M4F; x86-64's Phong 10 K; the M4F's flat frame 3.4 K, where
+/// the span had moved the cursor itself); not on the M0, whose eight low
 /// registers then hold neither the walk nor the loop (its Gouraud frame
-/// 300 K dearer).
+/// 300 K dearer), which moves the cursor in the rows' loop and keeps the
+/// span out of line, as x86-64 does for a depth alone.
 const ANCHOR: bool = !ARMV6M;
 
 /// [`span`] from a copy of `cursor` moved `k` samples right and `rows`
@@ -532,7 +502,7 @@ fn span_at<A: Attributes>(
     steps(row, &mut a, shade);
 }
 
-/// The body of [`span`] and [`span_from`].
+/// The body of [`span`].
 #[inline(always)]
 fn shade_span<A: Attributes>(
     row: &mut [RgbaZ],
